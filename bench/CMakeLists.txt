@@ -1,0 +1,12 @@
+find_package(benchmark REQUIRED)
+# One benchmark executable per file bench/*_bench.cpp; `scripts/bench.sh` runs them all.
+file(GLOB MODEMORPH_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${MODEMORPH_BENCHES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE modemorph_core benchmark::benchmark modemorph_flags)
+  if(TARGET modemorph_render)
+    target_link_libraries(${name} PRIVATE modemorph_render)
+  endif()
+  target_compile_definitions(${name} PRIVATE MODEMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

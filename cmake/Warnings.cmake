@@ -1,0 +1,15 @@
+# Warnings and sanitizers for every modemorph target, applied through one interface target.
+add_library(modemorph_flags INTERFACE)
+target_compile_options(modemorph_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(MODEMORPH_WERROR)
+  target_compile_options(modemorph_flags INTERFACE -Werror)
+endif()
+if(MODEMORPH_SANITIZE)
+  target_compile_options(modemorph_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=undefined)
+  target_link_options(modemorph_flags INTERFACE -fsanitize=address,undefined)
+endif()
+if(MODEMORPH_TSAN)
+  target_compile_options(modemorph_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(modemorph_flags INTERFACE -fsanitize=thread)
+endif()

@@ -1,0 +1,15 @@
+// Each sub-command registers itself on the CLI11 app; its callback stores the exit code in `exitCode`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace mm::app {
+
+struct CommandContext {
+  int exitCode = 0;
+};
+
+// Registers every sub-command (commands.cpp).
+void addCommands(CLI::App& app, CommandContext& ctx);
+
+}  // namespace mm::app

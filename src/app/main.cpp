@@ -1,0 +1,27 @@
+// modemorph: morph human motion along its natural modes. The sub-commands live in cmd_*.cpp.
+#include <cstdio>
+#include <exception>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"modemorph: multi-mode (tensor) representation, alignment and morphing of motion capture"};
+  app.require_subcommand(0, 1);
+  mm::app::CommandContext ctx;
+  mm::app::addCommands(app, ctx);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? mm::app::kExitOk : mm::app::kExitUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "modemorph: internal error: %s\n", e.what());
+    return mm::app::kExitInternal;
+  }
+  if (app.get_subcommands().empty()) {
+    std::fputs(app.help().c_str(), stdout);
+    return mm::app::kExitOk;
+  }
+  return ctx.exitCode;
+}

@@ -1,0 +1,145 @@
+#include "core/kinematics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mm {
+
+Eigen::Matrix3d axisRotation(int axis, double radians) {
+  static const Eigen::Vector3d kAxes[3] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                           Eigen::Vector3d::UnitZ()};
+  return Eigen::AngleAxisd(radians, kAxes[axis]).toRotationMatrix();
+}
+
+Eigen::Matrix3d channelRotation(const Skeleton& skeleton, int joint, const double* frame) {
+  const Joint& j = skeleton.joints[static_cast<size_t>(joint)];
+  Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
+  const double* v = frame + j.firstDof;
+  const bool firstInnermost = skeleton.convention == EulerConvention::kFirstInnermost;
+  for (size_t k = 0; k < j.channels.size(); ++k) {
+    const Channel c = j.channels[k];
+    if (!isRotation(c)) continue;
+    const Eigen::Matrix3d r = axisRotation(channelAxis(c), v[k]);
+    m = firstInnermost ? Eigen::Matrix3d(r * m) : Eigen::Matrix3d(m * r);
+  }
+  return m;
+}
+
+Eigen::Matrix3d localRotation(const Skeleton& skeleton, int joint, const double* frame) {
+  const Joint& j = skeleton.joints[static_cast<size_t>(joint)];
+  return j.rest * j.axis * channelRotation(skeleton, joint, frame) * j.axis.transpose();
+}
+
+Eigen::Vector3d channelTranslation(const Skeleton& skeleton, int joint, const double* frame) {
+  const Joint& j = skeleton.joints[static_cast<size_t>(joint)];
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  for (size_t k = 0; k < j.channels.size(); ++k)
+    if (isTranslation(j.channels[k])) t[channelAxis(j.channels[k])] = frame[j.firstDof + static_cast<int>(k)];
+  return t;
+}
+
+double channelLength(const Skeleton& skeleton, int joint, const double* frame) {
+  const Joint& j = skeleton.joints[static_cast<size_t>(joint)];
+  for (size_t k = 0; k < j.channels.size(); ++k)
+    if (j.channels[k] == Channel::kL) return frame[j.firstDof + static_cast<int>(k)];
+  return 0.0;
+}
+
+namespace {
+Eigen::Vector3d unitOrZero(const Eigen::Vector3d& v) {
+  const double n = v.norm();
+  return n > 0.0 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
+}
+}  // namespace
+
+void computePose(const Skeleton& skeleton, const double* frame, Pose& pose) {
+  const size_t n = skeleton.joints.size();
+  pose.rotation.resize(n);
+  pose.origin.resize(n);
+  pose.tip.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Joint& j = skeleton.joints[i];
+    const int ji = static_cast<int>(i);
+    Eigen::Vector3d local = j.offset + j.axis * channelTranslation(skeleton, ji, frame);
+    if (j.parent < 0) {
+      pose.rotation[i] = localRotation(skeleton, ji, frame);
+      pose.origin[i] = local;
+    } else {
+      const size_t p = static_cast<size_t>(j.parent);
+      const Joint& pj = skeleton.joints[p];
+      // A parent's `l` dof lengthens its segment and moves the children that sit at its tip.
+      const double pl = channelLength(skeleton, j.parent, frame);
+      if (pl != 0.0) local += unitOrZero(pj.tip) * pl;
+      pose.rotation[i] = pose.rotation[p] * localRotation(skeleton, ji, frame);
+      pose.origin[i] = pose.origin[p] + pose.rotation[p] * local;
+    }
+    const double l = channelLength(skeleton, ji, frame);
+    pose.tip[i] = pose.origin[i] + pose.rotation[i] * (j.tip + unitOrZero(j.tip) * l);
+  }
+}
+
+Pose computePose(const Skeleton& skeleton, const double* frame) {
+  Pose p;
+  computePose(skeleton, frame, p);
+  return p;
+}
+
+namespace {
+template <class Pick>
+Eigen::MatrixXd collect(const Skeleton& skeleton, const Motion& motion, Pick pick) {
+  const int n = skeleton.jointCount();
+  Eigen::MatrixXd out(motion.frameCount(), 3 * n);
+  Pose pose;
+  for (int f = 0; f < motion.frameCount(); ++f) {
+    computePose(skeleton, motion.values.row(f).data(), pose);
+    for (int j = 0; j < n; ++j) out.block<1, 3>(f, 3 * j) = pick(pose, j).transpose();
+  }
+  return out;
+}
+}  // namespace
+
+Eigen::MatrixXd jointOrigins(const Skeleton& skeleton, const Motion& motion) {
+  return collect(skeleton, motion, [](const Pose& p, int j) { return p.origin[static_cast<size_t>(j)]; });
+}
+
+Eigen::MatrixXd jointTips(const Skeleton& skeleton, const Motion& motion) {
+  return collect(skeleton, motion, [](const Pose& p, int j) { return p.tip[static_cast<size_t>(j)]; });
+}
+
+Eigen::MatrixXd allPoints(const Skeleton& skeleton, const Motion& motion, std::vector<std::string>* names) {
+  std::vector<int> tipJoints;
+  for (int j = 0; j < skeleton.jointCount(); ++j)
+    if (skeleton.joints[static_cast<size_t>(j)].tip.squaredNorm() > 0.0) tipJoints.push_back(j);
+  const int n = skeleton.jointCount();
+  const int count = n + static_cast<int>(tipJoints.size());
+  if (names) {
+    names->clear();
+    for (const Joint& j : skeleton.joints) names->push_back(j.name);
+    for (int j : tipJoints) names->push_back(skeleton.joints[static_cast<size_t>(j)].name + ".tip");
+  }
+  Eigen::MatrixXd out(motion.frameCount(), 3 * count);
+  Pose pose;
+  for (int f = 0; f < motion.frameCount(); ++f) {
+    computePose(skeleton, motion.values.row(f).data(), pose);
+    for (int j = 0; j < n; ++j) out.block<1, 3>(f, 3 * j) = pose.origin[static_cast<size_t>(j)].transpose();
+    for (size_t k = 0; k < tipJoints.size(); ++k)
+      out.block<1, 3>(f, 3 * (n + static_cast<int>(k))) = pose.tip[static_cast<size_t>(tipJoints[k])].transpose();
+  }
+  return out;
+}
+
+double restHeight(const Skeleton& skeleton) {
+  std::vector<double> zeros(static_cast<size_t>(std::max(1, skeleton.dofCount())), 0.0);
+  const Pose p = computePose(skeleton, zeros.data());
+  double lo = 0.0, hi = 0.0;
+  bool first = true;
+  auto take = [&](const Eigen::Vector3d& v) {
+    if (first) { lo = hi = v.y(); first = false; }
+    lo = std::min(lo, v.y());
+    hi = std::max(hi, v.y());
+  };
+  for (size_t i = 0; i < p.origin.size(); ++i) { take(p.origin[i]); take(p.tip[i]); }
+  return hi - lo;
+}
+
+}  // namespace mm
