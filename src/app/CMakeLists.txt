@@ -1,9 +1,10 @@
 # modemorph_app: the command line (CLI11) and, when MODEMORPH_BUILD_GUI, the GLFW + ImGui panel.
 find_package(CLI11 CONFIG REQUIRED)
+find_package(tomlplusplus REQUIRED)
 file(GLOB MODEMORPH_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM MODEMORPH_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(modemorph_app STATIC ${MODEMORPH_APP_SOURCES})
-target_link_libraries(modemorph_app PUBLIC modemorph_core PRIVATE modemorph_flags)
+target_link_libraries(modemorph_app PUBLIC modemorph_core tomlplusplus::tomlplusplus PRIVATE modemorph_flags)
 if(TARGET CLI11::CLI11)
   target_link_libraries(modemorph_app PUBLIC CLI11::CLI11)
 endif()

@@ -12,4 +12,6 @@ struct CommandContext {
 // Registers every sub-command (commands.cpp).
 void addCommands(CLI::App& app, CommandContext& ctx);
 
+void addManifestCommand(CLI::App& app, CommandContext& ctx);
+
 }  // namespace mm::app

@@ -1,0 +1,78 @@
+// A data set for one motion class: the natural modes and their labels, which clip fills each cell, the
+// reference clip, the representation and arrangement of the data tensor, the frame rate, the alignment and the
+// preprocessing. Parsed from TOML by app/manifest_toml.h; built into a model by core/dataset.h.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace mm {
+
+enum class Representation { kEuler, kQuaternion };
+enum class Arrangement { kData, kFrameDof };  // one data mode (frames*dofs) or frame and DOF modes
+enum class AlignmentMethod { kDtw, kLinear, kNone };
+
+struct NaturalMode {
+  std::string name;                 // "actor", "style", "repetition", or any other
+  std::vector<std::string> labels;  // at least one
+};
+
+struct ManifestCell {
+  std::vector<int> at;               // one label index per natural mode
+  std::filesystem::path motion;      // AMC or BVH, relative to the data root unless absolute
+  std::filesystem::path skeleton;    // ASF (empty for BVH)
+  int line = 0;                      // where the cell was declared (for messages)
+};
+
+struct AlignmentOptions {
+  AlignmentMethod method = AlignmentMethod::kDtw;
+  std::string features = "com_acc,feet_acc:2,hands_acc";
+  std::string algorithm = "imdtw";  // "exact" or "imdtw"
+  int radius = 8;                   // IMDTW tube radius, frames at each level
+  int window = 4;                   // frames summed into a window feature
+};
+
+struct PreprocessSettings {
+  bool filter = true;     // Lee-Shin orientation smoothing
+  int filterWidth = 5;    // mask width in frames (at the source rate)
+  bool normalize = true;  // root to the origin, facing one direction
+};
+
+struct Manifest {
+  std::string name;
+  std::string description;
+  std::filesystem::path file;      // where it was read from ("" when built in code)
+  std::filesystem::path dataRoot;  // relative cell paths resolve here
+  std::vector<NaturalMode> modes;
+  std::vector<ManifestCell> cells;
+  std::vector<int> reference;      // label index per mode of the reference cell
+  Representation representation = Representation::kEuler;
+  Arrangement arrangement = Arrangement::kFrameDof;
+  double fps = 30.0;
+  double sourceFps = 120.0;        // AMC files carry no rate
+  double bodyMass = 75.0;
+  AlignmentOptions alignment;
+  PreprocessSettings preprocess;
+
+  // Number of cells the natural modes span (product of label counts).
+  size_t cellCount() const;
+  // Linear index of a cell (mode 0 fastest), or -1 when out of range.
+  long linearIndex(const std::vector<int>& at) const;
+  // "actor=bd, style=grabHighR, repetition=1".
+  std::string describe(const std::vector<int>& at) const;
+  std::filesystem::path resolve(const std::filesystem::path& p) const;
+  // Checks labels, cell coverage (every cell filled once), the reference, option ranges.
+  Status validate() const;
+};
+
+const char* toString(Representation r);
+const char* toString(Arrangement a);
+const char* toString(AlignmentMethod m);
+
+// Refuse manifests that ask for more than the machine can hold.
+inline constexpr size_t kMaxManifestCells = 4096;
+
+}  // namespace mm
