@@ -33,3 +33,24 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+
+# Every public header compiles on its own (one generated translation unit per header), and the core includes
+# nothing from GL, GLFW or ImGui.
+file(GLOB MODEMORPH_CORE_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.h)
+set(header_units "")
+foreach(h ${MODEMORPH_CORE_HEADERS})
+  get_filename_component(stem ${h} NAME_WE)
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/header_check/core_${stem}.cpp)
+  file(GENERATE OUTPUT ${unit} CONTENT "#include \"core/${stem}.h\"\n#include \"core/${stem}.h\"\n")
+  list(APPEND header_units ${unit})
+endforeach()
+add_library(modemorph_core_header_check OBJECT ${header_units})
+target_link_libraries(modemorph_core_header_check PRIVATE modemorph_core modemorph_flags)
+
+add_test(NAME layering.core_includes_no_gl
+         COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/src/core
+                 "-DFORBIDDEN=GL/|GLFW/|imgui|glad/|EGL/|render/|app/|toml|CLI/"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckIncludes.cmake)
+add_test(NAME layering.render_includes_no_imgui
+         COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/src/render "-DFORBIDDEN=imgui|app/|CLI/"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckIncludes.cmake)

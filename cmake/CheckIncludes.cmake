@@ -1,0 +1,13 @@
+# cmake -DDIR=folder -DFORBIDDEN=regex -P CheckIncludes.cmake: fails if a source in DIR includes a forbidden header.
+file(GLOB files ${DIR}/*.h ${DIR}/*.cpp)
+set(bad "")
+foreach(f ${files})
+  file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](${FORBIDDEN})")
+  if(lines)
+    list(APPEND bad "${f}: ${lines}")
+  endif()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "layering violated:\n${bad}")
+endif()
+message(STATUS "no forbidden includes in ${DIR}")
