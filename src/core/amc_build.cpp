@@ -58,7 +58,10 @@ Status RawAmc::validate(const Skeleton& skeleton) const {
         return makeError(file, l.line, l.column,
                          "bone '" + joint.name + "' has " + plural(l.count, "value") + "; expected " +
                              plural(joint.channels.size(), "value") +
-                             (joint.channels.empty() ? "" : " (" + channelList(joint) + ")"));
+                             (joint.channels.empty() ? "" : " (" + channelList(joint) + ")") +
+                             (&l == &lines.back() && l.count < joint.channels.size() && l.line >= lastLine
+                                  ? " (the file ends here: truncated?)"
+                                  : ""));
     }
     for (size_t j = 0; j < seenInFrame.size(); ++j) {
       const Joint& joint = skeleton.joints[j];

@@ -53,7 +53,7 @@ Result<AsfTree> resolveHierarchy(const RawAsf& raw) {
                          "unknown bone '" + printable(e.children[k]) + "' in the hierarchy; expected a bone of :bonedata");
       if (c == kRootIndex)
         return makeError(f, e.line, col, "cyclic hierarchy: root listed as the child of '" + printable(e.parent) +
-                                             "'; the root has no parent");
+                                             "'; expected root only as a parent");
       if (c == p)
         return makeError(f, e.line, col, "cyclic hierarchy: bone '" + printable(e.parent) + "' is its own child");
       const size_t cu = static_cast<size_t>(c);
