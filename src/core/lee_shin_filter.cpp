@@ -1,0 +1,123 @@
+#include "core/lee_shin_filter.h"
+
+#include <cmath>
+
+#include "core/rotations.h"
+
+namespace mm {
+
+namespace {
+
+// Index into the displacement sequence 0..count-1 after odd reflection about both ends.
+int reflect(int m, int count) {
+  while (m < 0 || m >= count) m = m < 0 ? -1 - m : 2 * count - 1 - m;
+  return m;
+}
+
+struct Scratch {
+  std::vector<Eigen::Vector3d> omega;  // per frame displacement of one joint
+  std::vector<double> diff;            // per frame difference of one channel
+  std::vector<Eigen::Quaterniond> q;   // input quaternions of one joint
+};
+
+void filterRotation(QuatMotion& clip, int r, const std::vector<double>& b, int k, Scratch& s) {
+  const int n = clip.frameCount();
+  const int count = n - 1;
+  s.q.resize(static_cast<size_t>(n));
+  s.omega.resize(static_cast<size_t>(count));
+  for (int f = 0; f < n; ++f) s.q[static_cast<size_t>(f)] = clip.quat(f, r);
+  for (int f = 0; f < count; ++f)
+    s.omega[static_cast<size_t>(f)] = logMap(s.q[static_cast<size_t>(f)].conjugate() * s.q[static_cast<size_t>(f + 1)]);
+  for (int f = 0; f < n; ++f) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int m = -k; m < k; ++m) sum += b[static_cast<size_t>(m + k)] * s.omega[static_cast<size_t>(reflect(f + m, count))];
+    clip.setQuat(f, r, (s.q[static_cast<size_t>(f)] * expMap(sum)).normalized());
+  }
+}
+
+void filterChannel(QuatMotion& clip, int c, const std::vector<double>& b, int k, Scratch& s) {
+  const int n = clip.frameCount();
+  const int count = n - 1;
+  s.diff.resize(static_cast<size_t>(count));
+  for (int f = 0; f < count; ++f) s.diff[static_cast<size_t>(f)] = clip.values(f + 1, c) - clip.values(f, c);
+  // Walk forward keeping x_f from the unfiltered differences, since values are overwritten in place.
+  double x = clip.values(0, c);
+  for (int f = 0; f < n; ++f) {
+    double sum = 0.0;
+    for (int m = -k; m < k; ++m) sum += b[static_cast<size_t>(m + k)] * s.diff[static_cast<size_t>(reflect(f + m, count))];
+    const double next = f < count ? x + s.diff[static_cast<size_t>(f)] : x;
+    clip.values(f, c) = x + sum;
+    x = next;
+  }
+}
+
+}  // namespace
+
+Result<std::vector<double>> smoothingMask(const LeeShinOptions& o) {
+  if (o.iterations < 1) return makeError("filter iterations must be at least 1, got " + std::to_string(o.iterations));
+  std::vector<double> a;
+  if (o.mask == MaskKind::kBinomial) {
+    if (o.width < 1 || o.width % 2 == 0 || o.width > 201)
+      return makeError("filter width must be an odd number of frames from 1 to 201, got " + std::to_string(o.width));
+    a.assign(1, 1.0);
+    for (int t = 1; t < o.width; ++t) {  // rows of Pascal's triangle, halved each time
+      std::vector<double> next(a.size() + 1, 0.0);
+      for (size_t i = 0; i < a.size(); ++i) {
+        next[i] += 0.5 * a[i];
+        next[i + 1] += 0.5 * a[i];
+      }
+      a.swap(next);
+    }
+  } else {
+    if (!(o.sigma > 0.0) || o.sigma > 100.0)
+      return makeError("Gaussian filter sigma must be in (0, 100] frames");
+    const int k = static_cast<int>(std::ceil(3.0 * o.sigma));
+    double total = 0.0;
+    for (int j = -k; j <= k; ++j) {
+      a.push_back(std::exp(-0.5 * j * j / (o.sigma * o.sigma)));
+      total += a.back();
+    }
+    for (double& v : a) v /= total;
+  }
+  return a;
+}
+
+std::vector<double> displacementWeights(const std::vector<double>& a) {
+  const int k = static_cast<int>(a.size() / 2);
+  std::vector<double> b(static_cast<size_t>(2 * k), 0.0);
+  for (int m = -k; m < k; ++m) {
+    double sum = 0.0;
+    if (m >= 0) {
+      for (int j = m + 1; j <= k; ++j) sum += a[static_cast<size_t>(j + k)];
+    } else {
+      for (int j = -k; j <= m; ++j) sum -= a[static_cast<size_t>(j + k)];
+    }
+    b[static_cast<size_t>(m + k)] = sum;
+  }
+  return b;
+}
+
+Status filterLeeShin(QuatMotion& clip, const LeeShinOptions& options) {
+  Result<std::vector<double>> mask = smoothingMask(options);
+  if (!mask) return mask.error();
+  if (clip.frameCount() < 2 || mask->size() < 2) return okStatus();
+  const std::vector<double> b = displacementWeights(*mask);
+  const int k = static_cast<int>(mask->size() / 2);
+  alignHemispheres(clip);
+  Scratch s;
+  for (int it = 0; it < options.iterations; ++it) {
+    for (int r = 0; r < clip.layout.rotationCount(); ++r) filterRotation(clip, r, b, k, s);
+    for (int c = 0; c < clip.layout.channelCount(); ++c) filterChannel(clip, c, b, k, s);
+  }
+  alignHemispheres(clip);
+  return okStatus();
+}
+
+Result<Motion> filterLeeShin(const Skeleton& skeleton, const Motion& motion, const LeeShinOptions& options) {
+  Result<QuatMotion> q = toQuatMotion(skeleton, motion);
+  if (!q) return q.error();
+  if (Status st = filterLeeShin(*q, options); !st) return st.error();
+  return toMotion(*q, motion.frameCount() > 0 ? motion.values.row(0).data() : nullptr);
+}
+
+}  // namespace mm
