@@ -201,6 +201,9 @@ Status Parser::hierarchy() {
     if (t.empty())
       return sc.errorHere("file ends inside " + where + " opened on line " + std::to_string(top.line) +
                           ": expected '}'");
+    if (iequals(t, "MOTION") || iequals(t, "ROOT"))
+      return sc.error("found " + quote(t) + " while " + where + " (opened on line " + std::to_string(top.line) +
+                      ") is still open: expected '}'");
     if (iequals(t, "OFFSET")) {
       if (top.hasOffset) return sc.error("second OFFSET in " + where);
       Eigen::Vector3d v;
@@ -275,7 +278,7 @@ Status Parser::motion() {
   const Skeleton& sk = clip.skeleton;
   const int dofs = sk.dofCount();
   if (dofs == 0 && frames > 0 && !sc.atEnd())
-    return sc.error("the skeleton has no channels, so no values were expected");
+    return sc.errorHere("the skeleton has no channels, so no values were expected");
   // Per value: scale to radians/metres, and the offset that absolute positions subtract.
   std::vector<double> scale(static_cast<size_t>(dofs)), shift(static_cast<size_t>(dofs), 0.0);
   for (const Joint& j : sk.joints)
@@ -310,7 +313,7 @@ Status Parser::motion() {
                           " values, expected " + std::to_string(dofs) + " (one per channel)");
   }
   if (!sc.atEnd())
-    return sc.error("unexpected data after the " + std::to_string(frames) + " frames declared on line " +
+    return sc.errorHere("unexpected data after the " + std::to_string(frames) + " frames declared on line " +
                     std::to_string(framesLine) + ": expected the end of the file");
   if (dofs > 0) m.values = Eigen::Map<const RowMatrix>(values.data(), frames, dofs);
   const double fps = 1.0 / *period;
