@@ -83,6 +83,7 @@ TEST(BrokenInput, TheTableCoversEveryFile) {
   for (const BrokenCase& c : kCases) listed.insert(c.file);
   for (const auto& entry : std::filesystem::directory_iterator(test::fixture("broken"))) {
     const std::string name = entry.path().filename().string();
+    if (name.rfind("bvh_", 0) == 0) continue;  // the BVH cases have their own table (bvh_broken_test.cpp)
     EXPECT_TRUE(listed.count(name)) << name << " is in tests/data/broken but not in kCases";
     loadBroken(name);  // must fail cleanly
   }
