@@ -11,4 +11,11 @@ inline constexpr double kEulerPoseMetres = 1e-6;    // Euler -> quaternion -> Eu
 inline constexpr double kCrossFormatMetres = 0.01;  // the same trial from two sources (AMC vs BVH file): 1 cm
 inline constexpr double kReconstruction = 1e-9;     // a full-rank model reproduces its input
 
+
+// --- time warping (dtw, imdtw, warp) ---
+inline constexpr double kDtwZeroCost = 1e-9;          // DTW cost of a sequence against itself
+inline constexpr double kDtwWarpFrames = 2.0;         // recovered path vs the known time warp, frames
+inline constexpr double kImdtwRelativeCost = 0.01;    // IMDTW path cost vs exact DTW, relative
+inline constexpr double kWarpDegrees = 1e-6;          // Euler -> rotation -> Euler, slerp against a reference
+
 }  // namespace mm::test

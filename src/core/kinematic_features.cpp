@@ -1,0 +1,140 @@
+#include "core/kinematic_features.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "core/feature_set.h"
+#include "core/kinematics.h"
+
+namespace mm {
+
+namespace {
+
+double yawOf(const Eigen::Matrix3d& rootRotation) {
+  const Eigen::Vector3d f = rootRotation * Eigen::Vector3d::UnitZ();
+  if (f.x() * f.x() + f.z() * f.z() < 1e-12) {  // facing straight up or down: use the x axis instead
+    const Eigen::Vector3d x = rootRotation * Eigen::Vector3d::UnitX();
+    return std::atan2(x.x(), x.z()) - M_PI / 2;
+  }
+  return std::atan2(f.x(), f.z());
+}
+
+Eigen::Matrix3d yawRotation(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
+
+}  // namespace
+
+std::vector<double> headingYaw(const Skeleton& skeleton, const Motion& motion) {
+  std::vector<double> yaw(static_cast<std::size_t>(motion.frameCount()));
+  Pose pose;
+  for (int f = 0; f < motion.frameCount(); ++f) {
+    computePose(skeleton, motion.values.row(f).data(), pose);
+    yaw[static_cast<std::size_t>(f)] = yawOf(pose.rotation[0]);
+  }
+  return yaw;
+}
+
+Result<int> findAnyJoint(const Skeleton& skeleton, const std::vector<std::string>& names) {
+  for (const std::string& n : names)
+    if (const int j = skeleton.findJoint(n); j >= 0) return j;
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return makeError("skeleton '" + skeleton.name + "' has none of the joints " + list);
+}
+
+RowMatrix worldPositions(const Skeleton& skeleton, const Motion& motion, const std::vector<int>& joints) {
+  RowMatrix out(motion.frameCount(), 3 * static_cast<int>(joints.size()));
+  Pose pose;
+  for (int f = 0; f < motion.frameCount(); ++f) {
+    computePose(skeleton, motion.values.row(f).data(), pose);
+    for (std::size_t k = 0; k < joints.size(); ++k)
+      out.block<1, 3>(f, 3 * static_cast<int>(k)) = pose.origin[static_cast<std::size_t>(joints[k])].transpose();
+  }
+  return out;
+}
+
+RowMatrix differentiate(const RowMatrix& p, double fps, int order) {
+  const Eigen::Index n = p.rows();
+  RowMatrix d = RowMatrix::Zero(n, p.cols());
+  if (n < 2) return d;
+  if (order == 1) {
+    for (Eigen::Index t = 1; t + 1 < n; ++t) d.row(t) = (p.row(t + 1) - p.row(t - 1)) * (0.5 * fps);
+    d.row(0) = (p.row(1) - p.row(0)) * fps;
+    d.row(n - 1) = (p.row(n - 1) - p.row(n - 2)) * fps;
+  } else {
+    if (n < 3) return d;
+    for (Eigen::Index t = 1; t + 1 < n; ++t) d.row(t) = (p.row(t + 1) - 2.0 * p.row(t) + p.row(t - 1)) * (fps * fps);
+    d.row(0) = d.row(1);
+    d.row(n - 1) = d.row(n - 2);
+  }
+  return d;
+}
+
+RowMatrix toHeadingFrame(const RowMatrix& world, const std::vector<double>& yaw, const RowMatrix* floor) {
+  RowMatrix out(world.rows(), world.cols());
+  for (Eigen::Index t = 0; t < world.rows(); ++t) {
+    const Eigen::Matrix3d inv = yawRotation(-yaw[static_cast<std::size_t>(t)]);
+    for (Eigen::Index k = 0; k + 2 < world.cols(); k += 3) {
+      Eigen::Vector3d v = world.block<1, 3>(t, k).transpose();
+      if (floor) v -= Eigen::Vector3d((*floor)(t, 0), 0.0, (*floor)(t, 2));
+      out.block<1, 3>(t, k) = (inv * v).transpose();
+    }
+  }
+  return out;
+}
+
+Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, bool hands, int order) {
+  const std::vector<std::string> left = hands ? std::vector<std::string>{"lhand", "LeftHand", "lwrist"}
+                                              : std::vector<std::string>{"lfoot", "LeftFoot", "LeftAnkle"};
+  const std::vector<std::string> right = hands ? std::vector<std::string>{"rhand", "RightHand", "rwrist"}
+                                               : std::vector<std::string>{"rfoot", "RightFoot", "RightAnkle"};
+  Result<int> l = findAnyJoint(skeleton, left);
+  if (!l) return l.error();
+  Result<int> r = findAnyJoint(skeleton, right);
+  if (!r) return r.error();
+  if (motion.frameCount() == 0) return RowMatrix(0, 6);
+  const RowMatrix world = worldPositions(skeleton, motion, {*l, *r});
+  const std::vector<double> yaw = headingYaw(skeleton, motion);
+  if (order == 0) {
+    const RowMatrix root = worldPositions(skeleton, motion, {0});
+    return toHeadingFrame(world, yaw, &root);
+  }
+  return toHeadingFrame(differentiate(world, motion.fps, order), yaw, nullptr);
+}
+
+Result<RowMatrix> rotationFeature(const Skeleton& skeleton, const Motion& motion) {
+  std::vector<int> joints;
+  for (int j = 0; j < skeleton.jointCount(); ++j)
+    for (Channel c : skeleton.joints[static_cast<std::size_t>(j)].channels)
+      if (isRotation(c)) {
+        joints.push_back(j);
+        break;
+      }
+  if (joints.empty()) return makeError("skeleton '" + skeleton.name + "' has no rotation channels");
+  RowMatrix out(motion.frameCount(), 3 * static_cast<int>(joints.size()));
+  for (int f = 0; f < motion.frameCount(); ++f) {
+    const double* frame = motion.values.row(f).data();
+    for (std::size_t k = 0; k < joints.size(); ++k) {
+      const int j = joints[k];
+      Eigen::Matrix3d r = localRotation(skeleton, j, frame);
+      if (j == 0) r = yawRotation(-yawOf(r)) * r;
+      const Eigen::AngleAxisd aa(r);
+      out.block<1, 3>(f, 3 * static_cast<int>(k)) = (aa.axis() * aa.angle()).transpose();
+    }
+  }
+  return out;
+}
+
+void registerKinematicFeatures(FeatureExtractor& ex) {
+  const char* kOrders[3] = {"pos", "vel", "acc"};
+  for (int order = 0; order < 3; ++order) {
+    ex.registerFeature(std::string("hands_") + kOrders[order], [order](const Skeleton& s, const Motion& m) {
+      return limbFeature(s, m, true, order);
+    });
+    ex.registerFeature(std::string("feet_") + kOrders[order], [order](const Skeleton& s, const Motion& m) {
+      return limbFeature(s, m, false, order);
+    });
+  }
+  ex.registerFeature("rotations", rotationFeature);
+}
+
+}  // namespace mm
