@@ -6,7 +6,7 @@
 
 namespace mm {
 
-Status validateDtwInputs(const FeatureMatrix& a, const FeatureMatrix& b, const char* what) {
+Status validateDtwInputs(const FeatureMatrix& a, const FeatureMatrix& b, const char* what, bool checkFinite) {
   const std::string name(what);
   if (a.rows() < 2 || b.rows() < 2)
     return makeError(name + ": each sequence needs at least 2 frames, got " + std::to_string(a.rows()) + " and " +
@@ -14,7 +14,7 @@ Status validateDtwInputs(const FeatureMatrix& a, const FeatureMatrix& b, const c
   if (a.cols() == 0 || a.cols() != b.cols())
     return makeError(name + ": feature dimensions must match and be non-zero, got " + std::to_string(a.cols()) +
                      " and " + std::to_string(b.cols()));
-  if (!a.allFinite() || !b.allFinite()) return makeError(name + ": feature values must be finite (NaN or inf found)");
+  if (checkFinite && (!a.allFinite() || !b.allFinite())) return makeError(name + ": feature values must be finite (NaN or inf found)");
   return okStatus();
 }
 

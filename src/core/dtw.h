@@ -39,9 +39,9 @@ struct DtwResult {
 // variant or to IMDTW. 2^28 doubles = 2 GiB.
 inline constexpr std::int64_t kMaxFullMatrixCells = std::int64_t{1} << 28;
 
-// Checks two feature sequences: at least 2 frames each, same non-zero dimension, finite values.
-// `what` names the caller in the message ("exact DTW", "IMDTW").
-Status validateDtwInputs(const FeatureMatrix& a, const FeatureMatrix& b, const char* what);
+// Checks two feature sequences: at least 2 frames each, same non-zero dimension, and (if `checkFinite`) finite
+// values. `what` names the caller in the message ("exact DTW", "IMDTW").
+Status validateDtwInputs(const FeatureMatrix& a, const FeatureMatrix& b, const char* what, bool checkFinite = true);
 
 // Exact DTW with the full n x m accumulated-cost matrix and the optimal path by backtracking.
 Result<DtwResult> exactDtw(const FeatureMatrix& a, const FeatureMatrix& b);

@@ -84,68 +84,75 @@ Result<DtwResult> tubeDtw(const FeatureMatrix& a, const FeatureMatrix& b, const 
   int maxWidth = 0;
   for (int i = 0; i < n; ++i)
     maxWidth = std::max(maxWidth, tube.hi[static_cast<std::size_t>(i)] - tube.lo[static_cast<std::size_t>(i)] + 1);
-  std::vector<double> acc(static_cast<std::size_t>(tube.cellCount()));
-  std::vector<double> prev(static_cast<std::size_t>(maxWidth) + 1);
+  // Accumulated costs of two rows only; per cell one byte saying which predecessor was taken
+  // (0 diagonal, 1 up, 2 left; ties prefer diagonal, then up), enough to backtrack.
+  std::vector<std::uint8_t> step(static_cast<std::size_t>(tube.cellCount()));
+  std::vector<double> rows(2 * static_cast<std::size_t>(maxWidth));
+  std::vector<double> padded(static_cast<std::size_t>(maxWidth) + 1);  // pad[k] = D(i-1, lo-1+k), k = 0..w
+  double* prevRow = rows.data();
+  double* cur = rows.data() + maxWidth;
+  double* pad = padded.data();
   for (int i = 0; i < n; ++i) {
     const std::size_t ui = static_cast<std::size_t>(i);
     const int lo = tube.lo[ui], w = tube.hi[ui] - lo + 1;
-    double* cur = acc.data() + tube.offset[ui];
+    std::uint8_t* dir = step.data() + tube.offset[ui];
     Eigen::Map<Eigen::VectorXd> c(cur, w);
     c.noalias() = b.middleRows(lo, w) * a.row(i).transpose();
     c = (1.0 - c.array()).matrix();
     if (i == 0) {
-      for (int k = 1; k < w; ++k) cur[k] += cur[k - 1];
-      continue;
+      dir[0] = 0;
+      for (int k = 1; k < w; ++k) {
+        cur[k] += cur[k - 1];
+        dir[k] = 2;
+      }
+    } else {
+      const int plo = tube.lo[ui - 1], phi = tube.hi[ui - 1];
+      const int from = std::max(lo - 1, plo), to = std::min(lo - 1 + w, phi);
+      std::fill(pad, pad + w + 1, kInf);
+      for (int j = from; j <= to; ++j) pad[j - lo + 1] = prevRow[j - plo];
+      double left = kInf;
+      for (int k = 0; k < w; ++k) {
+        double best = pad[k];
+        std::uint8_t d = 0;
+        if (pad[k + 1] < best) {
+          best = pad[k + 1];
+          d = 1;
+        }
+        if (left < best) {
+          best = left;
+          d = 2;
+        }
+        left = cur[k] + best;
+        cur[k] = left;
+        dir[k] = d;
+      }
     }
-    // prev[k] = D(i-1, lo-1+k) for k = 0..w, +inf outside row i-1's range.
-    const int plo = tube.lo[ui - 1], phi = tube.hi[ui - 1];
-    const double* prow = acc.data() + tube.offset[ui - 1];
-    const int from = std::max(lo - 1, plo), to = std::min(lo - 1 + w, phi);
-    std::fill(prev.begin(), prev.begin() + w + 1, kInf);
-    for (int j = from; j <= to; ++j) prev[static_cast<std::size_t>(j - lo + 1)] = prow[j - plo];
-    double left = kInf;
-    for (int k = 0; k < w; ++k) {
-      const double diag = prev[static_cast<std::size_t>(k)] < prev[static_cast<std::size_t>(k) + 1]
-                              ? prev[static_cast<std::size_t>(k)]
-                              : prev[static_cast<std::size_t>(k) + 1];
-      left = cur[k] + (diag < left ? diag : left);
-      cur[k] = left;
-    }
+    std::swap(prevRow, cur);
   }
-  const auto at = [&](int i, int j) {
-    return tube.contains(i, j) ? acc[static_cast<std::size_t>(tube.offset[static_cast<std::size_t>(i)] + j -
-                                                              tube.lo[static_cast<std::size_t>(i)])]
-                               : kInf;
-  };
   DtwResult r;
-  r.cost = at(n - 1, m - 1);
+  r.cost = prevRow[m - 1 - tube.lo[static_cast<std::size_t>(n - 1)]];
   r.cellsEvaluated = tube.cellCount();
   if (!std::isfinite(r.cost)) return makeError("tube DTW: the tube does not connect (0,0) to (n-1,m-1)");
   int i = n - 1, j = m - 1;
   r.path.reserve(static_cast<std::size_t>(n + m));
   r.path.push_back({i, j});
   while (i > 0 || j > 0) {
-    const double d = at(i - 1, j - 1), up = at(i - 1, j), left = at(i, j - 1);
-    if (d <= up && d <= left && std::isfinite(d)) {
-      --i;
-      --j;
-    } else if (up <= left && std::isfinite(up)) {
-      --i;
-    } else if (std::isfinite(left)) {
-      --j;
-    } else {
+    const std::size_t ui = static_cast<std::size_t>(i);
+    const std::uint8_t d = step[static_cast<std::size_t>(tube.offset[ui] + j - tube.lo[ui])];
+    if (d != 2) --i;
+    if (d != 1) --j;
+    if (!tube.contains(i, j))  // cannot happen for a finite cost; guards against a malformed tube
       return makeError("tube DTW: backtracking left the tube at (" + std::to_string(i) + ", " + std::to_string(j) + ")");
-    }
     r.path.push_back({i, j});
   }
   std::reverse(r.path.begin(), r.path.end());
-  r.bytesAllocated = acc.capacity() * sizeof(double) + prev.capacity() * sizeof(double) +
+  r.bytesAllocated = step.capacity() + (rows.capacity() + padded.capacity()) * sizeof(double) +
                      r.path.capacity() * sizeof(PathStep) + tube.bytes();
   return r;
 }
 
 Result<ImdtwResult> imdtw(const FeatureMatrix& a, const FeatureMatrix& b, const ImdtwOptions& options) {
-  if (Status s = validateDtwInputs(a, b, "IMDTW"); !s) return s.error();
+  if (Status s = validateDtwInputs(a, b, "IMDTW", false); !s) return s.error();
   if (options.radius < 0 || options.coarsestFrames < 1 || options.maxLevels < 0)
     return makeError("IMDTW: radius and maxLevels must be >= 0 and coarsestFrames >= 1");
   const Eigen::Index shorter = std::min(a.rows(), b.rows());
@@ -153,22 +160,30 @@ Result<ImdtwResult> imdtw(const FeatureMatrix& a, const FeatureMatrix& b, const 
   while (levels < options.maxLevels && (shorter + (Eigen::Index{1} << (levels + 1)) - 1) >> (levels + 1) >=
                                            options.coarsestFrames)
     ++levels;
-  // Pyramid of levels 1..L: window sums of 2^k frames of the inputs, renormalised.
+  // Pyramid of levels 1..L: window sums of 2^k frames of the inputs, renormalised. Each level's sums are
+  // formed from the previous level's sums before those are normalised and moved into place (no copies).
   std::vector<FeatureMatrix> pa, pb;
   std::size_t pyramidBytes = 0;
-  {
-    FeatureMatrix sa, sb;
+  if (levels > 0) {
+    FeatureMatrix sa = sumPairs(a), sb = sumPairs(b);
+    // Sums of two finite unit-scale rows are finite, so this checks the inputs at half the cost.
+    if (!sa.allFinite() || !sb.allFinite()) return makeError("IMDTW: feature values must be finite (NaN or inf found)");
     for (int k = 1; k <= levels; ++k) {
-      sa = sumPairs(k == 1 ? a : sa);
-      sb = sumPairs(k == 1 ? b : sb);
-      pa.push_back(sa);
-      pb.push_back(sb);
-      normaliseRows(pa.back());
-      normaliseRows(pb.back());
-      pyramidBytes += static_cast<std::size_t>(pa.back().size() + pb.back().size()) * sizeof(double);
+      FeatureMatrix nextA, nextB;
+      if (k < levels) {
+        nextA = sumPairs(sa);
+        nextB = sumPairs(sb);
+      }
+      normaliseRows(sa);
+      normaliseRows(sb);
+      pyramidBytes += static_cast<std::size_t>(sa.size() + sb.size()) * sizeof(double);
+      pa.push_back(std::move(sa));
+      pb.push_back(std::move(sb));
+      sa = std::move(nextA);
+      sb = std::move(nextB);
     }
-    // The two running sums are the largest temporaries (level 1 size).
-    pyramidBytes += static_cast<std::size_t>(a.size() + b.size()) * sizeof(double) / 2;
+  } else if (!a.allFinite() || !b.allFinite()) {
+    return makeError("IMDTW: feature values must be finite (NaN or inf found)");
   }
   const auto levelA = [&](int k) -> const FeatureMatrix& { return k == 0 ? a : pa[static_cast<std::size_t>(k - 1)]; };
   const auto levelB = [&](int k) -> const FeatureMatrix& { return k == 0 ? b : pb[static_cast<std::size_t>(k - 1)]; };

@@ -98,6 +98,16 @@ TEST(Imdtw, BadInputsAreErrors) {
   const FeatureMatrix a = test::randomFeatures(10, 3, 1);
   EXPECT_FALSE(imdtw(a, FeatureMatrix(0, 3)).ok());
   EXPECT_FALSE(imdtw(FeatureMatrix(1, 3), a).ok());
+  for (int levels : {0, 3}) {
+    FeatureMatrix nan = test::randomFeatures(100, 3, 2);
+    nan(37, 2) = std::nan("");
+    ImdtwOptions o;
+    o.maxLevels = levels;
+    o.coarsestFrames = 4;
+    Result<ImdtwResult> r = imdtw(nan, nan, o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("finite"), std::string::npos);
+  }
   ImdtwOptions opt;
   opt.radius = -1;
   EXPECT_FALSE(imdtw(a, a, opt).ok());
