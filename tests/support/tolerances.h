@@ -12,6 +12,12 @@ inline constexpr double kCrossFormatMetres = 0.01;  // the same trial from two s
 inline constexpr double kReconstruction = 1e-9;     // a full-rank model reproduces its input
 
 
+// --- time warping (dtw, imdtw, warp) ---
+inline constexpr double kDtwZeroCost = 1e-9;          // DTW cost of a sequence against itself
+inline constexpr double kDtwWarpFrames = 2.0;         // recovered path vs the known time warp, frames
+inline constexpr double kImdtwRelativeCost = 0.01;    // IMDTW path cost vs exact DTW, relative
+inline constexpr double kWarpDegrees = 1e-6;          // Euler -> rotation -> Euler, slerp against a reference
+
 // Tensor model (tensor, hosvd, hooi, pca, synthesis)
 inline constexpr double kTensorProduct = 1e-12;    // mode products / folds against naive loops, relative
 inline constexpr double kSubspace = 1e-9;          // recovered factor subspaces of an exactly low-rank tensor
