@@ -11,4 +11,10 @@ inline constexpr double kEulerPoseMetres = 1e-6;    // Euler -> quaternion -> Eu
 inline constexpr double kCrossFormatMetres = 0.01;  // the same trial from two sources (AMC vs BVH file): 1 cm
 inline constexpr double kReconstruction = 1e-9;     // a full-rank model reproduces its input
 
+
+// Physics features (anthropometry, derivatives, angular momentum, flight).
+inline constexpr double kFilterExact = 1e-9;        // Savitzky-Golay on a polynomial of its degree
+inline constexpr double kPhysicsInvariance = 1e-9;  // local features of a clip turned about Y and moved
+inline constexpr double kSpinRelative = 1e-4;       // spinning body: L vs I w (SG velocity of a circle)
+
 }  // namespace mm::test

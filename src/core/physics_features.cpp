@@ -1,0 +1,68 @@
+#include "core/physics_features.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/angular_momentum.h"
+#include "core/center_of_mass.h"
+
+namespace mm {
+
+namespace {
+Status checkMotion(const Skeleton& skeleton, const Motion& motion) {
+  if (!(motion.fps > 0.0) || !std::isfinite(motion.fps))
+    return makeError("motion '" + motion.name + "': frame rate must be positive, got " + std::to_string(motion.fps));
+  if (motion.values.cols() != skeleton.dofCount())
+    return makeError("motion '" + motion.name + "' has " + std::to_string(motion.values.cols()) +
+                     " values a frame, skeleton '" + skeleton.name + "' expects " +
+                     std::to_string(skeleton.dofCount()));
+  return okStatus();
+}
+}  // namespace
+
+Result<PhysicsFeatures> computePhysicsFeatures(const BodyModel& body, const Skeleton& skeleton, const Motion& motion,
+                                               const PhysicsOptions& options) {
+  if (Status s = checkMotion(skeleton, motion); !s) return s.error();
+  PhysicsFeatures out;
+  out.fps = motion.fps;
+  const BodyTrajectories t = bodyTrajectories(body, skeleton, motion);
+  out.com = centerOfMass(body, t);
+  out.comVelocity = savitzkyGolay(out.com, motion.fps, 1, options.filter);
+  out.comAcceleration = savitzkyGolay(out.com, motion.fps, 2, options.filter);
+  out.heading = t.heading;
+  out.localComVelocity = toHeadingFrame(out.comVelocity, t.heading);
+  out.localComAcceleration = toHeadingFrame(out.comAcceleration, t.heading);
+  const AngularMomentum l = angularMomentum(body, t, options.filter);
+  out.angularMomentum = l.body;
+  out.localAngularMomentum = toHeadingFrame(l.body, t.heading);
+  if (options.segmentMomenta) out.segmentAngularMomentum = toHeadingFrame(l.segments, t.heading);
+  out.flight = detectFlight(out.comAcceleration, motion.fps, options.flight);
+  return out;
+}
+
+Result<PhysicsFeatures> computePhysicsFeatures(const Skeleton& skeleton, const Motion& motion,
+                                               const PhysicsOptions& options) {
+  Result<BodyModel> body = buildBodyModel(skeleton, options.body);
+  if (!body) return body.error();
+  return computePhysicsFeatures(*body, skeleton, motion, options);
+}
+
+Result<Eigen::MatrixXd> comAccelerationFeature(const Skeleton& skeleton, const Motion& motion,
+                                               const PhysicsOptions& options) {
+  PhysicsOptions o = options;
+  o.segmentMomenta = false;
+  Result<PhysicsFeatures> f = computePhysicsFeatures(skeleton, motion, o);
+  if (!f) return f.error();
+  return std::move(f->localComAcceleration);
+}
+
+Result<Eigen::MatrixXd> angularMomentumFeature(const Skeleton& skeleton, const Motion& motion,
+                                               const PhysicsOptions& options) {
+  PhysicsOptions o = options;
+  o.segmentMomenta = false;
+  Result<PhysicsFeatures> f = computePhysicsFeatures(skeleton, motion, o);
+  if (!f) return f.error();
+  return std::move(f->localAngularMomentum);
+}
+
+}  // namespace mm
