@@ -17,4 +17,11 @@ inline constexpr double kFilterExact = 1e-9;        // Savitzky-Golay on a polyn
 inline constexpr double kPhysicsInvariance = 1e-9;  // local features of a clip turned about Y and moved
 inline constexpr double kSpinRelative = 1e-4;       // spinning body: L vs I w (SG velocity of a circle)
 
+// Tensor model (tensor, hosvd, hooi, pca, synthesis)
+inline constexpr double kTensorProduct = 1e-12;    // mode products / folds against naive loops, relative
+inline constexpr double kSubspace = 1e-9;          // recovered factor subspaces of an exactly low-rank tensor
+inline constexpr double kProjectedError = 1e-7;   // sqrt(1 - |G|^2/|X|^2): cancellation limits it to sqrt(eps)
+inline constexpr double kHooiFitSlack = 1e-12;     // HOOI fit may not drop by more than round-off per sweep
+inline constexpr double kSynthesisCell = 1e-12;    // one-hot synthesis vs the reconstructed cell, relative
+
 }  // namespace mm::test
