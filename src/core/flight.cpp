@@ -11,9 +11,13 @@ std::vector<FrameInterval> detectFlight(const Eigen::MatrixXd& acc, double fps, 
   const int n = static_cast<int>(acc.rows());
   const int minFrames = std::max(1, static_cast<int>(std::ceil(options.minSeconds * fps - 1e-9)));
   const double exitThreshold = std::max(options.exitThreshold, options.enterThreshold);
+  const int maxGap = std::max(0, static_cast<int>(std::floor(options.mergeGapSeconds * fps + 1e-9)));
+  std::vector<FrameInterval> raw;
   int start = -1;
   auto close = [&](int last) {
-    if (start >= 0 && last - start + 1 >= minFrames) out.push_back({start, last});
+    if (start < 0) return;
+    if (!raw.empty() && start - raw.back().last - 1 <= maxGap) raw.back().last = last;
+    else raw.push_back({start, last});
     start = -1;
   };
   for (int f = 0; f < n; ++f) {
@@ -25,6 +29,8 @@ std::vector<FrameInterval> detectFlight(const Eigen::MatrixXd& acc, double fps, 
     }
   }
   close(n - 1);
+  for (const FrameInterval& p : raw)
+    if (p.length() >= minFrames) out.push_back(p);
   return out;
 }
 

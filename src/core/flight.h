@@ -2,7 +2,9 @@
 //
 // Rule, on e(f) = |a(f) - g| (m/s^2) with hysteresis:
 //   a phase starts at a frame with e < enterThreshold, goes on while e < exitThreshold,
-//   and is kept only if it lasts at least minSeconds.
+//   phases separated by at most mergeGapSeconds are joined (the CoM acceleration of real data wobbles by a few
+//   m/s^2 during a flight: segment masses and joint centres are estimates), and a phase is kept only if it
+//   lasts at least minSeconds.
 // Defaults (2 and 3 m/s^2, 0.05 s) were chosen on the HDM05 hop clips: during ground contact of a hop |a - g|
 // is tens of m/s^2; quiet standing has |a - g| ~ 9.81. The smoothing window of the derivative blurs take-off and
 // landing by about half its length, so the detected phase can be a few frames shorter than the true flight.
@@ -15,8 +17,9 @@ namespace mm {
 
 struct FlightOptions {
   double enterThreshold = 2.0;   // m/s^2
-  double exitThreshold = 3.0;    // m/s^2, >= enterThreshold
+  double exitThreshold = 4.0;    // m/s^2, >= enterThreshold
   double minSeconds = 0.05;      // shortest phase kept
+  double mergeGapSeconds = 0.05; // phases separated by a gap at most this long are joined (before minSeconds)
   Eigen::Vector3d gravity{0.0, -9.81, 0.0};
 };
 

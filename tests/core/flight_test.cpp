@@ -27,18 +27,40 @@ TEST(Flight, ShortPhasesAreDropped) {
 }
 
 TEST(Flight, HysteresisKeepsAPhaseThroughSmallExcursions) {
+  FlightOptions o;
+  o.enterThreshold = 2.0;
+  o.exitThreshold = 3.0;
   Eigen::MatrixXd acc = freeFallBetween(100, 30, 70);
   acc(50, 1) = -9.81 + 2.5;  // between enter (2) and exit (3): stays in flight
-  auto p = detectFlight(acc, 120.0);
+  auto p = detectFlight(acc, 120.0, o);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].length(), 41);
-  acc(50, 1) = -9.81 + 3.5;  // above exit: two phases
-  p = detectFlight(acc, 120.0);
+  acc(50, 1) = -9.81 + 3.5;  // above exit: two phases, unless the gap is merged
+  EXPECT_EQ(detectFlight(acc, 120.0, o).size(), 1u);
+  FlightOptions noMerge = o;
+  noMerge.mergeGapSeconds = 0.0;
+  p = detectFlight(acc, 120.0, noMerge);
   ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[0].last, 49);
   EXPECT_EQ(p[1].first, 51);
   // A phase may not start on a frame only below the exit threshold.
-  EXPECT_TRUE(detectFlight(freeFallBetween(100, 30, 70, 2.5), 120.0).empty());
+  EXPECT_TRUE(detectFlight(freeFallBetween(100, 30, 70, 2.5), 120.0, o).empty());
+}
+
+TEST(Flight, GapsUpToMergeGapAreJoined) {
+  Eigen::MatrixXd acc = freeFallBetween(100, 20, 80);
+  for (int f = 40; f < 46; ++f) acc(f, 1) = 0.0;  // 6 frames = 0.05 s: joined
+  auto p = detectFlight(acc, 120.0);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].first, 20);
+  EXPECT_EQ(p[0].last, 80);
+  acc(46, 1) = 0.0;  // 7 frames: two phases
+  p = detectFlight(acc, 120.0);
+  ASSERT_EQ(p.size(), 2u);
+  // Two short pieces joined by a short gap make one phase long enough to keep.
+  acc = freeFallBetween(100, 20, 23);
+  acc.middleRows(26, 3) = freeFallBetween(3, 0, 2);
+  EXPECT_EQ(detectFlight(acc, 120.0).size(), 1u);
 }
 
 TEST(Flight, PhaseRunningToTheEndIsClosed) {
