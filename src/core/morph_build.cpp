@@ -1,0 +1,173 @@
+// buildMorphModel: manifest -> load -> preprocess -> align to the reference -> tensor -> lossless N-mode SVD.
+#include <cmath>
+
+#include "core/clip_io.h"
+#include "core/feature_distance.h"
+#include "core/imdtw.h"
+#include "core/morph_model.h"
+#include "core/morph_model_data.h"
+#include "core/preprocess.h"
+#include "core/warp.h"
+
+namespace mm {
+
+namespace {
+
+Error cellError(const Manifest& m, const ManifestCell& c, const std::string& what) {
+  return makeError(m.file.string(), c.line, 0, "cell (" + m.describe(c.at) + "): " + what);
+}
+
+Result<Clip> loadCell(const Manifest& m, const ManifestCell& c) {
+  const auto motion = m.resolve(c.motion);
+  std::optional<std::filesystem::path> second;
+  if (!c.skeleton.empty()) second = m.resolve(c.skeleton);
+  // loadAnyClip takes the skeleton first for an ASF/AMC pair.
+  auto clip = second ? loadAnyClip(*second, motion, m.sourceFps) : loadAnyClip(motion, std::nullopt, m.sourceFps);
+  if (!clip) return cellError(m, c, clip.error().what());
+  if (clip->motion.frameCount() < 2) return cellError(m, c, "the clip has fewer than 2 frames");
+  return clip;
+}
+
+Result<Motion> alignToReference(const Manifest& m, const ManifestCell& c, const Clip& ref, const Clip& clip,
+                                const FeatureExtractor& extractor, const DtwFeatureOptions& features) {
+  const int n = ref.motion.frameCount();
+  const int other = clip.motion.frameCount();
+  switch (m.alignment.method) {
+    case AlignmentMethod::kNone:
+      if (other != n)
+        return cellError(m, c, "has " + std::to_string(other) + " frames, the reference " + std::to_string(n) +
+                                   "; alignment 'none' needs clips of equal length (use 'linear' or 'dtw')");
+      return clip.motion;
+    case AlignmentMethod::kLinear: {
+      std::vector<double> times(static_cast<size_t>(n));
+      for (int i = 0; i < n; ++i) times[static_cast<size_t>(i)] = n > 1 ? i * double(other - 1) / (n - 1) : 0.0;
+      auto r = sampleMotion(clip.skeleton, clip.motion, times, ref.motion.fps);
+      if (!r) return cellError(m, c, r.error().what());
+      return r;
+    }
+    case AlignmentMethod::kDtw: break;
+  }
+  auto f = dtwFeatures(extractor, features, ref.skeleton, ref.motion, clip.skeleton, clip.motion);
+  if (!f) return cellError(m, c, "features: " + f.error().what());
+  WarpPath path;
+  if (m.alignment.algorithm == "exact") {
+    auto r = exactDtw(f->a, f->b);
+    if (!r) return cellError(m, c, r.error().what());
+    path = std::move(r->path);
+  } else {
+    ImdtwOptions o;
+    o.radius = m.alignment.radius;
+    auto r = imdtw(f->a, f->b, o);
+    if (!r) return cellError(m, c, r.error().what());
+    path = std::move(r->dtw.path);
+  }
+  auto w = warpToReference(clip.skeleton, clip.motion, path, n, ref.motion.fps, Reference::kFirst);
+  if (!w) return cellError(m, c, w.error().what());
+  return w;
+}
+
+}  // namespace
+
+Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& progress, const CancelToken* cancel) {
+  if (Status s = manifest.validate(); !s) return s.error();
+  auto report = [&](double f, const std::string& what) { if (progress) progress(f, what); };
+  auto cancelled = [&] { return cancel && (*cancel)(); };
+  const size_t cells = manifest.cellCount();
+
+  MorphModel model;
+  MorphModelData& d = model.data();
+  d.manifest = manifest;
+  d.fps = manifest.fps;
+  d.referenceCell = static_cast<int>(manifest.linearIndex(manifest.reference));
+
+  PreprocessOptions pre;
+  pre.filter = manifest.preprocess.filter;
+  pre.filterOptions.width = manifest.preprocess.filterWidth | 1;  // the binomial mask needs an odd width
+  pre.normalize = manifest.preprocess.normalize;
+  pre.resample = true;
+  pre.fps = manifest.fps;
+
+  // 1. Load and preprocess every cell (in linear cell order).
+  std::vector<Clip> clips(cells);
+  std::vector<const ManifestCell*> byIndex(cells, nullptr);
+  for (const ManifestCell& c : manifest.cells) byIndex[static_cast<size_t>(manifest.linearIndex(c.at))] = &c;
+  for (size_t i = 0; i < cells; ++i) {
+    if (cancelled()) return makeError("model build cancelled");
+    const ManifestCell& c = *byIndex[i];
+    report(0.45 * static_cast<double>(i) / static_cast<double>(cells), "loading " + c.motion.filename().string());
+    auto clip = loadCell(manifest, c);
+    if (!clip) return clip.error();
+    auto p = preprocess(clip->skeleton, clip->motion, pre);
+    if (!p) return cellError(manifest, c, "preprocess: " + p.error().what());
+    clip->motion = std::move(*p);
+    clips[i] = std::move(*clip);
+    if (i > 0 && !sameChannelLayout(clips[0].skeleton, clips[i].skeleton))
+      return cellError(manifest, c, "its skeleton has other joints or channels than the first cell's; "
+                                    "every clip of a data set needs the same channel layout");
+  }
+  const Clip& ref = clips[static_cast<size_t>(d.referenceCell)];
+  d.frames = ref.motion.frameCount();
+
+  // 2. Align every clip to the reference's timeline.
+  const FeatureExtractor extractor = defaultFeatureExtractor();
+  DtwFeatureOptions features;
+  features.window = manifest.alignment.window;
+  if (manifest.alignment.method == AlignmentMethod::kDtw) {
+    auto fs = parseFeatureSet(manifest.alignment.features, manifest.file.string() + ": alignment.features");
+    if (!fs) return fs.error();
+    features.features = std::move(*fs);
+  }
+  d.aligned.resize(cells);
+  for (size_t i = 0; i < cells; ++i) {
+    if (cancelled()) return makeError("model build cancelled");
+    report(0.45 + 0.4 * static_cast<double>(i) / static_cast<double>(cells),
+           "aligning " + byIndex[i]->motion.filename().string());
+    if (static_cast<int>(i) == d.referenceCell) {
+      d.aligned[i] = ref.motion;
+      continue;
+    }
+    auto a = alignToReference(manifest, *byIndex[i], ref, clips[i], extractor, features);
+    if (!a) return a.error();
+    d.aligned[i] = std::move(*a);
+  }
+
+  // 3. The data tensor: frames x dofs x natural modes; cell blocks contiguous in linear cell order.
+  auto codec = DofCodec::make(ref.skeleton, manifest.representation);
+  if (!codec) return codec.error();
+  d.codec.emplace(std::move(*codec));
+  const int dofs = d.codec->width();
+  TensorDims dims = {d.frames, dofs};
+  for (const NaturalMode& nm : manifest.modes) dims.push_back(static_cast<Eigen::Index>(nm.labels.size()));
+  d.data = Tensor(dims);
+  Eigen::VectorXd hemisphere;
+  for (size_t i = 0; i < cells; ++i) {
+    const Eigen::VectorXd* hemi = i == 0 ? nullptr : &hemisphere;
+    auto block = d.codec->encode(d.aligned[i], hemi);
+    if (!block) return cellError(manifest, *byIndex[i], block.error().what());
+    if (i == 0) hemisphere = block->row(0).transpose();
+    if (!block->allFinite()) return cellError(manifest, *byIndex[i], "non-finite values after alignment");
+    std::copy(block->data(), block->data() + block->size(),
+              d.data.data() + static_cast<Eigen::Index>(i) * d.frames * dofs);
+    d.skeletons.push_back(clips[i].skeleton);
+    d.cellAt.push_back(byIndex[i]->at);
+  }
+  // The quaternion hemisphere of each clip follows cell 0; re-decode the aligned clips so that originals and
+  // reconstructions share their Euler branch (the tensor holds exactly these values).
+  // 4. Lossless N-mode SVD in the manifest's arrangement.
+  report(0.85, "N-mode SVD");
+  if (cancelled()) return makeError("model build cancelled");
+  const Tensor x = d.arranged(manifest.arrangement);
+  HosvdOptions h;
+  h.ranks = losslessRanks(x.dims());
+  auto full = computeHosvd(x, h);
+  if (!full) return full.error();
+  d.full = std::move(*full);
+  d.modeNames = manifest.arrangement == Arrangement::kData ? std::vector<std::string>{"data"}
+                                                           : std::vector<std::string>{"frame", "dof"};
+  for (const NaturalMode& nm : manifest.modes) d.modeNames.push_back(nm.name);
+  if (Status s = model.setRanks(model.fullRanks()); !s) return s.error();
+  report(1.0, "done");
+  return model;
+}
+
+}  // namespace mm

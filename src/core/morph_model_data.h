@@ -1,0 +1,44 @@
+// Internals of MorphModel shared by morph_model.cpp (queries, truncation, synthesis) and morph_build.cpp
+// (building from a manifest) and by the table and report code. Not for the GUI.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/dof_codec.h"
+#include "core/hosvd.h"
+#include "core/manifest.h"
+#include "core/morph_model.h"
+#include "core/synthesis.h"
+#include "core/tensor.h"
+
+namespace mm {
+
+struct MorphModelData {
+  Manifest manifest;
+  std::vector<Skeleton> skeletons;      // per cell, linear cell order (first natural mode fastest)
+  std::vector<Motion> aligned;          // per cell: preprocessed, on the reference timeline
+  std::vector<std::vector<int>> cellAt;  // label index per natural mode, per cell
+  int referenceCell = 0;
+  int frames = 0;
+  double fps = 30.0;
+  std::optional<DofCodec> codec;         // built on the reference skeleton
+  Tensor data;                           // frame-dof: frames x dofs x natural modes (data arrangement: reshaped)
+  TuckerModel full;                      // lossless N-mode SVD of the tensor in the manifest's arrangement
+  TuckerModel truncated;                 // the current truncation
+  std::vector<int> ranks;
+  std::optional<Synthesizer> synthesizer;
+  std::vector<std::string> modeNames;
+
+  int technicalModes() const { return manifest.arrangement == Arrangement::kData ? 1 : 2; }
+  // The data tensor in the given arrangement (same values).
+  Tensor arranged(Arrangement a) const;
+};
+
+// Errors of a model's reconstruction against the data it was built from (every cell).
+ModelErrors modelErrors(const MorphModelData& d, const TuckerModel& model);
+
+// Per-cell reconstruction errors (degrees, cm) for one frames x dofs block against a cell's aligned clip.
+ModelErrors clipErrors(const MorphModelData& d, int cell, const Eigen::MatrixXd& values);
+
+}  // namespace mm

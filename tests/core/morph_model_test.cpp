@@ -1,0 +1,131 @@
+#include "core/morph_model.h"
+
+#include <gtest/gtest.h>
+
+#include "core/kinematics.h"
+#include "core/morph_model_data.h"
+#include "support/test_data.h"
+#include "support/tolerances.h"
+
+namespace mm {
+namespace {
+
+// 2 actors x 1 style x 2 repetitions of a short HDM05 class (about 25 frames at 30 Hz).
+Manifest smallManifest(Representation rep, Arrangement arr, AlignmentMethod align = AlignmentMethod::kDtw) {
+  Manifest m;
+  m.name = "test-rotate-arms";
+  m.dataRoot = test::dataRoot();
+  m.modes = {{"actor", {"bd", "bk"}}, {"style", {"rotateArms"}}, {"repetition", {"1", "2"}}};
+  const char* files[2][2] = {{"HDM_bd_rotateArmsBothBackward1Reps_001_120.amc", "HDM_bd_rotateArmsBothBackward1Reps_002_120.amc"},
+                             {"HDM_bk_rotateArmsBothBackward1Reps_005_120.amc", "HDM_bk_rotateArmsBothBackward1Reps_006_120.amc"}};
+  const char* asf[2] = {"hdm05/asf/HDM_bd.asf", "hdm05/asf/HDM_bk.asf"};
+  for (int a = 0; a < 2; ++a)
+    for (int r = 0; r < 2; ++r) {
+      ManifestCell c;
+      c.at = {a, 0, r};
+      c.motion = std::string("hdm05/amc/rotateArmsBothBackward1Reps/") + files[a][r];
+      c.skeleton = asf[a];
+      m.cells.push_back(c);
+    }
+  m.reference = {0, 0, 0};
+  m.representation = rep;
+  m.arrangement = arr;
+  m.alignment.method = align;
+  m.alignment.features = "feet_acc:2,hands_acc";
+  return m;
+}
+
+class MorphModelTest : public ::testing::Test {
+ protected:
+  void SetUp() override { MM_REQUIRE_DATA(); }
+};
+
+TEST_F(MorphModelTest, FullRanksReconstructEveryClip) {
+  for (Arrangement arr : {Arrangement::kFrameDof, Arrangement::kData}) {
+    auto model = buildMorphModel(smallManifest(Representation::kEuler, arr));
+    ASSERT_TRUE(model.ok()) << model.error().what();
+    EXPECT_EQ(model->cellCount(), 4);
+    EXPECT_EQ(model->data().codec->width(), 62);  // the paper's 62 DOFs of an HDM05 skeleton
+    const ModelErrors e = model->errors();
+    EXPECT_LT(e.meanDegrees, test::kReconstruction) << toString(arr);
+    EXPECT_LT(e.maxCm, 1e-6) << toString(arr);
+    // Every aligned clip has the reference's frame count.
+    for (int c = 0; c < model->cellCount(); ++c) EXPECT_EQ(model->alignedClip(c).frameCount(), model->frameCount());
+  }
+}
+
+TEST_F(MorphModelTest, ErrorsFallMonotonicallyWithRank) {
+  auto model = buildMorphModel(smallManifest(Representation::kEuler, Arrangement::kFrameDof));
+  ASSERT_TRUE(model.ok()) << model.error().what();
+  std::vector<int> ranks = model->fullRanks();
+  double previous = -1.0;
+  for (int r = ranks[1]; r >= 1; r -= 6) {
+    std::vector<int> k = ranks;
+    k[1] = r;  // DOF mode
+    ASSERT_TRUE(model->setRanks(k).ok());
+    const double e = model->errors().meanDegrees;
+    EXPECT_GE(e, previous - 1e-9) << "rank " << r;
+    previous = e;
+  }
+  EXPECT_GT(previous, 0.1);  // a DOF rank of a few components loses visible detail
+}
+
+TEST_F(MorphModelTest, DataModeRankOfTheCellCountIsLossless) {
+  auto model = buildMorphModel(smallManifest(Representation::kEuler, Arrangement::kData));
+  ASSERT_TRUE(model.ok()) << model.error().what();
+  std::vector<int> ranks = model->fullRanks();
+  EXPECT_EQ(ranks[0], 4);  // min(frames*dofs, cells)
+  ranks[0] = 4;
+  ASSERT_TRUE(model->setRanks(ranks).ok());
+  EXPECT_LT(model->errors().meanDegrees, test::kReconstruction);
+  ranks[0] = 2;
+  ASSERT_TRUE(model->setRanks(ranks).ok());
+  EXPECT_GT(model->errors().meanDegrees, 0.01);
+}
+
+TEST_F(MorphModelTest, OneHotSynthesisReproducesTheCell) {
+  auto model = buildMorphModel(smallManifest(Representation::kQuaternion, Arrangement::kFrameDof));
+  ASSERT_TRUE(model.ok()) << model.error().what();
+  const int cell = static_cast<int>(model->manifest().linearIndex({1, 0, 1}));
+  auto m = model->synthesize({Eigen::Vector2d(0, 1), Eigen::VectorXd::Ones(1), Eigen::Vector2d(0, 1)});
+  ASSERT_TRUE(m.ok()) << m.error().what();
+  const Eigen::MatrixXd a = jointTips(model->cellSkeleton(cell), model->alignedClip(cell));
+  const Eigen::MatrixXd b = jointTips(model->cellSkeleton(cell), *m);
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-6);
+  // Halfway between the two actors: a valid clip with every quaternion renormalised.
+  auto half = model->synthesize({Eigen::Vector2d(0.5, 0.5), Eigen::VectorXd::Ones(1), Eigen::Vector2d(0.5, 0.5)});
+  ASSERT_TRUE(half.ok());
+  EXPECT_TRUE(half->values.allFinite());
+  EXPECT_EQ(half->frameCount(), model->frameCount());
+}
+
+TEST_F(MorphModelTest, LinearAlignmentAndWrongWeightsAreHandled) {
+  auto model = buildMorphModel(smallManifest(Representation::kEuler, Arrangement::kFrameDof, AlignmentMethod::kLinear));
+  ASSERT_TRUE(model.ok()) << model.error().what();
+  auto bad = model->synthesize({Eigen::Vector3d(1, 0, 0), Eigen::VectorXd::Ones(1), Eigen::Vector2d(1, 0)});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("actor"), std::string::npos);
+}
+
+TEST_F(MorphModelTest, MissingClipNamesTheCell) {
+  Manifest m = smallManifest(Representation::kEuler, Arrangement::kFrameDof, AlignmentMethod::kNone);
+  m.file = "sets/test.toml";
+  m.cells[3].motion = "hdm05/amc/nope.amc";
+  m.cells[3].line = 42;
+  auto model = buildMorphModel(m);
+  ASSERT_FALSE(model.ok());
+  EXPECT_NE(model.error().what().find("sets/test.toml:42"), std::string::npos) << model.error().what();
+  EXPECT_NE(model.error().what().find("actor=bk, style=rotateArms, repetition=2"), std::string::npos)
+      << model.error().what();
+}
+
+TEST_F(MorphModelTest, CancelStopsTheBuild) {
+  CancelToken cancel;
+  cancel.cancelled = true;
+  auto model = buildMorphModel(smallManifest(Representation::kEuler, Arrangement::kFrameDof), {}, &cancel);
+  ASSERT_FALSE(model.ok());
+  EXPECT_NE(model.error().message.find("cancelled"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mm
