@@ -107,6 +107,7 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
   }
   const Clip& ref = clips[static_cast<size_t>(d.referenceCell)];
   d.frames = ref.motion.frameCount();
+  d.seed = ref.motion.values.row(0).transpose();
 
   // 2. Align every clip to the reference's timeline.
   const FeatureExtractor extractor = defaultFeatureExtractor();

@@ -17,7 +17,10 @@ const Manifest& MorphModel::manifest() const { return d_->manifest; }
 int MorphModel::frameCount() const { return d_->frames; }
 double MorphModel::fps() const { return d_->fps; }
 int MorphModel::cellCount() const { return static_cast<int>(d_->aligned.size()); }
-const Skeleton& MorphModel::skeleton() const { return d_->skeletons[static_cast<size_t>(d_->referenceCell)]; }
+bool MorphModel::hasClips() const { return !d_->aligned.empty(); }
+const Skeleton& MorphModel::skeleton() const {
+  return d_->skeletons[d_->skeletons.size() == 1 ? 0 : static_cast<size_t>(d_->referenceCell)];
+}
 const Skeleton& MorphModel::cellSkeleton(int cell) const { return d_->skeletons[static_cast<size_t>(cell)]; }
 const Motion& MorphModel::alignedClip(int cell) const { return d_->aligned[static_cast<size_t>(cell)]; }
 std::vector<std::string> MorphModel::modeNames() const { return d_->modeNames; }
@@ -68,8 +71,7 @@ Result<Motion> MorphModel::synthesize(const std::vector<Eigen::VectorXd>& weight
   if (Status s = d_->synthesizer->run(all, out); !s) return s.error();
   const int dofs = d_->codec->width();
   const Eigen::Map<const Eigen::MatrixXd> block(out.data(), d_->frames, dofs);
-  const Motion& ref = d_->aligned[static_cast<size_t>(d_->referenceCell)];
-  Motion m = d_->codec->decode(block, d_->fps, ref.values.rows() ? ref.values.row(0).data() : nullptr);
+  Motion m = d_->codec->decode(block, d_->fps, d_->seed.size() ? d_->seed.data() : nullptr);
   m.name = "synthesis";
   return m;
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/manifest.h"
 #include "core/motion.h"
 #include "core/progress.h"
@@ -40,7 +41,8 @@ class MorphModel {
   const Manifest& manifest() const;
   int frameCount() const;  // frames of every aligned clip (the reference's, at manifest fps)
   double fps() const;
-  int cellCount() const;
+  int cellCount() const;   // cells with their aligned clips (0 for a model loaded from a file)
+  bool hasClips() const;
   const Skeleton& skeleton() const;              // the reference cell's skeleton, for synthesised clips
   const Skeleton& cellSkeleton(int cell) const;  // each cell's own skeleton
   const Motion& alignedClip(int cell) const;     // preprocessed and aligned original of a cell
@@ -65,6 +67,11 @@ class MorphModel {
 
   MorphModelData& data();
   const MorphModelData& data() const;
+
+  // The model file (.mmm): the lossless decomposition, the mode labels, the reference skeleton and the settings
+  // needed to synthesise; not the aligned clips (a loaded model has cellCount() == 0 and no errors()).
+  Status save(const std::filesystem::path& path, const WriteOptions& options = {}) const;
+  static Result<MorphModel> load(const std::filesystem::path& path);
 
  private:
   std::unique_ptr<MorphModelData> d_;

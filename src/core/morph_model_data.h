@@ -29,6 +29,7 @@ struct MorphModelData {
   std::vector<int> ranks;
   std::optional<Synthesizer> synthesizer;
   std::vector<std::string> modeNames;
+  Eigen::VectorXd seed;                  // the reference's first Motion row: guides decoded Euler angles
 
   int technicalModes() const { return manifest.arrangement == Arrangement::kData ? 1 : 2; }
   // The data tensor in the given arrangement (same values).

@@ -1,6 +1,10 @@
 #include "core/morph_model.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "core/kinematics.h"
 #include "core/morph_model_data.h"
@@ -125,6 +129,38 @@ TEST_F(MorphModelTest, CancelStopsTheBuild) {
   auto model = buildMorphModel(smallManifest(Representation::kEuler, Arrangement::kFrameDof), {}, &cancel);
   ASSERT_FALSE(model.ok());
   EXPECT_NE(model.error().message.find("cancelled"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mm
+
+namespace mm {
+namespace {
+
+TEST_F(MorphModelTest, SavedModelSynthesisesTheSame) {
+  auto model = buildMorphModel(smallManifest(Representation::kEuler, Arrangement::kFrameDof));
+  ASSERT_TRUE(model.ok()) << model.error().what();
+  const auto path = std::filesystem::temp_directory_path() / ("modemorph-model-" + std::to_string(::getpid()) + ".mmm");
+  ASSERT_TRUE(model->save(path).ok());
+  auto back = MorphModel::load(path);
+  ASSERT_TRUE(back.ok()) << back.error().what();
+  EXPECT_EQ(back->fullRanks(), model->fullRanks());
+  EXPECT_EQ(back->modeNames(), model->modeNames());
+  EXPECT_EQ(back->manifest().modes[0].labels, model->manifest().modes[0].labels);
+  const std::vector<Eigen::VectorXd> w = {Eigen::Vector2d(0.3, 0.7), Eigen::VectorXd::Ones(1), Eigen::Vector2d(0.5, 0.5)};
+  auto a = model->synthesize(w);
+  auto b = back->synthesize(w);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_LT((a->values - b->values).cwiseAbs().maxCoeff(), 1e-9);
+  // The same model saved twice gives a bit-identical file.
+  const auto again = path.string() + ".2";
+  ASSERT_TRUE(model->save(again).ok());
+  std::ifstream f1(path, std::ios::binary), f2(again, std::ios::binary);
+  const std::string s1((std::istreambuf_iterator<char>(f1)), {}), s2((std::istreambuf_iterator<char>(f2)), {});
+  EXPECT_EQ(s1.size(), s2.size());
+  EXPECT_TRUE(s1 == s2) << "model files differ";
+  std::filesystem::remove(path);
+  std::filesystem::remove(again);
 }
 
 }  // namespace
