@@ -4,6 +4,8 @@ namespace mm::app {
 
 void addCommands(CLI::App& app, CommandContext& ctx) {
   addManifestCommand(app, ctx);
+  addModelCommands(app, ctx);
+  addTableCommand(app, ctx);
   addDtwCommand(app, ctx);
   addFeaturesCommand(app, ctx);
 }

@@ -13,6 +13,8 @@ struct CommandContext {
 void addCommands(CLI::App& app, CommandContext& ctx);
 
 void addManifestCommand(CLI::App& app, CommandContext& ctx);
+void addModelCommands(CLI::App& app, CommandContext& ctx);  // build, synth
+void addTableCommand(CLI::App& app, CommandContext& ctx);
 void addDtwCommand(CLI::App& app, CommandContext& ctx);
 void addFeaturesCommand(CLI::App& app, CommandContext& ctx);
 

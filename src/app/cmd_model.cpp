@@ -1,0 +1,143 @@
+// `modemorph build` (manifest -> model file) and `modemorph synth` (model or manifest + weights -> clip).
+#include <cstdio>
+#include <map>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include "app/manifest_toml.h"
+#include "app/terminal_progress.h"
+#include "app/weights_spec.h"
+#include "core/clip_export.h"
+#include "core/clip_io.h"
+#include "core/data_root.h"
+#include "core/morph_model.h"
+
+namespace mm::app {
+
+namespace {
+
+int fail(const char* cmd, const Error& e, int code = kExitBadInput) {
+  std::fprintf(stderr, "modemorph %s: %s\n", cmd, e.what().c_str());
+  return code;
+}
+
+std::filesystem::path dataRootOr(const std::string& s) { return s.empty() ? defaultDataRoot() : std::filesystem::path(s); }
+
+// A model from a .mmm file, or built from a .toml manifest.
+Result<MorphModel> openModel(const std::string& path, const std::string& dataRoot, bool quiet) {
+  if (lowerExtension(path) == ".toml") {
+    auto m = readManifest(path, dataRootOr(dataRoot));
+    if (!m) return m.error();
+    return buildMorphModel(*m, quiet ? ProgressFn{} : terminalProgress("building"));
+  }
+  return MorphModel::load(path);
+}
+
+void printSummary(const MorphModel& model) {
+  std::printf("model %s: %d frames at %g Hz, modes", model.manifest().name.c_str(), model.frameCount(), model.fps());
+  const auto names = model.modeNames();
+  const auto ranks = model.fullRanks();
+  for (size_t k = 0; k < names.size(); ++k) std::printf(" %s=%d", names[k].c_str(), ranks[k]);
+  std::printf(", %zu stored numbers\n", model.storedNumbers());
+}
+
+struct BuildArgs {
+  std::string manifest, output, dataRoot;
+  bool force = false;
+};
+
+int runBuild(const BuildArgs& a) {
+  auto m = readManifest(a.manifest, dataRootOr(a.dataRoot));
+  if (!m) return fail("build", m.error());
+  auto model = buildMorphModel(*m, terminalProgress("building"));
+  if (!model) return fail("build", model.error());
+  printSummary(*model);
+  const ModelErrors e = model->errors();
+  std::printf("full-rank reconstruction: E = %.3g degrees, mean %.3g cm, max %.3g cm\n", e.meanDegrees, e.meanCm, e.maxCm);
+  WriteOptions w;
+  w.force = a.force;
+  w.inputs = {a.manifest};
+  if (Status s = model->save(a.output, w); !s) return fail("build", s.error(), kExitWriteFailed);
+  std::printf("wrote %s\n", a.output.c_str());
+  return kExitOk;
+}
+
+struct SynthArgs {
+  std::string model, output, dataRoot, ranks, asfOut;
+  std::map<std::string, std::string> weights;  // mode -> spec
+  std::vector<std::string> extra;              // mode=spec
+  bool force = false;
+};
+
+int runSynth(SynthArgs a) {
+  auto model = openModel(a.model, a.dataRoot, false);
+  if (!model) return fail("synth", model.error());
+  for (const std::string& e : a.extra) {
+    const size_t eq = e.find('=');
+    if (eq == std::string::npos) return fail("synth", makeError("--weights '" + e + "': expected mode=label:weight,..."), kExitUsage);
+    a.weights[e.substr(0, eq)] = e.substr(eq + 1);
+  }
+  const auto& modes = model->manifest().modes;
+  for (const auto& [mode, spec] : a.weights) {
+    bool found = false;
+    for (const NaturalMode& nm : modes) found = found || nm.name == mode;
+    if (!found && !spec.empty()) return fail("synth", makeError("the model has no mode '" + mode + "'"));
+  }
+  std::vector<Eigen::VectorXd> w;
+  for (const NaturalMode& nm : modes) {
+    auto it = a.weights.find(nm.name);
+    auto v = parseWeights(it == a.weights.end() ? "mean" : it->second, nm.name, nm.labels);
+    if (!v) return fail("synth", v.error());
+    w.push_back(*v);
+  }
+  if (!a.ranks.empty()) {
+    std::vector<int> r;
+    size_t s = 0;
+    while (s < a.ranks.size()) {
+      size_t e = a.ranks.find(',', s);
+      if (e == std::string::npos) e = a.ranks.size();
+      try { r.push_back(std::stoi(a.ranks.substr(s, e - s))); } catch (...) {
+        return fail("synth", makeError("--ranks '" + a.ranks + "': expected integers separated by commas"), kExitUsage);
+      }
+      s = e + 1;
+    }
+    if (Status st = model->setRanks(r); !st) return fail("synth", st.error());
+  }
+  auto clip = model->synthesize(w);
+  if (!clip) return fail("synth", clip.error());
+  WriteOptions opt;
+  opt.force = a.force;
+  opt.inputs = {a.model};
+  if (Status st = exportClip(a.output, model->skeleton(), *clip, opt, a.asfOut); !st)
+    return fail("synth", st.error(), kExitWriteFailed);
+  std::printf("wrote %s: %d frames at %g Hz\n", a.output.c_str(), clip->frameCount(), clip->fps);
+  return kExitOk;
+}
+
+}  // namespace
+
+void addModelCommands(CLI::App& app, CommandContext& ctx) {
+  auto b = std::make_shared<BuildArgs>();
+  CLI::App* build = app.add_subcommand("build", "Build a multi-mode model from a data-set manifest");
+  build->add_option("manifest", b->manifest, "Manifest (.toml)")->required()->check(CLI::ExistingFile);
+  build->add_option("-o,--output", b->output, "Model file to write (.mmm)")->required();
+  build->add_option("--data", b->dataRoot, "Data root (default: $MODEMORPH_DATA or ../shared/mocap)");
+  build->add_flag("--force", b->force, "Allow replacing an input file");
+  build->callback([b, &ctx] { ctx.exitCode = runBuild(*b); });
+
+  auto s = std::make_shared<SynthArgs>();
+  CLI::App* synth = app.add_subcommand("synth", "Synthesise a clip from weights over the natural modes' labels");
+  synth->add_option("model", s->model, "Model file (.mmm) or manifest (.toml)")->required()->check(CLI::ExistingFile);
+  synth->add_option("--actor", s->weights["actor"], "Actor weights: mean | label | label:w,label:w");
+  synth->add_option("--style", s->weights["style"], "Style weights");
+  synth->add_option("--repetition", s->weights["repetition"], "Repetition weights");
+  synth->add_option("--weights", s->extra, "Any mode: mode=label:w,... (repeatable)");
+  synth->add_option("--ranks", s->ranks, "Truncation, one rank per mode (technical first), e.g. 20,40,5,2,4");
+  synth->add_option("-o,--output", s->output, "Output clip (.amc or .bvh)")->required();
+  synth->add_option("--asf", s->asfOut, "Also write the skeleton (ASF) for an AMC output");
+  synth->add_option("--data", s->dataRoot, "Data root for a manifest");
+  synth->add_flag("--force", s->force, "Allow replacing an input file");
+  synth->callback([s, &ctx] { ctx.exitCode = runSynth(*s); });
+}
+
+}  // namespace mm::app

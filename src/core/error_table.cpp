@@ -1,0 +1,187 @@
+#include "core/error_table.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include "core/morph_model_data.h"
+#include "core/pca.h"
+
+namespace mm {
+
+std::vector<const ErrorRow*> ErrorTable::section(const std::string& mode, const std::string& arrangement) const {
+  std::vector<const ErrorRow*> out;
+  for (const ErrorRow& r : rows)
+    if (r.mode == mode && (arrangement.empty() || r.arrangement == arrangement)) out.push_back(&r);
+  return out;
+}
+
+std::vector<int> rankSchedule(int full) {
+  std::set<int, std::greater<int>> s;
+  for (int r : {full, full - 3, full - 6, full - 9, (2 * full) / 3, full / 2, full / 3, full / 4, full / 6, full / 10,
+                40, 25, 20, 10, 5, 3, 2, 1})
+    if (r >= 1 && r <= full) s.insert(r);
+  if (full <= 12) for (int r = 1; r <= full; ++r) s.insert(r);
+  return {s.begin(), s.end()};
+}
+
+namespace {
+
+std::vector<int> toInts(const TensorDims& d) {
+  std::vector<int> v;
+  for (Eigen::Index x : d) v.push_back(static_cast<int>(x));
+  return v;
+}
+
+// A copy of the model's data with another arrangement and its lossless decomposition.
+Result<TuckerModel> losslessModel(const MorphModelData& d, Arrangement a) {
+  const Tensor x = d.arranged(a);
+  HosvdOptions h;
+  h.ranks = losslessRanks(x.dims());
+  return computeHosvd(x, h);
+}
+
+}  // namespace
+
+Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& progress) {
+  const MorphModelData& d = model.data();
+  if (d.aligned.empty()) return makeError("error tables need the aligned clips: build the model from its manifest");
+  ErrorTable t;
+  t.dataSet = d.manifest.name;
+  t.frames = d.frames;
+  t.dofs = d.codec->width();
+  t.cells = static_cast<int>(d.aligned.size());
+  auto report = [&](double f, const std::string& s) { if (progress) progress(f, s); };
+
+  for (Arrangement arr : {Arrangement::kData, Arrangement::kFrameDof}) {
+    MorphModelData view = d;  // same clips; the arrangement decides the technical modes
+    view.manifest.arrangement = arr;
+    auto full = losslessModel(view, arr);
+    if (!full) return full.error();
+    const std::vector<int> fullRanks = toInts(full->ranks());
+    const int technical = arr == Arrangement::kData ? 1 : 2;
+    std::vector<std::string> names = arr == Arrangement::kData ? std::vector<std::string>{"data"}
+                                                               : std::vector<std::string>{"frame", "dof"};
+    for (const NaturalMode& nm : d.manifest.modes) names.push_back(nm.name);
+    for (size_t mode = 0; mode < fullRanks.size(); ++mode) {
+      // The data arrangement only adds its own technical mode; natural modes are tabulated once (frame-dof).
+      if (arr == Arrangement::kData && static_cast<int>(mode) >= technical) continue;
+      report(arr == Arrangement::kData ? 0.1 : 0.2 + 0.6 * double(mode) / double(fullRanks.size()),
+             "truncating the " + names[mode] + " mode");
+      for (int r : rankSchedule(fullRanks[mode])) {
+        TensorDims ranks(full->ranks());
+        ranks[mode] = r;
+        auto tr = truncateModel(*full, ranks);
+        if (!tr) return tr.error();
+        ErrorRow row;
+        row.mode = names[mode];
+        row.arrangement = toString(arr);
+        row.ranks = toInts(ranks);
+        row.errors = modelErrors(view, *tr);
+        row.coreEntries = tr->coreEntries();
+        row.storedNumbers = tr->storedNumbers();
+        t.rows.push_back(std::move(row));
+      }
+    }
+  }
+
+  // PCA of the frames x DOFs matrix, k components (section 4.4, Figure 6).
+  report(0.85, "PCA");
+  const Eigen::MatrixXd x = pcaDataMatrix(d.data);
+  auto pca = computePca(x, t.dofs);
+  if (!pca) return pca.error();
+  for (int k : rankSchedule(t.dofs)) {
+    auto p = truncatePca(*pca, k);
+    if (!p) return p.error();
+    const Eigen::MatrixXd rec = reconstructPca(*p);  // rows: frame + frames * cell
+    ModelErrors total;
+    for (int c = 0; c < t.cells; ++c) {
+      const ModelErrors e = clipErrors(d, c, rec.middleRows(static_cast<Eigen::Index>(c) * d.frames, d.frames));
+      total.meanDegrees += e.meanDegrees / t.cells;
+      total.meanCm += e.meanCm / t.cells;
+      total.maxCm = std::max(total.maxCm, e.maxCm);
+    }
+    ErrorRow row;
+    row.mode = "pca";
+    row.arrangement = "frames x dofs";
+    row.ranks = {k};
+    row.errors = total;
+    row.coreEntries = 0;
+    row.storedNumbers = p->storedNumbers();
+    t.rows.push_back(std::move(row));
+  }
+  report(1.0, "done");
+  return t;
+}
+
+namespace {
+std::string dimsText(const std::vector<int>& r) {
+  std::string s;
+  for (size_t k = 0; k < r.size(); ++k) {
+    if (k) s += " x ";
+    s += std::to_string(r[k]);
+  }
+  return s;
+}
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+}  // namespace
+
+std::string errorTableMarkdown(const ErrorTable& t) {
+  std::ostringstream o;
+  o << "Data set `" << t.dataSet << "`: " << t.cells << " clips, " << t.frames << " frames, " << t.dofs
+    << " DOFs per frame.\n";
+  const std::vector<std::pair<std::string, std::string>> sections = {{"data", "data"}, {"dof", "frame-dof"},
+                                                                     {"frame", "frame-dof"}};
+  std::vector<std::pair<std::string, std::string>> all = sections;
+  std::set<std::string> seen = {"data", "dof", "frame", "pca"};
+  for (const ErrorRow& r : t.rows)
+    if (!seen.count(r.mode)) { seen.insert(r.mode); all.push_back({r.mode, r.arrangement}); }
+  for (const auto& [mode, arr] : all) {
+    const auto rows = t.section(mode, arr);
+    if (rows.empty()) continue;
+    o << "\n**Truncated " << mode << " mode** (" << arr << ")\n\n"
+      << "| core dimensions | mean error (degrees) | mean error (cm) | max error (cm) | core entries | stored numbers |\n"
+      << "|---|---:|---:|---:|---:|---:|\n";
+    for (const ErrorRow* r : rows)
+      o << "| " << dimsText(r->ranks) << " | " << fixed(r->errors.meanDegrees, 2) << " | " << fixed(r->errors.meanCm, 2)
+        << " | " << fixed(r->errors.maxCm, 1) << " | " << r->coreEntries << " | " << r->storedNumbers << " |\n";
+  }
+  const auto pca = t.section("pca");
+  const auto dof = t.section("dof", "frame-dof");
+  if (!pca.empty()) {
+    o << "\n**Multi-linear model against PCA** (DOF mode truncated to k against k principal components)\n\n"
+      << "| k | model E (degrees) | model stored | PCA E (degrees) | PCA stored |\n|---:|---:|---:|---:|---:|\n";
+    for (const ErrorRow* p : pca) {
+      const int k = p->ranks[0];
+      const ErrorRow* m = nullptr;
+      for (const ErrorRow* r : dof) if (r->ranks[1] == k) m = r;
+      o << "| " << k << " | " << (m ? fixed(m->errors.meanDegrees, 2) : "-") << " | "
+        << (m ? std::to_string(m->storedNumbers) : "-") << " | " << fixed(p->errors.meanDegrees, 2) << " | "
+        << p->storedNumbers << " |\n";
+    }
+  }
+  return o.str();
+}
+
+std::string errorTableCsv(const ErrorTable& t) {
+  std::ostringstream o;
+  o << "data_set,mode,arrangement,core_dimensions,mean_degrees,mean_cm,max_cm,core_entries,stored_numbers\n";
+  for (const ErrorRow& r : t.rows) {
+    std::string dims;
+    for (size_t k = 0; k < r.ranks.size(); ++k) {
+      if (k) dims += 'x';
+      dims += std::to_string(r.ranks[k]);
+    }
+    o << t.dataSet << ',' << r.mode << ',' << r.arrangement << ',' << dims << ',' << fixed(r.errors.meanDegrees, 4)
+      << ',' << fixed(r.errors.meanCm, 4) << ',' << fixed(r.errors.maxCm, 4) << ',' << r.coreEntries << ','
+      << r.storedNumbers << '\n';
+  }
+  return o.str();
+}
+
+}  // namespace mm
