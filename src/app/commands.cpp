@@ -3,8 +3,7 @@
 namespace mm::app {
 
 void addCommands(CLI::App& app, CommandContext& ctx) {
-  (void)app;
-  (void)ctx;
+  addInfoCommand(app, ctx);
 }
 
 }  // namespace mm::app

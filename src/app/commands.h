@@ -12,4 +12,7 @@ struct CommandContext {
 // Registers every sub-command (commands.cpp).
 void addCommands(CLI::App& app, CommandContext& ctx);
 
+// One function per sub-command (cmd_<name>.cpp).
+void addInfoCommand(CLI::App& app, CommandContext& ctx);  // modemorph info
+
 }  // namespace mm::app

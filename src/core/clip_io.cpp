@@ -36,7 +36,7 @@ Result<Clip> loadAsfAmc(const fs::path& asfPath, const fs::path& amcPath, double
   if (!s) return s.error();
   Result<Motion> m = loadAmc(amcPath, *s, fps);
   if (!m) return m.error();
-  return Clip{std::move(s).value(), std::move(m).value()};
+  return Clip{std::move(s).value(), std::move(m).value(), asfPath, amcPath};
 }
 
 Status saveAmc(const fs::path& path, const Skeleton& skeleton, const Motion& motion, const WriteOptions& options) {
@@ -85,6 +85,7 @@ Result<Clip> loadAnyClip(const fs::path& first, const std::optional<fs::path>& s
     if (!s) return s.error();
     Clip c;
     c.skeleton = std::move(s).value();
+    c.skeletonFile = first;
     c.motion.values.resize(0, c.skeleton.dofCount());
     c.motion.fps = fps;
     return c;

@@ -66,7 +66,7 @@ class RealClips : public ::testing::Test {
         errors_->push_back(m.error().what());
         continue;
       }
-      c.clip = Clip{it->second, std::move(m).value()};
+      c.clip = Clip{it->second, std::move(m).value(), *asf, amc};
       clips_->push_back(std::move(c));
     }
   }
