@@ -14,8 +14,9 @@ class AmcParser {
  public:
   AmcParser(std::string_view text, std::string file) : s_(text, file) {
     raw_.file = std::move(file);
-    raw_.values.reserve(text.size() / 9 + 16);
-    raw_.lines.reserve(text.size() / 48 + 16);
+    // Generous estimates (reserving touches no pages): real AMC values take about 9 bytes, lines about 26.
+    raw_.values.reserve(text.size() / 4 + 16);
+    raw_.lines.reserve(text.size() / 16 + 16);
   }
 
   Result<RawAmc> run() {
@@ -102,12 +103,13 @@ class AmcParser {
     l.line = s_.lineNumber();
     l.column = s_.tokenColumn();
     l.first = static_cast<std::uint32_t>(raw_.values.size());
-    std::string_view tok;
-    while (s_.nextToken(tok)) {
+    for (;;) {
       double v;
-      if (!s_.parseDouble(tok, v, "a number")) {
+      const int r = s_.nextDouble(v, "a number");
+      if (r == 0) break;
+      if (r < 0) {
         error_ = s_.lastError();
-        error_.message += " (a value of bone '" + printable(name) + "')";
+        error_.message += " (a value of bone " + quoted(name) + ")";
         return false;
       }
       raw_.values.push_back(v);

@@ -1,28 +1,16 @@
 #include "core/text_scan.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 
 namespace mm {
 
-namespace {
-constexpr std::array<bool, 256> makeSeparatorTable() {
-  std::array<bool, 256> t{};
-  for (unsigned char c : {' ', '\t', '\v', '\f', '\r', ',', '(', ')'}) t[c] = true;
-  return t;
-}
-constexpr std::array<bool, 256> kSeparator = makeSeparatorTable();
-
-int columnOf(size_t offsetInLine) {
-  constexpr size_t kMax = static_cast<size_t>(std::numeric_limits<int>::max());
-  return static_cast<int>(std::min(offsetInLine + 1, kMax));
-}
-}  // namespace
-
-bool isSeparator(unsigned char c) { return kSeparator[c]; }
+bool isSeparator(unsigned char c) { return detail::kSeparator[c]; }
 
 std::string printable(std::string_view token, size_t maxBytes) {
   std::string out;
@@ -85,27 +73,9 @@ bool TextScanner::nextLine() {
   return true;
 }
 
-bool TextScanner::nextToken(std::string_view& token) {
-  const char* base = text_.data();
-  size_t i = cursor_;
-  while (i < lineEnd_ && kSeparator[static_cast<unsigned char>(base[i])]) ++i;
-  if (i >= lineEnd_) {
-    cursor_ = lineEnd_;
-    tokenColumn_ = columnOf(lineEnd_ - lineBegin_);
-    token = {};
-    return false;
-  }
-  size_t j = i + 1;
-  while (j < lineEnd_ && !kSeparator[static_cast<unsigned char>(base[j])]) ++j;
-  token = std::string_view(base + i, j - i);
-  tokenColumn_ = columnOf(i - lineBegin_);
-  cursor_ = j;
-  return true;
-}
-
 bool TextScanner::atLineEnd() {
   const char* base = text_.data();
-  while (cursor_ < lineEnd_ && kSeparator[static_cast<unsigned char>(base[cursor_])]) ++cursor_;
+  while (cursor_ < lineEnd_ && detail::kSeparator[static_cast<unsigned char>(base[cursor_])]) ++cursor_;
   return cursor_ >= lineEnd_;
 }
 
@@ -128,10 +98,65 @@ void TextScanner::reset(const Mark& m) {
   line_ = std::string_view(text_.data() + lineBegin_, lineEnd_ - lineBegin_);
 }
 
+namespace {
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+inline bool isDigit(char c) { return static_cast<unsigned>(c - '0') < 10u; }
+
+// Clinger's fast path: a decimal with at most 19 digits, a mantissa below 2^53 and a power of ten within 1e+-22 is
+// an exact integer times or over an exact power of ten, so one IEEE operation rounds it correctly (the same double
+// as from_chars). Scans from p and returns where it stopped; `exact` is false when the fast path does not apply
+// (then from_chars decides).
+inline const char* scanDecimal(const char* p, const char* end, double& out, bool& exact) {
+  exact = false;
+  bool negative = false;
+  if (p != end && (*p == '-' || *p == '+')) negative = *p++ == '-';
+  std::uint64_t m = 0;
+  int digits = 0, exp10 = 0;
+  for (; p != end && isDigit(*p); ++p, ++digits) m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+  if (p != end && *p == '.') {
+    const char* f = ++p;
+    for (; p != end && isDigit(*p); ++p) m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+    exp10 = -static_cast<int>(p - f);
+    digits += static_cast<int>(p - f);
+  }
+  if (digits == 0) return p;
+  if (p != end && (*p == 'e' || *p == 'E')) {
+    ++p;
+    bool eNegative = false;
+    if (p != end && (*p == '-' || *p == '+')) eNegative = *p++ == '-';
+    int e = 0;
+    const char* e0 = p;
+    for (; p != end && isDigit(*p); ++p)
+      if (e < 100000) e = e * 10 + (*p - '0');
+    if (p == e0) return p;
+    exp10 += eNegative ? -e : e;
+  }
+  if (digits > 19 || m > (std::uint64_t{1} << 53)) return p;  // the mantissa may have wrapped: from_chars
+  if (m == 0) {
+    out = negative ? -0.0 : 0.0;
+  } else {
+    if (exp10 < -22 || exp10 > 22) return p;
+    double v = static_cast<double>(m);
+    v = exp10 < 0 ? v / kPow10[-exp10] : v * kPow10[exp10];
+    out = negative ? -v : v;
+  }
+  exact = true;
+  return p;
+}
+}  // namespace
+
 bool TextScanner::parseDouble(std::string_view token, double& value, std::string_view what) {
+  bool exact = false;
+  const char* stop = scanDecimal(token.data(), token.data() + token.size(), value, exact);
+  if (exact && stop == token.data() + token.size()) return true;
   const char* first = token.data();
   const char* last = first + token.size();
-  if (first != last && *first == '+') ++first;  // from_chars refuses a leading '+'
+  if (first != last && *first == '+') {
+    ++first;  // from_chars refuses a leading '+'; a second sign is refused below
+    if (first != last && (*first == '-' || *first == '+')) first = last;
+  }
   auto [ptr, ec] = std::from_chars(first, last, value);
   if (ec == std::errc() && ptr == last && std::isfinite(value)) return true;
   std::string why;
@@ -146,6 +171,30 @@ bool TextScanner::parseDouble(std::string_view token, double& value, std::string
   }
   lastError_ = error(quoted(token) + " " + why + "; expected " + std::string(what));
   return false;
+}
+
+int TextScanner::nextDouble(double& value, std::string_view what) {
+  const char* base = text_.data();
+  size_t i = cursor_;
+  while (i < lineEnd_ && detail::kSeparator[static_cast<unsigned char>(base[i])]) ++i;
+  if (i >= lineEnd_) {
+    cursor_ = lineEnd_;
+    tokenColumn_ = columnOf(lineEnd_ - lineBegin_);
+    return 0;
+  }
+  tokenColumn_ = columnOf(i - lineBegin_);
+  bool exact = false;
+  const char* end = base + lineEnd_;
+  const char* stop = scanDecimal(base + i, end, value, exact);
+  if (exact && (stop == end || detail::kSeparator[static_cast<unsigned char>(*stop)])) {
+    cursor_ = static_cast<size_t>(stop - base);
+    return 1;
+  }
+  // Not a plain short decimal: find the whole token and let from_chars decide (or report the error).
+  size_t j = std::max(static_cast<size_t>(stop - base), i + 1);
+  while (j < lineEnd_ && !detail::kSeparator[static_cast<unsigned char>(base[j])]) ++j;
+  cursor_ = j;
+  return parseDouble(std::string_view(base + i, j - i), value, what) ? 1 : -1;
 }
 
 bool TextScanner::readDouble(double& value, std::string_view what) {
@@ -165,7 +214,10 @@ bool TextScanner::readInt(int& value, std::string_view what) {
   }
   const char* first = tok.data();
   const char* last = first + tok.size();
-  if (first != last && *first == '+') ++first;
+  if (first != last && *first == '+') {
+    ++first;
+    if (first != last && (*first == '-' || *first == '+')) first = last;
+  }
   auto [ptr, ec] = std::from_chars(first, last, value);
   if (ec == std::errc() && ptr == last) return true;
   lastError_ = error(quoted(tok) + " " +

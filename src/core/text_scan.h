@@ -6,13 +6,24 @@
 // out-of-range values and trailing garbage are refused with an Error naming file:line:column.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <string_view>
 
 #include "core/error.h"
 
 namespace mm {
+
+namespace detail {
+constexpr std::array<bool, 256> makeSeparatorTable() {
+  std::array<bool, 256> t{};
+  for (unsigned char c : {' ', '\t', '\v', '\f', '\r', ',', '(', ')'}) t[c] = true;
+  return t;
+}
+inline constexpr std::array<bool, 256> kSeparator = makeSeparatorTable();
+}  // namespace detail
 
 class TextScanner {
  public:
@@ -27,7 +38,23 @@ class TextScanner {
   const std::string& file() const { return file_; }
 
   // Next token of the current line (empty view and false when the line has no more).
-  bool nextToken(std::string_view& token);
+  bool nextToken(std::string_view& token) {  // inline: the AMC hot loop calls it for every value
+    const char* base = text_.data();
+    size_t i = cursor_;
+    while (i < lineEnd_ && detail::kSeparator[static_cast<unsigned char>(base[i])]) ++i;
+    if (i >= lineEnd_) {
+      cursor_ = lineEnd_;
+      tokenColumn_ = columnOf(lineEnd_ - lineBegin_);
+      token = {};
+      return false;
+    }
+    size_t j = i + 1;
+    while (j < lineEnd_ && !detail::kSeparator[static_cast<unsigned char>(base[j])]) ++j;
+    token = std::string_view(base + i, j - i);
+    tokenColumn_ = columnOf(i - lineBegin_);
+    cursor_ = j;
+    return true;
+  }
   // True when only separators remain on the current line.
   bool atLineEnd();
   // The first token of the current line without consuming it (empty when the line is blank).
@@ -38,6 +65,9 @@ class TextScanner {
   // Reads the next token as a finite double / an int. On failure records an Error (see error()).
   // `what` says what was expected, e.g. "the length of bone 'lfemur'".
   bool readDouble(double& value, std::string_view what);
+  // The AMC hot path: the next token read as a double in one pass. 1 = a value, 0 = end of line, -1 = error
+  // (see lastError()).
+  int nextDouble(double& value, std::string_view what);
   bool readInt(int& value, std::string_view what);
   // Parses `token` (found at tokenColumn()) as a finite double; records an error on failure.
   bool parseDouble(std::string_view token, double& value, std::string_view what);
@@ -57,6 +87,11 @@ class TextScanner {
   const Error& lastError() const { return lastError_; }
 
  private:
+  static int columnOf(size_t offsetInLine) {
+    constexpr size_t kMax = static_cast<size_t>(std::numeric_limits<int>::max());
+    return static_cast<int>(offsetInLine + 1 < kMax ? offsetInLine + 1 : kMax);
+  }
+
   std::string_view text_;
   std::string file_;
   std::string_view line_;

@@ -1,0 +1,170 @@
+// AMC parsing speed over every AMC file of the data root (about 90 MB, read into memory first), against two
+// baselines measured in the same run: counting '\n' over the same bytes in memory (a `wc -l` equivalent) and the
+// real `wc -l` over the files (through popen). Goal: parsing at least a third of the speed of `wc -l`.
+// Run: build/bench/parse_bench [--benchmark_filter=...]; the summary with the ratios is printed at the end.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/amc.h"
+#include "core/clip_io.h"
+#include "core/file_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct AmcFile {
+  fs::path path;
+  std::string bytes;
+  const mm::Skeleton* skeleton = nullptr;
+};
+
+struct Corpus {
+  std::map<std::string, mm::Skeleton> skeletons;
+  std::vector<AmcFile> files;
+  size_t totalBytes = 0;
+  std::string wcCommand;
+};
+
+fs::path dataRoot() {
+  if (const char* env = std::getenv("MODEMORPH_DATA"); env && *env) return env;
+  return fs::path(MODEMORPH_SOURCE_DIR) / ".." / "shared" / "mocap";
+}
+
+const Corpus& corpus() {
+  static const Corpus c = [] {
+    Corpus out;
+    std::vector<fs::path> paths;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dataRoot(), ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec))
+      if (it->is_regular_file() && mm::lowerExtension(it->path()) == ".amc") paths.push_back(it->path());
+    std::sort(paths.begin(), paths.end());
+    out.wcCommand = "wc -l";
+    for (const fs::path& p : paths) {
+      mm::Result<fs::path> asf = mm::pairedAsf(p);
+      if (!asf) continue;
+      auto sk = out.skeletons.find(asf->string());
+      if (sk == out.skeletons.end()) {
+        mm::Result<mm::Skeleton> s = mm::loadAsf(*asf);
+        if (!s) continue;
+        sk = out.skeletons.emplace(asf->string(), std::move(s).value()).first;
+      }
+      mm::Result<std::string> bytes = mm::readFile(p);
+      if (!bytes) continue;
+      out.totalBytes += bytes->size();
+      out.files.push_back({p, std::move(bytes).value(), &sk->second});
+      out.wcCommand += " '" + p.string() + "'";
+    }
+    out.wcCommand += " > /dev/null";
+    return out;
+  }();
+  return c;
+}
+
+size_t parseAll(const Corpus& c) {
+  size_t frames = 0;
+  for (const AmcFile& f : c.files) {
+    mm::Result<mm::RawAmc> raw = mm::parseAmc(f.bytes, f.path.string());
+    if (!raw) continue;
+    mm::Result<mm::Motion> m = mm::buildMotion(*raw, *f.skeleton);
+    if (m) frames += static_cast<size_t>(m->frameCount());
+  }
+  return frames;
+}
+
+size_t countLines(const Corpus& c) {
+  size_t n = 0;
+  for (const AmcFile& f : c.files) {
+    const char* p = f.bytes.data();
+    const char* end = p + f.bytes.size();
+    while ((p = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)))) != nullptr) {
+      ++n;
+      ++p;
+    }
+  }
+  return n;
+}
+
+bool runWc(const Corpus& c) {
+  std::FILE* pipe = popen(c.wcCommand.c_str(), "r");
+  if (!pipe) return false;
+  char buf[256];
+  while (std::fread(buf, 1, sizeof buf, pipe) > 0) {
+  }
+  return pclose(pipe) == 0;
+}
+
+void BM_ParseAmc(benchmark::State& state) {
+  const Corpus& c = corpus();
+  if (c.files.empty()) {
+    state.SkipWithError("no AMC files found under the data root");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(parseAll(c));
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.totalBytes));
+}
+BENCHMARK(BM_ParseAmc)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_CountLinesInMemory(benchmark::State& state) {
+  const Corpus& c = corpus();
+  for (auto _ : state) benchmark::DoNotOptimize(countLines(c));
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.totalBytes));
+}
+BENCHMARK(BM_CountLinesInMemory)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_WcL(benchmark::State& state) {
+  const Corpus& c = corpus();
+  for (auto _ : state)
+    if (!runWc(c)) state.SkipWithError("wc -l failed");
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.totalBytes));
+}
+BENCHMARK(BM_WcL)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Best of `runs` wall-clock seconds.
+template <class F>
+double bestSeconds(int runs, F f) {
+  double best = 1e300;
+  for (int i = 0; i < runs; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+void printSummary() {
+  const Corpus& c = corpus();
+  if (c.files.empty()) return;
+  const double mb = static_cast<double>(c.totalBytes) / 1e6;
+  size_t frames = 0, lines = 0;
+  const double parse = bestSeconds(5, [&] { frames = parseAll(c); });
+  const double memLines = bestSeconds(5, [&] { lines = countLines(c); });
+  const double wc = bestSeconds(5, [&] { runWc(c); });
+  std::printf("\nsummary (best of 5): %zu AMC files, %.1f MB, %zu lines, %zu frames\n", c.files.size(), mb, lines,
+              frames);
+  std::printf("  parse AMC -> Motion   %8.1f MB/s  (%.3f s)\n", mb / parse, parse);
+  std::printf("  '\\n' count in memory %8.1f MB/s  (%.3f s)\n", mb / memLines, memLines);
+  std::printf("  wc -l over the files  %8.1f MB/s  (%.3f s)\n", mb / wc, wc);
+  std::printf("  parse / wc -l speed: %.3f (goal >= 0.333); parse / in-memory count: %.3f\n", wc / parse,
+              memLines / parse);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  printSummary();
+  return 0;
+}
