@@ -6,9 +6,12 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/amc.h"
+#include "core/asf.h"
+#include "core/skeleton_builder.h"
 #include "core/clip_io.h"
 #include "core/kinematics.h"
 #include "support/test_data.h"
@@ -86,10 +89,10 @@ std::vector<LoadedClip>* RealClips::clips_ = nullptr;
 std::vector<std::string>* RealClips::errors_ = nullptr;
 
 constexpr int kAmcFilesInData = 337;
-constexpr double kMinStandingHeight = 1.4;  // metres
-constexpr double kMaxStandingHeight = 2.1;
-constexpr double kFootFloorMetres = 0.05;        // lowest foot point of a walking clip vs the floor y = 0
-constexpr double kStyledFootFloorMetres = 0.09;  // the same for the stylised walks of CMU subject 131
+using test::kFootFloorMetres;
+using test::kMaxStandingHeight;
+using test::kMinStandingHeight;
+using test::kStyledFootFloorMetres;
 
 TEST_F(RealClips, EveryAmcParses) {
   for (const std::string& e : *errors_) ADD_FAILURE() << e;
@@ -184,6 +187,38 @@ TEST_F(RealClips, AmcRoundTripsEveryClip) {
   EXPECT_LT(worstMetres, test::kRoundTripMetres);
   std::printf("[ figures  ] AMC round trip over %zu clips: max %.3g deg, %.3g m\n", clips_->size(), worstDeg,
               worstMetres);
+}
+
+// writeAsf -> parseAsf -> buildSkeleton gives the same skeleton and the same first-frame pose, for every ASF.
+TEST_F(RealClips, AsfRoundTripsEverySkeleton) {
+  std::set<std::string> done;
+  for (const LoadedClip& c : *clips_) {
+    if (!done.insert(c.asf).second) continue;
+    const Skeleton& a = c.clip.skeleton;
+    Result<std::string> text = writeAsf(a);
+    ASSERT_TRUE(text.ok()) << c.asf << ": " << text.error().what();
+    Result<RawAsf> raw = parseAsf(*text, c.asf + " (written)");
+    ASSERT_TRUE(raw.ok()) << raw.error().what();
+    Result<Skeleton> b = buildSkeleton(*raw);
+    ASSERT_TRUE(b.ok()) << b.error().what();
+    ASSERT_EQ(a.jointCount(), b->jointCount());
+    EXPECT_NEAR(a.lengthToMetres, b->lengthToMetres, test::kExact);
+    for (int j = 0; j < a.jointCount(); ++j) {
+      const Joint& x = a.joints[static_cast<size_t>(j)];
+      const Joint& y = b->joints[static_cast<size_t>(j)];
+      EXPECT_EQ(x.name, y.name);
+      EXPECT_EQ(x.channels, y.channels);
+      EXPECT_LT((x.axis - y.axis).cwiseAbs().maxCoeff(), test::kAsfRoundTripRotation) << c.asf << " " << x.name;
+      EXPECT_EQ(x.limits.size(), y.limits.size());
+    }
+    const Pose p = computePose(a, c.clip.motion.values.row(0).data());
+    const Pose q = computePose(*b, c.clip.motion.values.row(0).data());
+    for (size_t j = 0; j < p.origin.size(); ++j) {
+      EXPECT_LT((p.origin[j] - q.origin[j]).norm(), test::kAsfRoundTripMetres) << c.asf;
+      EXPECT_LT((p.tip[j] - q.tip[j]).norm(), test::kAsfRoundTripMetres) << c.asf;
+    }
+  }
+  EXPECT_EQ(done.size(), 12u);
 }
 
 }  // namespace
