@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
+
 #include "core/amc.h"
 #include "core/clip_io.h"
 #include "core/file_io.h"
@@ -114,6 +116,15 @@ void BM_ParseAmc(benchmark::State& state) {
 }
 BENCHMARK(BM_ParseAmc)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Only the text -> RawAmc step (no validation, no Motion).
+void BM_ParseRawAmcOnly(benchmark::State& state) {
+  const Corpus& c = corpus();
+  for (auto _ : state)
+    for (const AmcFile& f : c.files) benchmark::DoNotOptimize(mm::parseAmc(f.bytes, "x").ok());
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.totalBytes));
+}
+BENCHMARK(BM_ParseRawAmcOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_CountLinesInMemory(benchmark::State& state) {
   const Corpus& c = corpus();
   for (auto _ : state) benchmark::DoNotOptimize(countLines(c));
@@ -129,16 +140,30 @@ void BM_WcL(benchmark::State& state) {
 }
 BENCHMARK(BM_WcL)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Best of `runs` wall-clock seconds.
+double cpuSeconds(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct Timing {
+  double wall = 1e300;  // best of the runs, seconds
+  double cpu = 1e300;   // user + system of this process (or of the children, for wc)
+};
+
+// Best of `runs`; the machine may be shared, so CPU time is reported beside wall-clock time.
 template <class F>
-double bestSeconds(int runs, F f) {
-  double best = 1e300;
+Timing best(int runs, int who, F f) {
+  Timing t;
   for (int i = 0; i < runs; ++i) {
+    const double c0 = cpuSeconds(who);
     const auto t0 = std::chrono::steady_clock::now();
     f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    t.wall = std::min(t.wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    t.cpu = std::min(t.cpu, cpuSeconds(who) - c0);
   }
-  return best;
+  return t;
 }
 
 void printSummary() {
@@ -146,16 +171,21 @@ void printSummary() {
   if (c.files.empty()) return;
   const double mb = static_cast<double>(c.totalBytes) / 1e6;
   size_t frames = 0, lines = 0;
-  const double parse = bestSeconds(5, [&] { frames = parseAll(c); });
-  const double memLines = bestSeconds(5, [&] { lines = countLines(c); });
-  const double wc = bestSeconds(5, [&] { runWc(c); });
+  const Timing parse = best(5, RUSAGE_SELF, [&] { frames = parseAll(c); });
+  const Timing memLines = best(5, RUSAGE_SELF, [&] { lines = countLines(c); });
+  const Timing wc = best(5, RUSAGE_CHILDREN, [&] { runWc(c); });
   std::printf("\nsummary (best of 5): %zu AMC files, %.1f MB, %zu lines, %zu frames\n", c.files.size(), mb, lines,
               frames);
-  std::printf("  parse AMC -> Motion   %8.1f MB/s  (%.3f s)\n", mb / parse, parse);
-  std::printf("  '\\n' count in memory %8.1f MB/s  (%.3f s)\n", mb / memLines, memLines);
-  std::printf("  wc -l over the files  %8.1f MB/s  (%.3f s)\n", mb / wc, wc);
-  std::printf("  parse / wc -l speed: %.3f (goal >= 0.333); parse / in-memory count: %.3f\n", wc / parse,
-              memLines / parse);
+  std::printf("  %-24s %9s %9s %11s %10s\n", "", "wall s", "MB/s", "cpu s", "MB/cpu-s");
+  auto row = [&](const char* name, const Timing& t) {
+    std::printf("  %-24s %9.3f %9.1f %11.3f %10.1f\n", name, t.wall, mb / t.wall, t.cpu, t.cpu > 0 ? mb / t.cpu : 0.0);
+  };
+  row("parse AMC -> Motion", parse);
+  row("'\\n' count in memory", memLines);
+  row("wc -l over the files", wc);
+  std::printf("  parse speed / wc -l speed: %.3f wall-clock, %.3f cpu (goal >= 0.333 wall-clock)\n",
+              wc.wall / parse.wall, parse.cpu > 0 ? wc.cpu / parse.cpu : 0.0);
+  std::printf("  parse speed / in-memory line count: %.3f wall-clock\n", memLines.wall / parse.wall);
 }
 
 }  // namespace
