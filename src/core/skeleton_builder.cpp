@@ -29,8 +29,8 @@ std::vector<std::pair<double, double>> limitsToSi(const RawAsfBone& b, double an
 }
 
 Eigen::Vector3d unitOrZero(const Eigen::Vector3d& v) {
-  const double n = v.norm();
-  return n > 0.0 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
+  const double n = v.stableNorm();  // no overflow for huge components
+  return n > 0.0 && std::isfinite(n) ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
 }
 
 }  // namespace
@@ -81,6 +81,17 @@ Result<Skeleton> buildSkeleton(const RawAsf& raw) {
     s.joints.push_back(std::move(j));
   }
   s.assignDofIndices();
+  // Units can blow finite file values up (e.g. length 1e-300): refuse what no metre-based code can use.
+  for (size_t i = 0; i < s.joints.size(); ++i) {
+    const Joint& j = s.joints[i];
+    if (j.offset.allFinite() && j.tip.allFinite() && j.axis.allFinite() && j.rest.allFinite()) continue;
+    const RawAsfBone* b = nullptr;
+    for (const RawAsfBone& bone : raw.bones)
+      if (bone.name == j.name) b = &bone;
+    return makeError(raw.file, b ? b->nameLine : raw.rootLine, b ? b->nameColumn : 1,
+                     "bone '" + j.name + "' is not finite in metres (length unit " + std::to_string(raw.length) +
+                         "); expected lengths and angles that fit a double after unit conversion");
+  }
   return s;
 }
 

@@ -242,6 +242,15 @@ TEST(AsfWrite, RefusesANonAsfShape) {
   EXPECT_NE(text.error().message.find("does not sit at its parent's segment end"), std::string::npos);
 }
 
+TEST(AsfBuild, RefusesLengthsThatOverflowInMetres) {
+  std::string t = kSmall;
+  t.replace(t.find("length 0.45"), 11, "length 1e-300");
+  t.replace(t.find("length 9"), 8, "length 1e300");
+  const Error e = parseOrBuildError(t);
+  EXPECT_NE(e.message.find("not finite in metres"), std::string::npos) << e.what();
+  EXPECT_EQ(e.line, 20);
+}
+
 TEST(AsfParse, DeepChainDoesNotOverflow) {
   std::string t = ":root\n order TX TY TZ\n:bonedata\n";
   const int n = 20000;
