@@ -29,6 +29,8 @@ const BrokenCase kCases[] = {
     {"blank_lines.asf", 1, "empty file"},
     {"bone_before_frame.amc", 4, "before the first frame number"},
     {"cyclic_hierarchy.asf", 46, "cyclic hierarchy: lfemur <- ltibia <- lfemur"},
+    {"double_sign.amc", 7, "'+-40' is not a number"},
+    {"frame_number_overflow.amc", 9, "'99999999999' is not a frame number"},
     {"duplicate_bone.asf", 36, "duplicate bone 'LFemur' (first defined on line 16)"},
     {"duplicate_frame_line.amc", 13, "appears twice in frame 2"},
     {"empty.amc", 1, "no frames"},
