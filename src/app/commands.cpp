@@ -8,6 +8,7 @@ void addCommands(CLI::App& app, CommandContext& ctx) {
   addTableCommand(app, ctx);
   addDtwCommand(app, ctx);
   addFeaturesCommand(app, ctx);
+  addInfoCommand(app, ctx);
 }
 
 }  // namespace mm::app

@@ -17,5 +17,7 @@ void addModelCommands(CLI::App& app, CommandContext& ctx);  // build, synth
 void addTableCommand(CLI::App& app, CommandContext& ctx);
 void addDtwCommand(CLI::App& app, CommandContext& ctx);
 void addFeaturesCommand(CLI::App& app, CommandContext& ctx);
+// One function per sub-command (cmd_<name>.cpp).
+void addInfoCommand(CLI::App& app, CommandContext& ctx);  // modemorph info
 
 }  // namespace mm::app

@@ -28,5 +28,12 @@ inline constexpr double kSubspace = 1e-9;          // recovered factor subspaces
 inline constexpr double kProjectedError = 1e-7;   // sqrt(1 - |G|^2/|X|^2): cancellation limits it to sqrt(eps)
 inline constexpr double kHooiFitSlack = 1e-12;     // HOOI fit may not drop by more than round-off per sweep
 inline constexpr double kSynthesisCell = 1e-12;    // one-hot synthesis vs the reconstructed cell, relative
+// ASF/AMC reading (tests/core/real_clips_test.cpp, asf_test.cpp).
+inline constexpr double kMinStandingHeight = 1.4;        // metres: rest-pose height of a real adult skeleton
+inline constexpr double kMaxStandingHeight = 2.1;
+inline constexpr double kFootFloorMetres = 0.05;         // lowest foot point of a walking clip vs the floor y = 0
+inline constexpr double kStyledFootFloorMetres = 0.09;   // the same for the stylised walks of CMU subject 131
+inline constexpr double kAsfRoundTripMetres = 1e-9;      // joint positions through writeAsf -> parseAsf
+inline constexpr double kAsfRoundTripRotation = 1e-12;   // axis matrices (entries) through writeAsf -> parseAsf
 
 }  // namespace mm::test
