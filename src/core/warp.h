@@ -4,8 +4,9 @@
 // For reference frame r the other clip's time is the mean of the frames matched with r along the path (a
 // fractional frame index); the times are then made monotone non-decreasing. The other clip is sampled at these
 // times: translations and `l` dofs linearly, the rotation of each joint with 3 rotation channels by slerp of the
-// quaternions of its channel rotation M, converted back to the joint's channel order (the solution nearest to
-// the linearly interpolated angles, so angles stay continuous); joints with 1 or 2 rotation channels linearly.
+// quaternions of its channel rotation M (rotations.h), converted back to the joint's channels (the solution nearest
+// the linearly interpolated angles, so angles stay continuous); joints with 1 or 2 rotation channels linearly
+// (exact for 1 dof; keeps 2-dof joints on the rotations their channels can express).
 // The result has the reference's frame count and frame rate.
 #pragma once
 
@@ -26,11 +27,6 @@ enum class Reference { kFirst, kSecond };
 // (referenceFrames, otherFrames) in the order given by `reference`.
 Result<std::vector<double>> warpTimes(const WarpPath& path, int firstFrames, int secondFrames,
                                       Reference reference = Reference::kFirst);
-
-// Angles (in `skeleton`'s channel order and convention) of the 3-channel rotation `m` of `joint`, choosing the
-// solution nearest to `near` (each angle also up to multiples of 2 pi).
-Eigen::Vector3d eulerFromRotation(const Skeleton& skeleton, int joint, const Eigen::Matrix3d& m,
-                                  const Eigen::Vector3d& near);
 
 // The clip sampled at fractional frames `times` (each in [0, frames-1]); fps of the result = `fps`.
 Result<Motion> sampleMotion(const Skeleton& skeleton, const Motion& motion, const std::vector<double>& times,

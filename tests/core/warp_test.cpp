@@ -32,32 +32,6 @@ Skeleton oneJoint(std::vector<Channel> rot, EulerConvention conv) {
   return s;
 }
 
-TEST(Warp, EulerRoundTripInEveryOrderAndConvention) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> ang(-170 * kDeg, 170 * kDeg);
-  const std::vector<std::vector<Channel>> orders = {{Channel::kRx, Channel::kRy, Channel::kRz},
-                                                    {Channel::kRz, Channel::kRy, Channel::kRx},
-                                                    {Channel::kRy, Channel::kRx, Channel::kRz},
-                                                    {Channel::kRx, Channel::kRz, Channel::kRx}};
-  for (const auto& order : orders)
-    for (EulerConvention conv : {EulerConvention::kFirstInnermost, EulerConvention::kFirstOutermost}) {
-      const Skeleton s = oneJoint(order, conv);
-      for (int k = 0; k < 50; ++k) {
-        std::vector<double> f(static_cast<std::size_t>(s.dofCount()), 0.0);
-        for (int c = 3; c < 6; ++c) f[static_cast<std::size_t>(c)] = ang(rng);
-        const Eigen::Matrix3d m = channelRotation(s, 0, f.data());
-        const Eigen::Vector3d near(f[3] + 0.01, f[4] - 0.01, f[5]);
-        const Eigen::Vector3d e = eulerFromRotation(s, 0, m, near);
-        std::vector<double> g = f;
-        for (int c = 0; c < 3; ++c) g[static_cast<std::size_t>(3 + c)] = e[c];
-        EXPECT_NEAR((channelRotation(s, 0, g.data()) - m).norm(), 0.0, 1e-9);
-        if (order[0] != order[2]) {  // Tait-Bryan: the nearest solution is the original angles
-          for (int c = 0; c < 3; ++c) EXPECT_NEAR(e[c], f[static_cast<std::size_t>(3 + c)], test::kWarpDegrees * kDeg);
-        }
-      }
-    }
-}
-
 TEST(Warp, SlerpsThreeDofJointsAndLerpsTheRest) {
   const Skeleton s = oneJoint({Channel::kRx, Channel::kRy, Channel::kRz}, EulerConvention::kFirstInnermost);
   Motion m;
