@@ -5,6 +5,7 @@ namespace mm::app {
 void addCommands(CLI::App& app, CommandContext& ctx) {
   addManifestCommand(app, ctx);
   addDtwCommand(app, ctx);
+  addFeaturesCommand(app, ctx);
 }
 
 }  // namespace mm::app

@@ -14,5 +14,6 @@ void addCommands(CLI::App& app, CommandContext& ctx);
 
 void addManifestCommand(CLI::App& app, CommandContext& ctx);
 void addDtwCommand(CLI::App& app, CommandContext& ctx);
+void addFeaturesCommand(CLI::App& app, CommandContext& ctx);
 
 }  // namespace mm::app

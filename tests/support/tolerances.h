@@ -17,6 +17,10 @@ inline constexpr double kDtwZeroCost = 1e-9;          // DTW cost of a sequence 
 inline constexpr double kDtwWarpFrames = 2.0;         // recovered path vs the known time warp, frames
 inline constexpr double kImdtwRelativeCost = 0.01;    // IMDTW path cost vs exact DTW, relative
 inline constexpr double kWarpDegrees = 1e-6;          // Euler -> rotation -> Euler, slerp against a reference
+// Physics features (anthropometry, derivatives, angular momentum, flight).
+inline constexpr double kFilterExact = 1e-9;        // Savitzky-Golay on a polynomial of its degree
+inline constexpr double kPhysicsInvariance = 1e-9;  // local features of a clip turned about Y and moved
+inline constexpr double kSpinRelative = 1e-4;       // spinning body: L vs I w (SG velocity of a circle)
 
 // Tensor model (tensor, hosvd, hooi, pca, synthesis)
 inline constexpr double kTensorProduct = 1e-12;    // mode products / folds against naive loops, relative
