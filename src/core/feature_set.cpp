@@ -114,6 +114,7 @@ Result<std::vector<FeatureBlock>> FeatureExtractor::extract(const FeatureSet& se
 FeatureExtractor defaultFeatureExtractor() {
   FeatureExtractor ex;
   registerKinematicFeatures(ex);
+  registerPhysicsFeatures(ex);
   return ex;
 }
 

@@ -6,8 +6,8 @@
 //   angmom                           segment angular momentum (physics)
 //   hands_pos/vel/acc, feet_pos/vel/acc   kinematic, in the root-heading frame (kinematic_features.h)
 //   rotations                        joint rotations (rotation vectors of the local rotations)
-// A FeatureExtractor maps each name to a function of (skeleton, motion) giving frames x dims; physics functions
-// plug in through registerFeature, so the DTW code does not depend on where a feature comes from.
+// A FeatureExtractor maps each name to a function of (skeleton, motion) giving frames x dims; the physics features
+// plug in through registerFeature (physics_dtw_features.cpp), so DTW does not depend on where a feature comes from.
 #pragma once
 
 #include <functional>
@@ -62,7 +62,11 @@ class FeatureExtractor {
   std::map<std::string, FeatureFunction> functions_;
 };
 
-// The extractor with every feature this build provides (kinematic ones and, where available, physics ones).
+// com_pos, com_vel, com_acc (whole-body CoM, heading frame; com_pos relative to the root's floor point) and
+// angmom (angular momentum of every body segment, heading frame) from physics_features.h.
+void registerPhysicsFeatures(FeatureExtractor& extractor);
+
+// The extractor with every feature of knownFeatureNames (kinematic and physics).
 FeatureExtractor defaultFeatureExtractor();
 
 }  // namespace mm

@@ -3,21 +3,14 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "core/center_of_mass.h"
+#include "core/derivative.h"
 #include "core/feature_set.h"
 #include "core/kinematics.h"
 
 namespace mm {
 
 namespace {
-
-double yawOf(const Eigen::Matrix3d& rootRotation) {
-  const Eigen::Vector3d f = rootRotation * Eigen::Vector3d::UnitZ();
-  if (f.x() * f.x() + f.z() * f.z() < 1e-12) {  // facing straight up or down: use the x axis instead
-    const Eigen::Vector3d x = rootRotation * Eigen::Vector3d::UnitX();
-    return std::atan2(x.x(), x.z()) - M_PI / 2;
-  }
-  return std::atan2(f.x(), f.z());
-}
 
 Eigen::Matrix3d yawRotation(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
 
@@ -26,9 +19,11 @@ Eigen::Matrix3d yawRotation(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::V
 std::vector<double> headingYaw(const Skeleton& skeleton, const Motion& motion) {
   std::vector<double> yaw(static_cast<std::size_t>(motion.frameCount()));
   Pose pose;
+  double previous = 0.0;
   for (int f = 0; f < motion.frameCount(); ++f) {
     computePose(skeleton, motion.values.row(f).data(), pose);
-    yaw[static_cast<std::size_t>(f)] = yawOf(pose.rotation[0]);
+    previous = headingOf(pose.rotation[0], previous);
+    yaw[static_cast<std::size_t>(f)] = previous;
   }
   return yaw;
 }
@@ -50,23 +45,6 @@ RowMatrix worldPositions(const Skeleton& skeleton, const Motion& motion, const s
       out.block<1, 3>(f, 3 * static_cast<int>(k)) = pose.origin[static_cast<std::size_t>(joints[k])].transpose();
   }
   return out;
-}
-
-RowMatrix differentiate(const RowMatrix& p, double fps, int order) {
-  const Eigen::Index n = p.rows();
-  RowMatrix d = RowMatrix::Zero(n, p.cols());
-  if (n < 2) return d;
-  if (order == 1) {
-    for (Eigen::Index t = 1; t + 1 < n; ++t) d.row(t) = (p.row(t + 1) - p.row(t - 1)) * (0.5 * fps);
-    d.row(0) = (p.row(1) - p.row(0)) * fps;
-    d.row(n - 1) = (p.row(n - 1) - p.row(n - 2)) * fps;
-  } else {
-    if (n < 3) return d;
-    for (Eigen::Index t = 1; t + 1 < n; ++t) d.row(t) = (p.row(t + 1) - 2.0 * p.row(t) + p.row(t - 1)) * (fps * fps);
-    d.row(0) = d.row(1);
-    d.row(n - 1) = d.row(n - 2);
-  }
-  return d;
 }
 
 RowMatrix toHeadingFrame(const RowMatrix& world, const std::vector<double>& yaw, const RowMatrix* floor) {
@@ -98,7 +76,7 @@ Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, bo
     const RowMatrix root = worldPositions(skeleton, motion, {0});
     return toHeadingFrame(world, yaw, &root);
   }
-  return toHeadingFrame(differentiate(world, motion.fps, order), yaw, nullptr);
+  return toHeadingFrame(RowMatrix(savitzkyGolay(world, motion.fps, order)), yaw, nullptr);
 }
 
 Result<RowMatrix> rotationFeature(const Skeleton& skeleton, const Motion& motion) {
@@ -116,7 +94,7 @@ Result<RowMatrix> rotationFeature(const Skeleton& skeleton, const Motion& motion
     for (std::size_t k = 0; k < joints.size(); ++k) {
       const int j = joints[k];
       Eigen::Matrix3d r = localRotation(skeleton, j, frame);
-      if (j == 0) r = yawRotation(-yawOf(r)) * r;
+      if (j == 0) r = yawRotation(-headingOf(r, 0.0)) * r;
       const Eigen::AngleAxisd aa(r);
       out.block<1, 3>(f, 3 * static_cast<int>(k)) = (aa.axis() * aa.angle()).transpose();
     }

@@ -1,10 +1,11 @@
 // Kinematic frame features in the motion-aligned local frame (the root-heading frame).
 //
 // For frame t with root world rotation R0(t), the heading yaw(t) is the angle about +Y of R0(t) * (0,0,1)
-// projected on the floor. A world vector v is expressed locally as Ry(-yaw(t)) * v; a world point p as
-// Ry(-yaw(t)) * (p - floor(t)) with floor(t) = (root.x, 0, root.z). Velocities and accelerations are
-// differentiated in world space (central differences, one-sided at the ends; units m/s and m/s^2) and then
-// expressed in frame t's heading frame, so they carry no pseudo-forces from the turning frame.
+// projected on the floor (center_of_mass.h headingOf, unwrapped; the physics features use the same frame).
+// A world vector v is expressed locally as Ry(-yaw(t)) * v; a world point p as Ry(-yaw(t)) * (p - floor(t)) with
+// floor(t) = (root.x, 0, root.z). Velocities and accelerations are differentiated in world space with the
+// Savitzky-Golay filter of derivative.h (cubic over 0.1 s; m/s and m/s^2) and then expressed in frame t's heading
+// frame, so they carry no pseudo-forces from the turning frame.
 // Hands are the origins of lhand/rhand (wrists), feet the origins of lfoot/rfoot (ankles); BVH names
 // (LeftHand, LeftFoot, ...) are accepted too.
 #pragma once
@@ -30,11 +31,8 @@ Result<int> findAnyJoint(const Skeleton& skeleton, const std::vector<std::string
 // World positions of `joints` for every frame: frames x (3 * joints.size()).
 RowMatrix worldPositions(const Skeleton& skeleton, const Motion& motion, const std::vector<int>& joints);
 
-// Derivative of order 1 or 2 of frames x (3k) world positions, per second (fps from `fps`).
-RowMatrix differentiate(const RowMatrix& positions, double fps, int order);
-
-// Expresses frames x (3k) world vectors in each frame's heading frame; `subtractFloor` (points) subtracts
-// floor(t) first (`floor` holds the root's world x, z per frame in columns 0 and 2).
+// Expresses frames x (3k) world vectors in each frame's heading frame; for points, `floor` (the root's world
+// position per frame, x and z in columns 0 and 2) is subtracted first; nullptr for vectors.
 RowMatrix toHeadingFrame(const RowMatrix& world, const std::vector<double>& yaw, const RowMatrix* floor);
 
 // hands_* / feet_*: `order` 0 positions, 1 velocities, 2 accelerations; frames x 6 (left xyz, right xyz).

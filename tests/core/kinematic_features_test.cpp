@@ -97,10 +97,9 @@ TEST(KinematicFeatures, MissingJointsAreErrors) {
   EXPECT_NE(r.error().message.find("lhand"), std::string::npos);
 }
 
-TEST(KinematicFeatures, RegisteredInTheDefaultExtractor) {
+TEST(KinematicFeatures, EveryKnownFeatureIsRegistered) {
   const FeatureExtractor ex = defaultFeatureExtractor();
-  for (const char* name : {"hands_pos", "hands_vel", "hands_acc", "feet_pos", "feet_vel", "feet_acc", "rotations"})
-    EXPECT_TRUE(ex.has(name)) << name;
+  for (const std::string& name : knownFeatureNames()) EXPECT_TRUE(ex.has(name)) << name;
 }
 
 }  // namespace
