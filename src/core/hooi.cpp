@@ -20,9 +20,12 @@ Tensor projectExcept(const Tensor& x, const std::vector<MatrixXd>& factors, int 
     return static_cast<double>(factors[static_cast<size_t>(a)].cols()) / static_cast<double>(x.dim(a)) <
            static_cast<double>(factors[static_cast<size_t>(b)].cols()) / static_cast<double>(x.dim(b));
   });
-  Tensor y = x;
-  for (int m : modes) y = modeProductTransposed(y, m, factors[static_cast<size_t>(m)]);
-  return y;
+  if (modes.empty()) return x;
+  Tensor work[2];
+  modeProductInto(x, modes[0], factors[static_cast<size_t>(modes[0])], true, work[0]);
+  for (size_t k = 1; k < modes.size(); ++k)
+    modeProductInto(work[(k - 1) % 2], modes[k], factors[static_cast<size_t>(modes[k])], true, work[k % 2]);
+  return std::move(work[(modes.size() - 1) % 2]);
 }
 
 double fitOf(const Tensor& core, double normX) {

@@ -135,9 +135,11 @@ Tensor project(const Tensor& x, const std::vector<MatrixXd>& factors) {
     return static_cast<double>(factors[static_cast<size_t>(a)].cols()) / static_cast<double>(x.dim(a)) <
            static_cast<double>(factors[static_cast<size_t>(b)].cols()) / static_cast<double>(x.dim(b));
   });
-  Tensor y = x;
-  for (int m : modes) y = modeProductTransposed(y, m, factors[static_cast<size_t>(m)]);
-  return y;
+  Tensor work[2];
+  modeProductInto(x, modes[0], factors[static_cast<size_t>(modes[0])], true, work[0]);
+  for (size_t k = 1; k < modes.size(); ++k)
+    modeProductInto(work[(k - 1) % 2], modes[k], factors[static_cast<size_t>(modes[k])], true, work[k % 2]);
+  return std::move(work[(modes.size() - 1) % 2]);
 }
 
 }  // namespace
@@ -158,14 +160,19 @@ Result<TuckerModel> computeHosvd(const Tensor& x, const HosvdOptions& options) {
   model.factors.resize(static_cast<size_t>(n));
   model.singularValues.resize(static_cast<size_t>(n));
   if (options.kind == HosvdKind::Sequential) {
-    Tensor y = x;
+    Tensor work[2];              // ping-pong workspaces: equal-size steps reuse storage
+    const Tensor* current = &x;  // the input is read in place by the first mode, never copied
+    int next = 0;
     for (int m : order) {
-      detail::ModeFactor f = detail::leadingSubspace(y, m, ranks.empty() ? 0 : ranks[static_cast<size_t>(m)], budget);
-      y = modeProductTransposed(y, m, f.vectors);
+      detail::ModeFactor f =
+          detail::leadingSubspace(*current, m, ranks.empty() ? 0 : ranks[static_cast<size_t>(m)], budget);
+      modeProductInto(*current, m, f.vectors, true, work[next]);
+      current = &work[next];
+      next ^= 1;
       model.factors[static_cast<size_t>(m)] = std::move(f.vectors);
       model.singularValues[static_cast<size_t>(m)] = std::move(f.singularValues);
     }
-    model.core = std::move(y);
+    model.core = std::move(work[next ^ 1]);
   } else {
     for (int m = 0; m < n; ++m) {
       detail::ModeFactor f = detail::leadingSubspace(x, m, ranks.empty() ? 0 : ranks[static_cast<size_t>(m)], budget);

@@ -84,6 +84,13 @@ Index Tensor::offset(const std::vector<Index>& index) const {
   return off;
 }
 
+void Tensor::resize(TensorDims dims) {
+  assert(!dims.empty() && dims.size() <= static_cast<size_t>(kMaxTensorOrder));
+  const Index n = dimsProduct(dims);
+  if (values_.size() != n) values_.resize(n);
+  dims_ = std::move(dims);
+}
+
 Tensor Tensor::reshaped(TensorDims dims) const {
   assert(dimsProduct(dims) == values_.size());
   return Tensor(std::move(dims), values_);
@@ -113,33 +120,44 @@ Tensor fold(const MatrixXd& m, int mode, const TensorDims& dims) {
 
 namespace {
 
-// Y = X x_n A where A is J x I_n (given as a matrix expression evaluated once).
+// y = X x_n A where A is J x I_n (a matrix or a transpose expression); y's entries are all overwritten.
 template <class Mat>
-Tensor modeProductImpl(const Tensor& x, int mode, const Mat& a) {
+void modeProductImpl(const Tensor& x, int mode, const Mat& a, Tensor& y) {
+  assert(&x != &y);
   const Index left = dimsBefore(x.dims(), mode), in = x.dim(mode), right = dimsAfter(x.dims(), mode);
   assert(a.cols() == in);
   TensorDims dims = x.dims();
   dims[static_cast<size_t>(mode)] = a.rows();
-  Tensor y(dims);
+  y.resize(std::move(dims));
   const Index out = a.rows();
   if (left == 1) {
     // Mode 0 (or all earlier modes of size 1): the storage is X_(n) itself, one GEMM.
     MutMap(y.data(), out, right).noalias() = a * ConstMap(x.data(), in, right);
-    return y;
+    return;
   }
   // Each storage slice r is a left x I_n column-major matrix S_r; the output slice is S_r * A^T.
   for (Index r = 0; r < right; ++r)
     MutMap(y.data() + r * left * out, left, out).noalias() =
         ConstMap(x.data() + r * left * in, left, in) * a.transpose();
-  return y;
 }
 
 }  // namespace
 
-Tensor modeProduct(const Tensor& x, int mode, const MatrixXd& m) { return modeProductImpl(x, mode, m); }
+void modeProductInto(const Tensor& x, int mode, const MatrixXd& m, bool transposeM, Tensor& out) {
+  if (transposeM) modeProductImpl(x, mode, m.transpose(), out);
+  else modeProductImpl(x, mode, m, out);
+}
+
+Tensor modeProduct(const Tensor& x, int mode, const MatrixXd& m) {
+  Tensor y;
+  modeProductImpl(x, mode, m, y);
+  return y;
+}
 
 Tensor modeProductTransposed(const Tensor& x, int mode, const MatrixXd& m) {
-  return modeProductImpl(x, mode, m.transpose());
+  Tensor y;
+  modeProductImpl(x, mode, m.transpose(), y);
+  return y;
 }
 
 MatrixXd gram(const Tensor& x, int mode) {

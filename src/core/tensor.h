@@ -52,6 +52,10 @@ class Tensor {
   // Same values, new dims with the same product (e.g. frame-dof <-> data arrangement). Asserted.
   Tensor reshaped(TensorDims dims) const;
 
+  // Sets new dims; the storage is kept when the entry count is unchanged, else reallocated. Contents are
+  // unspecified afterwards (used for workspaces). Dims are asserted like the constructor's.
+  void resize(TensorDims dims);
+
   // Frobenius norm sqrt(sum x^2).
   double norm() const { return values_.norm(); }
 
@@ -76,6 +80,11 @@ Tensor fold(const Eigen::MatrixXd& m, int mode, const TensorDims& dims);
 Tensor modeProduct(const Tensor& x, int mode, const Eigen::MatrixXd& m);
 // Y = X x_n M^T without forming M^T (projection onto a factor's columns: M is I_n x r).
 Tensor modeProductTransposed(const Tensor& x, int mode, const Eigen::MatrixXd& m);
+
+// out = X x_n M (transposeM false) or X x_n M^T (true), reusing out's storage when its entry count already
+// matches: the ST-HOSVD and HOOI loops ping-pong two workspaces so equal-size products allocate nothing
+// (fresh large buffers cost page faults comparable to the arithmetic). &out == &x is asserted.
+void modeProductInto(const Tensor& x, int mode, const Eigen::MatrixXd& m, bool transposeM, Tensor& out);
 
 // Gram matrix of the mode-n unfolding, X_(n) * X_(n)^T (I_n x I_n), accumulated over storage slices.
 Eigen::MatrixXd gram(const Tensor& x, int mode);
