@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 namespace mm {
 
@@ -141,7 +142,9 @@ Result<Tensor> reconstructCell(const TuckerModel& model, const std::vector<Index
   return synthesize(model, weights);
 }
 
-Result<VectorXd> cellValues(const Tensor& x, int technicalModes, const std::vector<Index>& cell) {
+namespace {
+// Offset of a cell's block (natural indices `cell`) and the block size; Error text on misfit.
+Result<std::pair<Index, Index>> cellBlock(const Tensor& x, int technicalModes, const std::vector<Index>& cell) {
   if (technicalModes < 0 || technicalModes > x.order() ||
       static_cast<int>(cell.size()) != x.order() - technicalModes)
     return makeError("cell: " + std::to_string(cell.size()) + " natural indices with " + std::to_string(technicalModes) +
@@ -155,7 +158,31 @@ Result<VectorXd> cellValues(const Tensor& x, int technicalModes, const std::vect
                        std::to_string(technicalModes + static_cast<int>(k)) + " is outside 0.." + std::to_string(dim - 1));
     at = at * dim + cell[k];
   }
-  return VectorXd(x.values().segment(at * block, block));
+  return std::pair<Index, Index>{at * block, block};
+}
+}  // namespace
+
+Result<VectorXd> cellValues(const Tensor& x, int technicalModes, const std::vector<Index>& cell) {
+  auto b = cellBlock(x, technicalModes, cell);
+  if (!b) return b.error();
+  return VectorXd(x.values().segment(b->first, b->second));
+}
+
+Status setCellValues(Tensor& x, int technicalModes, const std::vector<Index>& cell, const RowMatrix& clip) {
+  auto b = cellBlock(x, technicalModes, cell);
+  if (!b) return b.error();
+  if (clip.size() != b->second)
+    return makeError("cell: a clip of " + std::to_string(clip.rows()) + " frames x " + std::to_string(clip.cols()) +
+                     " dofs does not fill a block of " + std::to_string(b->second) + " values");
+  Eigen::Map<MatrixXd>(x.data() + b->first, clip.rows(), clip.cols()) = clip;
+  return okStatus();
+}
+
+Result<RowMatrix> cellToClip(const Eigen::Ref<const VectorXd>& values, Index frames, Index dofs) {
+  if (frames < 1 || dofs < 1 || values.size() != frames * dofs)
+    return makeError("cell: " + std::to_string(values.size()) + " values are not " + std::to_string(frames) +
+                     " frames x " + std::to_string(dofs) + " dofs");
+  return RowMatrix(Eigen::Map<const MatrixXd>(values.data(), frames, dofs));
 }
 
 }  // namespace mm

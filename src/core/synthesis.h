@@ -20,6 +20,7 @@
 
 #include "core/error.h"
 #include "core/hosvd.h"
+#include "core/motion.h"
 #include "core/tensor.h"
 
 namespace mm {
@@ -67,5 +68,14 @@ Result<Tensor> reconstructCell(const TuckerModel& model, const std::vector<Eigen
 // The values of one cell of a data tensor whose first `technicalModes` modes are technical and the rest natural:
 // cell = natural indices (size order - technicalModes). Copies the contiguous block (frames x dofs column-major).
 Result<Eigen::VectorXd> cellValues(const Tensor& x, int technicalModes, const std::vector<Eigen::Index>& cell);
+
+// Writes one clip (Motion::values, frames x dofs row-major) into a cell of a data tensor whose first
+// `technicalModes` modes are technical (frame-dof: 2, data: 1): the cell block is frames x dofs column-major, so
+// the data index is frame + frames*dof. Errors: wrong cell, or frames*dofs != the cell block size.
+Status setCellValues(Tensor& x, int technicalModes, const std::vector<Eigen::Index>& cell, const RowMatrix& clip);
+
+// A synthesised or reconstructed cell (frames x dofs column-major values) as Motion::values. Errors on a size
+// mismatch.
+Result<RowMatrix> cellToClip(const Eigen::Ref<const Eigen::VectorXd>& values, Eigen::Index frames, Eigen::Index dofs);
 
 }  // namespace mm

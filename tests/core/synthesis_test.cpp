@@ -89,6 +89,23 @@ TEST(Synthesis, AllModesNaturalGivesOneNumber) {
   EXPECT_NEAR(v.data()[0], x({2, 1}), test::kReconstruction);
 }
 
+TEST(Synthesis, ClipsGoInAndComeOutAsMotionValues) {
+  std::mt19937_64 rng(7);
+  Tensor x({9, 6, 3, 2});
+  RowMatrix clip = test::randomMatrix(9, 6, rng);
+  ASSERT_TRUE(setCellValues(x, 2, {2, 1}, clip).ok());
+  EXPECT_EQ(x({4, 5, 2, 1}), clip(4, 5));
+  Tensor data = x.reshaped({54, 3, 2});
+  EXPECT_EQ(data({4 + 9 * 5, 2, 1}), clip(4, 5));
+  EXPECT_EQ(*cellToClip(*cellValues(x, 2, {2, 1}), 9, 6), clip);
+  EXPECT_FALSE(setCellValues(x, 2, {2, 1}, RowMatrix(8, 6)).ok());
+  EXPECT_FALSE(setCellValues(data, 1, {3, 0}, clip).ok());
+  EXPECT_FALSE(cellToClip(Eigen::VectorXd(53), 9, 6).ok());
+  const TuckerModel m = decompose(data, losslessRanks(data.dims()));
+  EXPECT_LT((*cellToClip(reconstructCell(m, {-1, 2, 1})->values(), 9, 6) - clip).norm(),
+            test::kReconstruction * clip.norm());
+}
+
 TEST(Synthesis, RejectsBadWeights) {
   const Tensor x = test::randomTensor(kFrameDof, 46);
   const TuckerModel m = decompose(x, {4, 3, 2, 2, 1});
