@@ -111,6 +111,30 @@ Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& 
     row.storedNumbers = p->storedNumbers();
     t.rows.push_back(std::move(row));
   }
+  // Frame and DOF modes truncated together: the multi-mode model at the stored size of each PCA row.
+  report(0.9, "frame x DOF grid");
+  {
+    MorphModelData view = d;
+    view.manifest.arrangement = Arrangement::kFrameDof;
+    auto full = losslessModel(view, Arrangement::kFrameDof);
+    if (!full) return full.error();
+    for (int fr : rankSchedule(static_cast<int>(full->ranks()[0])))
+      for (int dr : rankSchedule(static_cast<int>(full->ranks()[1]))) {
+        TensorDims ranks(full->ranks());
+        ranks[0] = fr;
+        ranks[1] = dr;
+        auto tr = truncateModel(*full, ranks);
+        if (!tr) return tr.error();
+        ErrorRow row;
+        row.mode = "frame+dof";
+        row.arrangement = "frame-dof";
+        row.ranks = toInts(ranks);
+        row.errors = modelErrors(view, *tr);
+        row.coreEntries = tr->coreEntries();
+        row.storedNumbers = tr->storedNumbers();
+        t.rows.push_back(std::move(row));
+      }
+  }
   report(1.0, "done");
   return t;
 }
@@ -138,7 +162,7 @@ std::string errorTableMarkdown(const ErrorTable& t) {
   const std::vector<std::pair<std::string, std::string>> sections = {{"data", "data"}, {"dof", "frame-dof"},
                                                                      {"frame", "frame-dof"}};
   std::vector<std::pair<std::string, std::string>> all = sections;
-  std::set<std::string> seen = {"data", "dof", "frame", "pca"};
+  std::set<std::string> seen = {"data", "dof", "frame", "pca", "frame+dof"};
   for (const ErrorRow& r : t.rows)
     if (!seen.count(r.mode)) { seen.insert(r.mode); all.push_back({r.mode, r.arrangement}); }
   for (const auto& [mode, arr] : all) {
@@ -163,6 +187,21 @@ std::string errorTableMarkdown(const ErrorTable& t) {
       o << "| " << k << " | " << (m ? fixed(m->errors.meanDegrees, 2) : "-") << " | "
         << (m ? std::to_string(m->storedNumbers) : "-") << " | " << fixed(p->errors.meanDegrees, 2) << " | "
         << p->storedNumbers << " |\n";
+    }
+  }
+  const auto grid = t.section("frame+dof");
+  if (!pca.empty() && !grid.empty()) {
+    o << "\n**At equal stored size**: for each PCA row, the frame- and DOF-mode truncation with the smallest error "
+         "that stores no more numbers (core + all factors)\n\n"
+      << "| PCA k | PCA stored | PCA E (degrees) | model core | model stored | model E (degrees) |\n"
+      << "|---:|---:|---:|---|---:|---:|\n";
+    for (const ErrorRow* p : pca) {
+      const ErrorRow* best = nullptr;
+      for (const ErrorRow* g : grid)
+        if (g->storedNumbers <= p->storedNumbers && (!best || g->errors.meanDegrees < best->errors.meanDegrees)) best = g;
+      o << "| " << p->ranks[0] << " | " << p->storedNumbers << " | " << fixed(p->errors.meanDegrees, 2) << " | "
+        << (best ? dimsText(best->ranks) : "-") << " | " << (best ? std::to_string(best->storedNumbers) : "-") << " | "
+        << (best ? fixed(best->errors.meanDegrees, 2) : "-") << " |\n";
     }
   }
   return o.str();
