@@ -78,7 +78,8 @@ int runFeatures(const FeaturesArgs& a) {
   std::printf("%s: %d frames at %g Hz, %.1f kg; wrote %s%s%s\n", amc.filename().string().c_str(),
               clip->motion.frameCount(), f->fps, a.mass, a.output.c_str(), a.plot.empty() ? "" : " and ",
               a.plot.c_str());
-  std::printf("flight phases (|a - g| < %.1f m/s^2): %zu\n", o.flight.enterThreshold, f->flight.size());
+  std::printf("flight phases (|a - g| < %.1f m/s^2 to start, < %.1f to go on, >= %.2f s): %zu\n",
+              o.flight.enterThreshold, o.flight.exitThreshold, o.flight.minSeconds, f->flight.size());
   for (const FrameInterval& p : f->flight) {
     const double meanY = meanOverPhases(f->comAcceleration, 1, {p}, 0);
     std::printf("  frames %d-%d (%d frames), %.3f-%.3f s (%.3f s), mean a_y %.2f m/s^2\n", p.first + 1, p.last + 1,
