@@ -60,7 +60,8 @@ TEST(PhysicsReal, EveryHdm05HopFliesAtG) {
   std::printf("clip | flight phases (AMC frames) | longest (frames) | mean a_y over it, trimmed %d frames a side | "
               "feet off the floor (3 cm) | mean a_y there, trimmed\n",
               trim);
-  double worst = 0.0, sumMeans = 0.0;
+  double worst = 0.0, sumMeans = 0.0, sgSquares = 0.0, rawSquares = 0.0;
+  int noiseFrames = 0;
   int withinOne = 0;
   for (const fs::path& amc : clips) {
     Result<fs::path> asf = pairedAsf(amc);
@@ -87,6 +88,13 @@ TEST(PhysicsReal, EveryHdm05HopFliesAtG) {
     withinOne += std::abs(meanY + 9.81) <= 1.0;
     sumMeans += meanY;
     worst = std::max(worst, std::abs(meanY + 9.81));
+    // Noise: |a - g| over the trimmed flight, filtered vs the plain second difference of the same CoM.
+    const Eigen::MatrixXd raw = secondDifference(f->com, 120.0);
+    for (int k = p.first + trim; k <= p.last - trim; ++k) {
+      sgSquares += (f->comAcceleration.row(k).transpose() - options.flight.gravity).squaredNorm();
+      rawSquares += (raw.row(k).transpose() - options.flight.gravity).squaredNorm();
+      ++noiseFrames;
+    }
     int airUsed = 0;
     const double airY = meanOverPhases(f->comAcceleration, 1, {air}, trim, &airUsed);
     std::string phases;
@@ -96,6 +104,10 @@ TEST(PhysicsReal, EveryHdm05HopFliesAtG) {
                 p.length(), meanY, used, air.first + 1, air.last + 1, airY, airUsed);
   }
   std::printf("within 1 m/s^2 of g: %d of 36; mean over the 36 clips %.3f m/s^2\n", withinOne, sumMeans / 36.0);
+  const double sgRms = std::sqrt(sgSquares / noiseFrames), rawRms = std::sqrt(rawSquares / noiseFrames);
+  std::printf("rms |a - g| over %d flight frames: Savitzky-Golay %.3f m/s^2, plain second difference %.3f m/s^2\n",
+              noiseFrames, sgRms, rawRms);
+  EXPECT_LT(sgRms, 0.5 * rawRms);
   EXPECT_GE(withinOne, 30);
   EXPECT_NEAR(sumMeans / 36.0, -9.81, 0.5);
   std::printf("largest |mean a_y + 9.81| over the 36 hops: %.3f m/s^2\n", worst);
