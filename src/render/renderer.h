@@ -1,0 +1,86 @@
+// Draws a Scene into the framebuffer bound by the Context (context.h): backdrop (sky + checkered floor), soft
+// contact shadows, instanced lit spheres and cylinders for joints, bones, trails and markers, then translucent
+// ghosts. GL resources are made once; each frame refills CPU-side instance arrays (no allocation once warm) and
+// uploads them with glBufferSubData into buffers that only grow.
+#pragma once
+
+#include <glad/gl.h>
+
+#include <glm/glm.hpp>
+#include <memory>
+#include <vector>
+
+#include "core/error.h"
+#include "render/scene.h"
+
+namespace mm::render {
+
+// One instanced draw: a sphere or cylinder per element (see shaders/mesh.vert).
+struct Instance {
+  glm::vec4 start;   // xyz, radius
+  glm::vec4 end;     // xyz (cylinders)
+  glm::vec4 colour;  // rgb, opacity
+};
+
+struct FrameStats {
+  int opaqueInstances = 0;
+  int translucentInstances = 0;
+  int shadowBlobs = 0;
+  int bufferGrowths = 0;  // buffer re-allocations so far (0 after warm-up in a steady scene)
+};
+
+class Renderer {
+ public:
+  // Needs a current context (Context::makeCurrent); compiles the embedded shaders.
+  static Result<std::unique_ptr<Renderer>> create();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Draws into the bound framebuffer, viewport width x height pixels.
+  void draw(const Scene& scene, int width, int height);
+  // Clears colour and depth to the sky colour (the "empty frame" baseline of the benchmark).
+  void clear(const Style& style);
+
+  const FrameStats& stats() const { return stats_; }
+
+ private:
+  struct Batch {
+    GLuint vao = 0, buffer = 0;
+    size_t capacity = 0;  // instances the buffer holds
+    GLsizei indexCount = 0;
+    bool cylinder = false;
+    std::vector<Instance> items;
+  };
+  struct Mesh {
+    GLuint vbo = 0, ebo = 0;
+    GLsizei indexCount = 0;
+  };
+
+  Renderer() = default;
+  Status init();
+  void initBatch(Batch& batch, const Mesh& mesh, bool cylinder);
+  void upload(GLuint buffer, size_t& capacity, const void* data, size_t count, size_t stride);
+  void collect(const Scene& scene);
+  void drawBatch(Batch& batch);
+
+  GLuint meshProgram_ = 0, backdropProgram_ = 0, shadowProgram_ = 0;
+  GLuint emptyVao_ = 0, shadowVao_ = 0, shadowBuffer_ = 0;
+  size_t shadowCapacity_ = 0;
+  Mesh sphere_, cylinder_;
+  Batch opaqueSpheres_, opaqueCylinders_, ghostSpheres_, ghostCylinders_;
+  std::vector<glm::vec4> blobs_;  // x, z, radius, strength
+  FrameStats stats_;
+
+  struct MeshUniforms {
+    GLint viewProj, cylinder, eye, lightDir, sky, ground;
+  } mu_{};
+  struct BackdropUniforms {
+    GLint invViewProj, viewProj, eye, floorHeight, tile, drawFloor, skyTop, skyHorizon, floorLight, floorDark, fade;
+  } bu_{};
+  struct ShadowUniforms {
+    GLint viewProj, floorHeight, apply;
+  } su_{};
+};
+
+}  // namespace mm::render
