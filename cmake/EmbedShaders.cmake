@@ -28,7 +28,7 @@ endif()
 
 # modemorph_embed_shaders(<target> <dir>): adds the generated source to <target>.
 function(modemorph_embed_shaders target dir)
-  file(GLOB shaders CONFIGURE_DEPENDS ${dir}/*.vert ${dir}/*.frag)
+  file(GLOB shaders CONFIGURE_DEPENDS ${dir}/*.vert ${dir}/*.frag ${dir}/*.glsl)
   set(output ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
   add_custom_command(
     OUTPUT ${output}

@@ -37,17 +37,30 @@ void Camera::follow(const glm::vec3& point, bool keepHeight) {
 }
 
 void frameBox(Camera& camera, const glm::vec3& lo, const glm::vec3& hi, float aspect, float margin) {
+  std::vector<glm::vec3> corners;
+  for (int corner = 0; corner < 8; ++corner)
+    corners.emplace_back(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
+  framePoints(camera, corners, 0.0f, aspect, margin);
+}
+
+void framePoints(Camera& camera, const std::vector<glm::vec3>& points, float radius, float aspect, float margin) {
+  if (points.empty()) return;
+  glm::vec3 lo = points.front(), hi = points.front();
+  for (const glm::vec3& p : points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
   camera.target = 0.5f * (lo + hi);
   const glm::vec3 f = camera.forward(), r = camera.right(), u = camera.up();
   const float tanY = std::tan(glm::radians(camera.fovYDegrees) * 0.5f);
   const float tanX = tanY * aspect;
   float distance = 0.0f;
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::vec3 c(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
-    const glm::vec3 d = c - camera.target;
-    // The corner is at depth (distance + d.f) from the eye; it fits when its screen offsets stay in the frustum.
-    distance = std::max(distance, std::abs(glm::dot(d, r)) * margin / tanX - glm::dot(d, f));
-    distance = std::max(distance, std::abs(glm::dot(d, u)) * margin / tanY - glm::dot(d, f));
+  for (const glm::vec3& p : points) {
+    const glm::vec3 d = p - camera.target;
+    // The point is at depth (distance + d.f) from the eye; it fits when its screen offsets stay in the frustum.
+    const float depthShift = glm::dot(d, f) - radius;
+    distance = std::max(distance, (std::abs(glm::dot(d, r)) + radius) * margin / tanX - depthShift);
+    distance = std::max(distance, (std::abs(glm::dot(d, u)) + radius) * margin / tanY - depthShift);
   }
   camera.distance = std::max(distance, camera.nearPlane * 4.0f);
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <vector>
 
 namespace mm::render {
 
@@ -33,5 +34,9 @@ struct Camera {
 // Sets target and distance so that the box [lo, hi] fills the view at the camera's yaw and pitch, with
 // `margin` (1.1 = 10 % border) around it. `aspect` = width / height.
 void frameBox(Camera& camera, const glm::vec3& lo, const glm::vec3& hi, float aspect, float margin = 1.12f);
+// Tighter: centres the target on the points' bounding box and pulls back until every point (grown by
+// `radius`) is inside the view.
+void framePoints(Camera& camera, const std::vector<glm::vec3>& points, float radius, float aspect,
+                 float margin = 1.08f);
 
 }  // namespace mm::render

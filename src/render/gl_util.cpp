@@ -7,13 +7,19 @@
 namespace mm::render {
 namespace {
 
-Result<GLuint> compile(GLenum type, std::string_view file) {
-  const std::string_view text = shaderSource(file);
-  if (text.empty()) return makeError(std::string(file), 0, 0, "shader is not embedded in the binary");
+Result<GLuint> compile(GLenum type, std::initializer_list<std::string_view> files) {
+  std::vector<const GLchar*> sources;
+  std::vector<GLint> lengths;
+  std::string file;
+  for (std::string_view name : files) {
+    const std::string_view text = shaderSource(name);
+    if (text.empty()) return makeError(std::string(name), 0, 0, "shader is not embedded in the binary");
+    sources.push_back(text.data());
+    lengths.push_back(static_cast<GLint>(text.size()));
+    file += (file.empty() ? "" : " + ") + std::string(name);
+  }
   const GLuint shader = glCreateShader(type);
-  const GLchar* src = text.data();
-  const GLint len = static_cast<GLint>(text.size());
-  glShaderSource(shader, 1, &src, &len);
+  glShaderSource(shader, static_cast<GLsizei>(sources.size()), sources.data(), lengths.data());
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -23,17 +29,17 @@ Result<GLuint> compile(GLenum type, std::string_view file) {
     std::vector<char> log(static_cast<size_t>(logLen > 1 ? logLen : 1));
     glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
     glDeleteShader(shader);
-    return makeError(std::string(file), 0, 0, std::string("shader does not compile: ") + log.data());
+    return makeError(file, 0, 0, std::string("shader does not compile: ") + log.data());
   }
   return shader;
 }
 
 }  // namespace
 
-Result<GLuint> buildProgram(std::string_view vertexFile, std::string_view fragmentFile) {
-  auto vs = compile(GL_VERTEX_SHADER, vertexFile);
+Result<GLuint> buildProgram(std::string_view vertexFile, std::initializer_list<std::string_view> fragmentFiles) {
+  auto vs = compile(GL_VERTEX_SHADER, {vertexFile});
   if (!vs) return vs.error();
-  auto fs = compile(GL_FRAGMENT_SHADER, fragmentFile);
+  auto fs = compile(GL_FRAGMENT_SHADER, fragmentFiles);
   if (!fs) {
     glDeleteShader(*vs);
     return fs.error();
@@ -52,8 +58,7 @@ Result<GLuint> buildProgram(std::string_view vertexFile, std::string_view fragme
     std::vector<char> log(static_cast<size_t>(logLen > 1 ? logLen : 1));
     glGetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
     glDeleteProgram(program);
-    return makeError(std::string(vertexFile) + " + " + std::string(fragmentFile) + ": program does not link: " +
-                     log.data());
+    return makeError(std::string(vertexFile) + ": program does not link: " + log.data());
   }
   return program;
 }

@@ -4,6 +4,7 @@
 
 #include <glad/gl.h>
 
+#include <initializer_list>
 #include <string>
 #include <string_view>
 
@@ -11,8 +12,9 @@
 
 namespace mm::render {
 
-// Compiles and links a program from two embedded shader files (render/shader_sources.h names).
-Result<GLuint> buildProgram(std::string_view vertexFile, std::string_view fragmentFile);
+// Compiles and links a program from embedded shader files (render/shader_sources.h names). The fragment stage
+// is the concatenation of `fragmentFiles` (a shared chunk with the #version line first, then the shader).
+Result<GLuint> buildProgram(std::string_view vertexFile, std::initializer_list<std::string_view> fragmentFiles);
 
 // "" when glGetError() reports nothing, else the list of pending error names; clears them.
 std::string drainGlErrors();

@@ -25,8 +25,10 @@ class OffscreenContext final : public Context {
 
   Status makeCurrent() override {
     // OSMesa needs a colour buffer to make a context current; we draw into our FBO, so a 1x1 one suffices.
-    if (!OSMesaMakeCurrent(ctx_, winsys_, GL_UNSIGNED_BYTE, 1, 1))
+    if (OSMesaGetCurrentContext() != ctx_ && !OSMesaMakeCurrent(ctx_, winsys_, GL_UNSIGNED_BYTE, 1, 1))
       return makeError("OSMesaMakeCurrent failed");
+    // Every OSMesa context shares one set of GL entry points; reload only when GLAD points elsewhere (a window).
+    if (glad_glGetString == reinterpret_cast<PFNGLGETSTRINGPROC>(OSMesaGetProcAddress("glGetString"))) return okStatus();
     if (gladLoadGL(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress)) == 0)
       return makeError("could not load OpenGL functions from OSMesa");
     return okStatus();

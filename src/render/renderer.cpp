@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -11,27 +12,10 @@ namespace mm::render {
 namespace {
 
 constexpr size_t kInitialInstances = 2048;
-constexpr float kMarkerThickness = 0.004f;
-
-Instance sphereAt(const glm::vec3& centre, float radius, const glm::vec3& colour, float opacity) {
-  return {glm::vec4(centre, radius), glm::vec4(centre, 0.0f), glm::vec4(colour, opacity)};
-}
-
-Instance cylinderBetween(const glm::vec3& a, const glm::vec3& b, float radius, const glm::vec3& colour,
-                         float opacity) {
-  return {glm::vec4(a, radius), glm::vec4(b, 0.0f), glm::vec4(colour, opacity)};
-}
-
-void uploadMesh(const MeshData& data, GLuint& vbo, GLuint& ebo) {
-  glGenBuffers(1, &vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.vertices.size() * sizeof(float)),
-               data.vertices.data(), GL_STATIC_DRAW);
-  glGenBuffers(1, &ebo);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.indices.size() * sizeof(std::uint16_t)),
-               data.indices.data(), GL_STATIC_DRAW);
-}
+constexpr int kShadowTextureSize = 256;
+const glm::vec3 kLightDir = glm::normalize(glm::vec3(0.35f, 0.85f, 0.45f));
+const glm::vec3 kAmbientSky(0.80f, 0.86f, 0.95f);
+const glm::vec3 kAmbientGround(0.45f, 0.42f, 0.40f);
 
 const void* byteOffset(size_t bytes) { return reinterpret_cast<const void*>(bytes); }
 
@@ -44,48 +28,60 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
 }
 
 Renderer::~Renderer() {
-  glDeleteProgram(meshProgram_);
-  glDeleteProgram(backdropProgram_);
-  glDeleteProgram(shadowProgram_);
+  for (GLuint p : {meshProgram_, sphereProgram_, backdropProgram_, shadowProgram_, floorShadowProgram_}) glDeleteProgram(p);
   for (Batch* b : {&opaqueSpheres_, &opaqueCylinders_, &ghostSpheres_, &ghostCylinders_}) {
     glDeleteVertexArrays(1, &b->vao);
     glDeleteBuffers(1, &b->buffer);
   }
-  const GLuint buffers[5] = {sphere_.vbo, sphere_.ebo, cylinder_.vbo, cylinder_.ebo, shadowBuffer_};
-  glDeleteBuffers(5, buffers);
+  const GLuint buffers[3] = {cylinder_.vbo, cylinder_.ebo, shadowBuffer_};
+  glDeleteBuffers(3, buffers);
   const GLuint vaos[2] = {emptyVao_, shadowVao_};
   glDeleteVertexArrays(2, vaos);
+  glDeleteFramebuffers(1, &shadowFbo_);
+  glDeleteTextures(1, &shadowTexture_);
 }
 
 Status Renderer::init() {
-  auto mesh = buildProgram("mesh.vert", "mesh.frag");
-  if (!mesh) return mesh.error();
-  meshProgram_ = *mesh;
-  auto backdrop = buildProgram("backdrop.vert", "backdrop.frag");
-  if (!backdrop) return backdrop.error();
-  backdropProgram_ = *backdrop;
-  auto shadow = buildProgram("shadow.vert", "shadow.frag");
-  if (!shadow) return shadow.error();
-  shadowProgram_ = *shadow;
-
+  struct Spec {
+    GLuint* program;
+    const char* vert;
+    std::initializer_list<std::string_view> frag;
+  };
+  for (const Spec& spec : {Spec{&meshProgram_, "mesh.vert", {"lighting.glsl", "mesh.frag"}},
+                           Spec{&sphereProgram_, "sphere.vert", {"lighting.glsl", "sphere.frag"}},
+                           Spec{&backdropProgram_, "backdrop.vert", {"backdrop.frag"}},
+                           Spec{&shadowProgram_, "shadow.vert", {"shadow.frag"}},
+                           Spec{&floorShadowProgram_, "floor_shadow.vert", {"floor_shadow.frag"}}}) {
+    auto program = buildProgram(spec.vert, spec.frag);
+    if (!program) return program.error();
+    *spec.program = *program;
+  }
   auto loc = [](GLuint p, const char* name) { return glGetUniformLocation(p, name); };
-  mu_ = {loc(meshProgram_, "uViewProj"), loc(meshProgram_, "uCylinder"),  loc(meshProgram_, "uEye"),
-         loc(meshProgram_, "uLightDir"), loc(meshProgram_, "uSkyColour"), loc(meshProgram_, "uGroundColour")};
-  const GLuint b = backdropProgram_;
-  bu_ = {loc(b, "uInvViewProj"), loc(b, "uViewProj"),  loc(b, "uEye"),       loc(b, "uFloorHeight"),
-         loc(b, "uTile"),        loc(b, "uDrawFloor"), loc(b, "uSkyTop"),    loc(b, "uSkyHorizon"),
-         loc(b, "uFloorLight"),  loc(b, "uFloorDark"), loc(b, "uFadeDistance")};
-  su_ = {loc(shadowProgram_, "uViewProj"), loc(shadowProgram_, "uFloorHeight"), loc(shadowProgram_, "uApply")};
+  const GLuint m = meshProgram_, s = sphereProgram_, b = backdropProgram_;
+  mu_ = {loc(m, "uViewProj"), loc(m, "uCylinder"), loc(m, "uEye"), loc(m, "uLightDir"), loc(m, "uSkyColour"),
+         loc(m, "uGroundColour")};
+  spu_ = {loc(s, "uView"), loc(s, "uProjection"), loc(s, "uLightDir"), loc(s, "uSkyColour"), loc(s, "uGroundColour")};
+  bu_ = {loc(b, "uRight"),      loc(b, "uUp"),          loc(b, "uForward"),    loc(b, "uEye"),
+         loc(b, "uFloorHeight"), loc(b, "uTile"),       loc(b, "uDrawFloor"),  loc(b, "uSkyTop"),
+         loc(b, "uSkyHorizon"), loc(b, "uFloorLight"),  loc(b, "uFloorDark"),  loc(b, "uFadeDistance")};
+  const GLuint f = floorShadowProgram_;
+  fsu_ = {loc(f, "uViewProj"), loc(f, "uShadowRect"), loc(f, "uFloorHeight"), loc(f, "uShadow")};
+  su_ = {loc(shadowProgram_, "uShadowRect")};
 
-  const MeshData sphere = unitSphere(20, 12), cylinder = unitCylinder(18);
-  uploadMesh(sphere, sphere_.vbo, sphere_.ebo);
-  sphere_.indexCount = static_cast<GLsizei>(sphere.indices.size());
-  uploadMesh(cylinder, cylinder_.vbo, cylinder_.ebo);
+  const MeshData cylinder = unitCylinder(12);
+  glGenBuffers(1, &cylinder_.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, cylinder_.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(cylinder.vertices.size() * sizeof(float)),
+               cylinder.vertices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &cylinder_.ebo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, cylinder_.ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(cylinder.indices.size() * sizeof(std::uint16_t)),
+               cylinder.indices.data(), GL_STATIC_DRAW);
   cylinder_.indexCount = static_cast<GLsizei>(cylinder.indices.size());
-  initBatch(opaqueSpheres_, sphere_, false);
-  initBatch(ghostSpheres_, sphere_, false);
-  initBatch(opaqueCylinders_, cylinder_, true);
-  initBatch(ghostCylinders_, cylinder_, true);
+  initBatch(opaqueSpheres_, nullptr);
+  initBatch(ghostSpheres_, nullptr);
+  initBatch(opaqueCylinders_, &cylinder_);
+  initBatch(ghostCylinders_, &cylinder_);
 
   glGenVertexArrays(1, &emptyVao_);
   glGenVertexArrays(1, &shadowVao_);
@@ -100,21 +96,45 @@ Status Renderer::init() {
   glVertexAttribDivisor(0, 1);
   glBindVertexArray(0);
   blobs_.reserve(kInitialInstances);
+  if (auto st = initShadowTarget(); !st) return st;
   return checkGl("creating the renderer");
 }
 
-void Renderer::initBatch(Batch& batch, const Mesh& mesh, bool cylinder) {
-  batch.cylinder = cylinder;
-  batch.indexCount = mesh.indexCount;
+Status Renderer::initShadowTarget() {
+  glGenTextures(1, &shadowTexture_);
+  glBindTexture(GL_TEXTURE_2D, shadowTexture_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kShadowTextureSize, kShadowTextureSize, 0, GL_RED, GL_UNSIGNED_BYTE,
+               nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  GLint previous = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+  glGenFramebuffers(1, &shadowFbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadowFbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, shadowTexture_, 0);
+  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+  if (!complete) return makeError("the shadow framebuffer is incomplete");
+  return okStatus();
+}
+
+void Renderer::initBatch(Batch& batch, const Mesh* mesh) {
   batch.items.reserve(kInitialInstances);
   glGenVertexArrays(1, &batch.vao);
   glBindVertexArray(batch.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, mesh.vbo);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), byteOffset(3 * sizeof(float)));
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.ebo);
+  if (mesh != nullptr) {
+    batch.indexCount = mesh->indexCount;
+    glBindBuffer(GL_ARRAY_BUFFER, mesh->vbo);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), byteOffset(3 * sizeof(float)));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh->ebo);
+  }
   glGenBuffers(1, &batch.buffer);
   glBindBuffer(GL_ARRAY_BUFFER, batch.buffer);
   batch.capacity = kInitialInstances;
@@ -138,65 +158,6 @@ void Renderer::upload(GLuint buffer, size_t& capacity, const void* data, size_t 
   if (count > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(count * stride), data);
 }
 
-void Renderer::collect(const Scene& scene) {
-  for (Batch* b : {&opaqueSpheres_, &opaqueCylinders_, &ghostSpheres_, &ghostCylinders_}) b->items.clear();
-  blobs_.clear();
-  const float floorY = scene.style.floorHeight;
-  for (const Marker& m : scene.markers) {
-    Batch& batch = m.opacity < 1.0f ? ghostCylinders_ : opaqueCylinders_;
-    batch.items.push_back(cylinderBetween(m.position, m.position + glm::vec3(0, kMarkerThickness, 0), m.radius,
-                                          m.colour, m.opacity));
-  }
-  for (const Trail& t : scene.trails) {
-    Batch& spheres = t.opacity < 1.0f ? ghostSpheres_ : opaqueSpheres_;
-    Batch& cylinders = t.opacity < 1.0f ? ghostCylinders_ : opaqueCylinders_;
-    for (size_t i = 0; i < t.points.size(); ++i) {
-      spheres.items.push_back(sphereAt(t.points[i], t.radius, t.colour, t.opacity));
-      if (i > 0) cylinders.items.push_back(cylinderBetween(t.points[i - 1], t.points[i], t.radius, t.colour, t.opacity));
-    }
-  }
-  for (const Figure& f : scene.figures) {
-    const bool ghost = f.opacity < 1.0f;
-    Batch& spheres = ghost ? ghostSpheres_ : opaqueSpheres_;
-    Batch& cylinders = ghost ? ghostCylinders_ : opaqueCylinders_;
-    const glm::vec3 jointColour = glm::mix(f.colour, glm::vec3(1.0f), 0.18f);
-    for (size_t i = 0; i < f.points.size(); ++i) {
-      const bool head = static_cast<int>(i) == f.headPoint;
-      spheres.items.push_back(sphereAt(f.points[i] + f.offset, head ? f.headRadius : f.jointRadius,
-                                       head ? f.colour : jointColour, f.opacity));
-    }
-    for (const auto& s : f.segments) {
-      const glm::vec3 a = f.points[static_cast<size_t>(s[0])] + f.offset;
-      const glm::vec3 b = f.points[static_cast<size_t>(s[1])] + f.offset;
-      cylinders.items.push_back(cylinderBetween(a, b, f.boneRadius, f.colour, f.opacity));
-    }
-    if (!f.castsShadow || scene.style.shadowStrength <= 0.0f) continue;
-    // Soft contact shadow: a blob under every joint and bone middle, wider and fainter with height.
-    auto blob = [&](const glm::vec3& p, float weight) {
-      const float h = std::max(p.y - floorY, 0.0f);
-      const float fall = std::clamp(1.0f - h / 1.1f, 0.0f, 1.0f);
-      if (fall <= 0.0f) return;
-      blobs_.push_back(glm::vec4(p.x, p.z, 3.0f * f.jointRadius + 0.45f * h,
-                                 scene.style.shadowStrength * weight * fall * fall));
-    };
-    for (const glm::vec3& p : f.points) blob(p + f.offset, 1.0f);
-    for (const auto& s : f.segments)
-      blob(0.5f * (f.points[static_cast<size_t>(s[0])] + f.points[static_cast<size_t>(s[1])]) + f.offset, 0.9f);
-  }
-  stats_.opaqueInstances = static_cast<int>(opaqueSpheres_.items.size() + opaqueCylinders_.items.size());
-  stats_.translucentInstances = static_cast<int>(ghostSpheres_.items.size() + ghostCylinders_.items.size());
-  stats_.shadowBlobs = static_cast<int>(blobs_.size());
-}
-
-void Renderer::drawBatch(Batch& batch) {
-  if (batch.items.empty()) return;
-  upload(batch.buffer, batch.capacity, batch.items.data(), batch.items.size(), sizeof(Instance));
-  glUniform1i(mu_.cylinder, batch.cylinder ? 1 : 0);
-  glBindVertexArray(batch.vao);
-  glDrawElementsInstanced(GL_TRIANGLES, batch.indexCount, GL_UNSIGNED_SHORT, nullptr,
-                          static_cast<GLsizei>(batch.items.size()));
-}
-
 void Renderer::clear(const Style& style) {
   glClearColor(style.skyHorizon.r, style.skyHorizon.g, style.skyHorizon.b, 1.0f);
   glClearDepth(1.0);
@@ -206,20 +167,54 @@ void Renderer::clear(const Style& style) {
 }
 
 void Renderer::draw(const Scene& scene, int width, int height) {
-  const Style& st = scene.style;
   const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
-  const glm::mat4 viewProj = scene.camera.projection(aspect) * scene.camera.view();
-  const glm::vec3 eye = scene.camera.eye();
   collect(scene);
-  clear(st);
+  GLint target = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  drawShadowTexture();
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+  glViewport(0, 0, width, height);
+  clear(scene.style);
+  const glm::mat4 view = scene.camera.view(), projection = scene.camera.projection(aspect);
+  drawBackdrop(scene, aspect);
+  drawFloorShadow(scene, projection * view);
+  drawFigures(scene, view, projection);
+  glBindVertexArray(0);
+}
 
-  // 1. Sky and floor, writing the floor's depth.
+void Renderer::drawShadowTexture() {
+  glBindFramebuffer(GL_FRAMEBUFFER, shadowFbo_);
+  glViewport(0, 0, kShadowTextureSize, kShadowTextureSize);
+  glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (blobs_.empty()) return;
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_MIN);
+  glUseProgram(shadowProgram_);
+  glUniform4fv(su_.rect, 1, glm::value_ptr(shadowRect_));
+  upload(shadowBuffer_, shadowCapacity_, blobs_.data(), blobs_.size(), sizeof(glm::vec4));
+  glBindVertexArray(shadowVao_);
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(blobs_.size()));
+  glBlendEquation(GL_FUNC_ADD);
   glDisable(GL_BLEND);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_ALWAYS);
+}
+
+void Renderer::drawBackdrop(const Scene& scene, float aspect) {
+  const Style& st = scene.style;
+  const Camera& cam = scene.camera;
+  const float tanY = std::tan(glm::radians(cam.fovYDegrees) * 0.5f);
+  const glm::vec3 right = cam.right() * (tanY * aspect), up = cam.up() * tanY, forward = cam.forward();
+  const glm::vec3 eye = cam.eye();
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
   glUseProgram(backdropProgram_);
-  glUniformMatrix4fv(bu_.invViewProj, 1, GL_FALSE, glm::value_ptr(glm::inverse(viewProj)));
-  glUniformMatrix4fv(bu_.viewProj, 1, GL_FALSE, glm::value_ptr(viewProj));
+  glUniform3fv(bu_.right, 1, glm::value_ptr(right));
+  glUniform3fv(bu_.up, 1, glm::value_ptr(up));
+  glUniform3fv(bu_.forward, 1, glm::value_ptr(forward));
   glUniform3fv(bu_.eye, 1, glm::value_ptr(eye));
   glUniform1f(bu_.floorHeight, st.floorHeight);
   glUniform1f(bu_.tile, st.tileMetres);
@@ -228,52 +223,82 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   glUniform3fv(bu_.skyHorizon, 1, glm::value_ptr(st.skyHorizon));
   glUniform3fv(bu_.floorLight, 1, glm::value_ptr(st.floorLight));
   glUniform3fv(bu_.floorDark, 1, glm::value_ptr(st.floorDark));
-  glUniform1f(bu_.fade, std::max(12.0f, 4.0f * scene.camera.distance));
+  glUniform1f(bu_.fade, std::max(14.0f, 5.0f * cam.distance));
   glBindVertexArray(emptyVao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+}
+
+void Renderer::drawFloorShadow(const Scene& scene, const glm::mat4& viewProj) {
+  if (blobs_.empty() || !scene.style.drawFloor) return;
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_DST_COLOR, GL_ZERO, GL_ZERO, GL_ONE);
+  glUseProgram(floorShadowProgram_);
+  glUniformMatrix4fv(fsu_.viewProj, 1, GL_FALSE, glm::value_ptr(viewProj));
+  glUniform4fv(fsu_.rect, 1, glm::value_ptr(shadowRect_));
+  glUniform1f(fsu_.floorHeight, scene.style.floorHeight);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadowTexture_);
+  glUniform1i(fsu_.shadow, 0);
+  glBindVertexArray(emptyVao_);
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+}
+
+void Renderer::drawBatch(Batch& batch) {
+  if (batch.items.empty()) return;
+  upload(batch.buffer, batch.capacity, batch.items.data(), batch.items.size(), sizeof(Instance));
+  glBindVertexArray(batch.vao);
+  if (batch.indexCount == 0)
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(batch.items.size()));
+  else
+    glDrawElementsInstanced(GL_TRIANGLES, batch.indexCount, GL_UNSIGNED_SHORT, nullptr,
+                            static_cast<GLsizei>(batch.items.size()));
+}
+
+void Renderer::drawFigures(const Scene& scene, const glm::mat4& view, const glm::mat4& projection) {
+  const glm::mat4 viewProj = projection * view;
+  const glm::vec3 eye = scene.camera.eye();
+  glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-
-  // 2. Contact shadows: MIN of the blobs into alpha, then colour *= alpha (alpha back to 1).
-  if (!blobs_.empty() && st.drawFloor) {
-    glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
-    glEnable(GL_BLEND);
-    glUseProgram(shadowProgram_);
-    glUniformMatrix4fv(su_.viewProj, 1, GL_FALSE, glm::value_ptr(viewProj));
-    glUniform1f(su_.floorHeight, st.floorHeight);
-    upload(shadowBuffer_, shadowCapacity_, blobs_.data(), blobs_.size(), sizeof(glm::vec4));
-    glBindVertexArray(shadowVao_);
-    const auto count = static_cast<GLsizei>(blobs_.size());
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-    glBlendEquation(GL_MIN);
-    glUniform1i(su_.apply, 0);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFuncSeparate(GL_ZERO, GL_DST_ALPHA, GL_ONE, GL_ZERO);
-    glUniform1i(su_.apply, 1);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
-    glDepthMask(GL_TRUE);
-    glEnable(GL_DEPTH_TEST);
-  }
-
-  // 3. Opaque joints, bones, trails, markers; 4. translucent ghosts over them.
   glUseProgram(meshProgram_);
   glUniformMatrix4fv(mu_.viewProj, 1, GL_FALSE, glm::value_ptr(viewProj));
+  glUniform1i(mu_.cylinder, 1);
   glUniform3fv(mu_.eye, 1, glm::value_ptr(eye));
-  const glm::vec3 light = glm::normalize(glm::vec3(0.35f, 0.85f, 0.45f));
-  glUniform3fv(mu_.lightDir, 1, glm::value_ptr(light));
-  glUniform3fv(mu_.sky, 1, glm::value_ptr(glm::vec3(0.80f, 0.86f, 0.95f)));
-  glUniform3fv(mu_.ground, 1, glm::value_ptr(glm::vec3(0.45f, 0.42f, 0.40f)));
+  glUniform3fv(mu_.lightDir, 1, glm::value_ptr(kLightDir));
+  glUniform3fv(mu_.sky, 1, glm::value_ptr(kAmbientSky));
+  glUniform3fv(mu_.ground, 1, glm::value_ptr(kAmbientGround));
+  glUseProgram(sphereProgram_);
+  glUniformMatrix4fv(spu_.view, 1, GL_FALSE, glm::value_ptr(view));
+  glUniformMatrix4fv(spu_.projection, 1, GL_FALSE, glm::value_ptr(projection));
+  glUniform3fv(spu_.lightDir, 1, glm::value_ptr(kLightDir));
+  glUniform3fv(spu_.sky, 1, glm::value_ptr(kAmbientSky));
+  glUniform3fv(spu_.ground, 1, glm::value_ptr(kAmbientGround));
+
+  // Opaque: cylinders (back faces culled), then sphere impostors with alpha-to-coverage edges.
   glDisable(GL_BLEND);
-  drawBatch(opaqueSpheres_);
+  glEnable(GL_CULL_FACE);
+  glUseProgram(meshProgram_);
   drawBatch(opaqueCylinders_);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  glUseProgram(sphereProgram_);
+  drawBatch(opaqueSpheres_);
+  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+
+  // Translucent ghosts and markers over them.
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  glEnable(GL_CULL_FACE);
+  glUseProgram(meshProgram_);
   drawBatch(ghostCylinders_);
+  glDisable(GL_CULL_FACE);
+  glUseProgram(sphereProgram_);
   drawBatch(ghostSpheres_);
   glDisable(GL_BLEND);
-  glBindVertexArray(0);
 }
 
 }  // namespace mm::render

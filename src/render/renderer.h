@@ -47,9 +47,8 @@ class Renderer {
  private:
   struct Batch {
     GLuint vao = 0, buffer = 0;
-    size_t capacity = 0;  // instances the buffer holds
-    GLsizei indexCount = 0;
-    bool cylinder = false;
+    size_t capacity = 0;    // instances the buffer holds
+    GLsizei indexCount = 0;  // 0: sphere impostors (4-vertex strips)
     std::vector<Instance> items;
   };
   struct Mesh {
@@ -59,27 +58,39 @@ class Renderer {
 
   Renderer() = default;
   Status init();
-  void initBatch(Batch& batch, const Mesh& mesh, bool cylinder);
+  Status initShadowTarget();
+  void initBatch(Batch& batch, const Mesh* mesh);
   void upload(GLuint buffer, size_t& capacity, const void* data, size_t count, size_t stride);
   void collect(const Scene& scene);
+  void drawShadowTexture();
+  void drawBackdrop(const Scene& scene, float aspect);
+  void drawFloorShadow(const Scene& scene, const glm::mat4& viewProj);
+  void drawFigures(const Scene& scene, const glm::mat4& view, const glm::mat4& projection);
   void drawBatch(Batch& batch);
 
-  GLuint meshProgram_ = 0, backdropProgram_ = 0, shadowProgram_ = 0;
-  GLuint emptyVao_ = 0, shadowVao_ = 0, shadowBuffer_ = 0;
+  GLuint meshProgram_ = 0, sphereProgram_ = 0, backdropProgram_ = 0, shadowProgram_ = 0, floorShadowProgram_ = 0;
+  GLuint emptyVao_ = 0, shadowVao_ = 0, shadowBuffer_ = 0, shadowFbo_ = 0, shadowTexture_ = 0;
   size_t shadowCapacity_ = 0;
-  Mesh sphere_, cylinder_;
+  Mesh cylinder_;
   Batch opaqueSpheres_, opaqueCylinders_, ghostSpheres_, ghostCylinders_;
   std::vector<glm::vec4> blobs_;  // x, z, radius, strength
+  glm::vec4 shadowRect_{0.0f, 0.0f, 1.0f, 1.0f};  // x0, z0, 1 / width, 1 / depth
   FrameStats stats_;
 
   struct MeshUniforms {
     GLint viewProj, cylinder, eye, lightDir, sky, ground;
   } mu_{};
+  struct SphereUniforms {
+    GLint view, projection, lightDir, sky, ground;
+  } spu_{};
   struct BackdropUniforms {
-    GLint invViewProj, viewProj, eye, floorHeight, tile, drawFloor, skyTop, skyHorizon, floorLight, floorDark, fade;
+    GLint right, up, forward, eye, floorHeight, tile, drawFloor, skyTop, skyHorizon, floorLight, floorDark, fade;
   } bu_{};
+  struct FloorShadowUniforms {
+    GLint viewProj, rect, floorHeight, shadow;
+  } fsu_{};
   struct ShadowUniforms {
-    GLint viewProj, floorHeight, apply;
+    GLint rect;
   } su_{};
 };
 

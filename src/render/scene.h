@@ -55,7 +55,7 @@ struct Style {
   glm::vec3 floorDark{0.82f, 0.83f, 0.84f};
   float tileMetres = 0.5f;
   float floorHeight = 0.0f;
-  float shadowStrength = 0.55f;  // 0 = no contact shadows
+  float shadowStrength = 0.7f;   // 0 = no contact shadows
   bool drawFloor = true;
 };
 

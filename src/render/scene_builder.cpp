@@ -121,9 +121,23 @@ bool sceneBounds(const Scene& scene, glm::vec3& lo, glm::vec3& hi) {
 }
 
 void frameScene(Scene& scene, float aspect, float margin) {
-  glm::vec3 lo, hi;
-  if (!sceneBounds(scene, lo, hi)) return;
-  frameBox(scene.camera, lo, hi, aspect, margin);
+  std::vector<glm::vec3> points;
+  float radius = 0.0f;
+  for (const Figure& f : scene.figures) {
+    radius = std::max(radius, std::max(f.jointRadius, f.headPoint >= 0 ? f.headRadius : 0.0f));
+    float lowest = 1e30f;
+    for (const glm::vec3& p : f.points) {
+      points.push_back(p + f.offset);
+      lowest = std::min(lowest, p.y + f.offset.y);
+    }
+    // Keep the floor just under the feet in view, for the contact shadow.
+    if (scene.style.drawFloor && !f.points.empty() && lowest > scene.style.floorHeight)
+      for (const glm::vec3& p : f.points)
+        if (p.y + f.offset.y - lowest < 0.05f) points.push_back(glm::vec3(p.x + f.offset.x, scene.style.floorHeight, p.z + f.offset.z));
+  }
+  for (const Trail& t : scene.trails) points.insert(points.end(), t.points.begin(), t.points.end());
+  for (const Marker& m : scene.markers) points.push_back(m.position);
+  framePoints(scene.camera, points, radius, aspect, margin);
 }
 
 }  // namespace mm::render

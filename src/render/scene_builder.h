@@ -37,6 +37,6 @@ Trail jointTrail(const Skeleton& skeleton, const Motion& motion, int joint, int 
 bool sceneBounds(const Scene& scene, glm::vec3& lo, glm::vec3& hi);
 
 // Frames the camera on the scene's bounds at its current yaw and pitch.
-void frameScene(Scene& scene, float aspect, float margin = 1.12f);
+void frameScene(Scene& scene, float aspect, float margin = 1.08f);
 
 }  // namespace mm::render
