@@ -13,5 +13,7 @@ struct CommandContext {
 void addCommands(CLI::App& app, CommandContext& ctx);
 
 void addManifestCommand(CLI::App& app, CommandContext& ctx);
+// `modemorph render`: PNG screenshots of a clip, offscreen (cmd_render.cpp).
+void addRenderCommand(CLI::App& app, CommandContext& ctx);
 
 }  // namespace mm::app

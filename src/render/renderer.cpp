@@ -13,7 +13,6 @@ namespace {
 
 constexpr size_t kInitialInstances = 2048;
 constexpr int kShadowTextureSize = 256;
-const glm::vec3 kLightDir = glm::normalize(glm::vec3(0.35f, 0.85f, 0.45f));
 const glm::vec3 kAmbientSky(0.80f, 0.86f, 0.95f);
 const glm::vec3 kAmbientGround(0.45f, 0.42f, 0.40f);
 
@@ -261,7 +260,10 @@ void Renderer::drawBatch(Batch& batch) {
 
 void Renderer::drawFigures(const Scene& scene, const glm::mat4& view, const glm::mat4& projection) {
   const glm::mat4 viewProj = projection * view;
-  const glm::vec3 eye = scene.camera.eye();
+  const Camera& cam = scene.camera;
+  const glm::vec3 eye = cam.eye();
+  // Key light from above, over the viewer's left shoulder, so the visible side is always lit.
+  const glm::vec3 kLightDir = glm::normalize(-0.55f * cam.forward() - 0.45f * cam.right() + 0.9f * glm::vec3(0, 1, 0));
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glUseProgram(meshProgram_);

@@ -44,7 +44,7 @@ void sizeFigure(Figure& figure, double heightMetres) {
   const float h = static_cast<float>(std::clamp(heightMetres, 0.3, 3.0));
   figure.boneRadius = 0.0125f * h;
   figure.jointRadius = 0.0175f * h;
-  figure.headRadius = 0.055f * h;
+  figure.headRadius = 0.046f * h;
 }
 
 Figure figureAtFrame(const Skeleton& skeleton, const Motion& motion, int frame, glm::vec3 colour) {

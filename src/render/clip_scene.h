@@ -1,0 +1,43 @@
+// Scenes of a clip for screenshots (the `render` command, golden images): one figure at a frame, with optional
+// onion skin, joint trails and foot-contact markers, and a camera framed on the clip.
+#pragma once
+
+#include <vector>
+
+#include "core/motion.h"
+#include "core/skeleton.h"
+#include "render/scene.h"
+
+namespace mm::render {
+
+struct ClipSceneOptions {
+  glm::vec3 colour = kRed;
+  glm::vec3 offset{0.0f};
+  int onion = 0;        // past and future ghosts on each side
+  int onionStep = 12;   // frames between ghosts
+  std::vector<int> trailJoints;  // joints whose path is drawn over the trail window
+  int trailFrames = 120;         // trail window: frames before (and after) the current one
+  bool contacts = false;         // green discs under feet that touch the floor
+};
+
+// Appends the figure of `frame` and its extras to `scene` (the camera is not touched).
+void addClipFrame(Scene& scene, const Skeleton& skeleton, const Motion& motion, int frame,
+                  const ClipSceneOptions& options);
+
+// Foot contacts at `frame`: every foot or toe segment end (joint names containing "foot" or "toe") lower than
+// `heightMetres` above the floor and slower than `speed` m/s horizontally gets a marker.
+void addFootContacts(Scene& scene, const Skeleton& skeleton, const Motion& motion, int frame, glm::vec3 offset,
+                     double heightMetres = 0.06, double speed = 0.6);
+
+// Frames the camera (keeping yaw and pitch) on the figure's poses over frames [first, last] (sampled), so a
+// fixed camera holds the whole range; aspect = width / height.
+void frameClip(Scene& scene, const Skeleton& skeleton, const Motion& motion, int first, int last, float aspect);
+
+// The heading the figure faces at `frame`, as a camera yaw in degrees that looks at its front (from the hips:
+// lfemur/rfemur, LeftUpLeg/RightUpLeg, LeftHip/RightHip); 0 when the skeleton has no such joints.
+float frontYawDegrees(const Skeleton& skeleton, const Motion& motion, int frame);
+
+// World position of the root joint at `frame`.
+glm::vec3 rootPosition(const Skeleton& skeleton, const Motion& motion, int frame);
+
+}  // namespace mm::render
