@@ -19,4 +19,10 @@ inline constexpr double kProjectedError = 1e-7;   // sqrt(1 - |G|^2/|X|^2): canc
 inline constexpr double kHooiFitSlack = 1e-12;     // HOOI fit may not drop by more than round-off per sweep
 inline constexpr double kSynthesisCell = 1e-12;    // one-hot synthesis vs the reconstructed cell, relative
 
+// Renderer (golden images, OSMesa + llvmpipe): a pixel differs when a channel moves by more than the threshold;
+// an image matches when at most this share of its pixels differ (llvmpipe is bit-identical run to run; this
+// absorbs a few anti-aliased edge pixels across Mesa builds).
+inline constexpr int kGoldenChannelThreshold = 24;    // of 255
+inline constexpr double kGoldenDifferingShare = 0.002;  // 0.2 % of the pixels
+
 }  // namespace mm::test
