@@ -1,10 +1,13 @@
-// Offscreen frames at 1280x720 (OSMesa + llvmpipe, 4x MSAA, read back every frame) with 1, 6 and 20 walking
-// skeletons, beside an empty frame (clear + read back) in the same run. Goal: 6 skeletons <= 2x the empty frame.
-// The skeleton is hand-made (tests/render/test_figures.h), 25 joints like a CMU/HDM05 ASF skeleton minus fingers.
+// Offscreen frames at 1280x720 (OSMesa + llvmpipe, read back every frame) with 1, 6 and 20 walking skeletons,
+// beside an empty frame (clear + resolve + read back) in the same run, with 4x MSAA (the default target) and
+// without. Goal: 6 skeletons <= 2x the empty frame. The skeleton is hand-made (tests/render/test_figures.h,
+// 19 joints + tips = 26 points, 25 bones; a CMU ASF skeleton has 31 joints), animated every frame.
+// Run: build/bench/render_bench   (single-threaded llvmpipe, CPU cost only: LP_NUM_THREADS=0 build/bench/render_bench)
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 
 #include "../tests/render/test_figures.h"
 #include "render/offscreen.h"
@@ -14,39 +17,43 @@ namespace {
 
 constexpr int kWidth = 1280, kHeight = 720;
 
-mm::render::Offscreen* offscreen() {
-  static auto o = mm::render::Offscreen::create(kWidth, kHeight, std::getenv("SAMPLES") ? std::atoi(std::getenv("SAMPLES")) : 4);
-  if (!o) {
-    std::fprintf(stderr, "render_bench: %s\n", o.error().what().c_str());
-    std::exit(3);
+mm::render::Offscreen* offscreen(int samples) {
+  static std::map<int, std::unique_ptr<mm::render::Offscreen>> cache;
+  auto& slot = cache[samples];
+  if (!slot) {
+    auto o = mm::render::Offscreen::create(kWidth, kHeight, samples);
+    if (!o) {
+      std::fprintf(stderr, "render_bench: %s\n", o.error().what().c_str());
+      std::exit(3);
+    }
+    slot = std::move(*o);
   }
-  return o->get();
+  return slot.get();
 }
 
 void BM_EmptyFrame(benchmark::State& state) {
-  mm::render::Offscreen* o = offscreen();
+  mm::render::Offscreen* o = offscreen(static_cast<int>(state.range(0)));
   mm::render::Style style;
   for (auto _ : state) {
     if (!o->renderEmpty(style).ok()) state.SkipWithError("render failed");
     benchmark::DoNotOptimize(o->image().pixels.data());
   }
 }
-BENCHMARK(BM_EmptyFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EmptyFrame)->ArgName("samples")->Arg(4)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Skeletons(benchmark::State& state) {
-  mm::render::Offscreen* o = offscreen();
   const int count = static_cast<int>(state.range(0));
+  mm::render::Offscreen* o = offscreen(static_cast<int>(state.range(1)));
   const mm::Skeleton skeleton = mm::render::test::handMadeSkeleton();
   const mm::Motion motion = mm::render::test::handMadeWalk(skeleton, 120);
   mm::render::Scene scene;
   for (int i = 0; i < count; ++i) {
     scene.figures.push_back(mm::render::figureAtFrame(skeleton, motion, 0, mm::render::kOrange));
-    scene.figures.back().offset = glm::vec3(0.8f * static_cast<float>(i % 5 - 2), 0.0f, -1.2f * static_cast<float>(i / 5));
+    scene.figures.back().offset =
+        glm::vec3(0.8f * static_cast<float>(i % 5 - 2), 0.0f, -1.2f * static_cast<float>(i / 5));
   }
   scene.figures.front().colour = mm::render::kRed;
   mm::render::frameScene(scene, o->aspect());
-  if (std::getenv("NOFLOOR")) scene.style.drawFloor = false;
-  if (std::getenv("NOSHADOW")) scene.style.shadowStrength = 0;
   mm::Pose pose;
   int frame = 0;
   for (auto _ : state) {
@@ -63,7 +70,11 @@ void BM_Skeletons(benchmark::State& state) {
   state.counters["instances"] = o->renderer().stats().opaqueInstances;
   state.counters["buffer_growths"] = o->renderer().stats().bufferGrowths;
 }
-BENCHMARK(BM_Skeletons)->Arg(1)->Arg(6)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Skeletons)
+    ->ArgNames({"skeletons", "samples"})
+    ->ArgsProduct({{1, 6, 20}, {4, 0}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

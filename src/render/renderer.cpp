@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/gl_util.h"
@@ -37,6 +38,8 @@ Renderer::~Renderer() {
   const GLuint vaos[2] = {emptyVao_, shadowVao_};
   glDeleteVertexArrays(2, vaos);
   glDeleteFramebuffers(1, &shadowFbo_);
+  glDeleteFramebuffers(1, &backdropFbo_);
+  glDeleteRenderbuffers(1, &backdropColour_);
   glDeleteTextures(1, &shadowTexture_);
 }
 
@@ -173,9 +176,8 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   drawShadowTexture();
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
   glViewport(0, 0, width, height);
-  clear(scene.style);
   const glm::mat4 view = scene.camera.view(), projection = scene.camera.projection(aspect);
-  drawBackdrop(scene, aspect);
+  drawCachedBackdrop(scene, width, height, static_cast<GLuint>(target));
   drawFloorShadow(scene, projection * view);
   drawFigures(scene, view, projection);
   glBindVertexArray(0);
@@ -198,6 +200,68 @@ void Renderer::drawShadowTexture() {
   glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(blobs_.size()));
   glBlendEquation(GL_FUNC_ADD);
   glDisable(GL_BLEND);
+}
+
+namespace {
+bool sameBytes(const void* a, const void* b, size_t n) { return std::memcmp(a, b, n) == 0; }
+}  // namespace
+
+bool Renderer::backdropCacheValid(const Scene& scene, int width, int height, int samples) const {
+  const BackdropKey& k = backdropKey_;
+  const Camera& c = scene.camera;
+  const Style& s = scene.style;
+  return k.width == width && k.height == height && k.samples == samples && k.camera.yawDegrees == c.yawDegrees &&
+         k.camera.pitchDegrees == c.pitchDegrees && k.camera.distance == c.distance && k.camera.target == c.target &&
+         k.camera.fovYDegrees == c.fovYDegrees && k.camera.nearPlane == c.nearPlane &&
+         k.camera.farPlane == c.farPlane && sameBytes(&k.style.skyTop, &s.skyTop, sizeof(glm::vec3) * 4) &&
+         k.style.tileMetres == s.tileMetres && k.style.floorHeight == s.floorHeight &&
+         k.style.drawFloor == s.drawFloor;
+}
+
+void Renderer::drawCachedBackdrop(const Scene& scene, int width, int height, GLuint target) {
+  const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  if (backdropCacheBroken_) {
+    clear(scene.style);
+    drawBackdrop(scene, aspect);
+    return;
+  }
+  if (!backdropCacheValid(scene, width, height, samples)) {
+    if (backdropKey_.width != width || backdropKey_.height != height || backdropKey_.samples != samples) {
+      if (backdropFbo_ == 0) glGenFramebuffers(1, &backdropFbo_);
+      if (backdropColour_ == 0) glGenRenderbuffers(1, &backdropColour_);
+      glBindRenderbuffer(GL_RENDERBUFFER, backdropColour_);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+      glBindFramebuffer(GL_FRAMEBUFFER, backdropFbo_);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, backdropColour_);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        backdropCacheBroken_ = true;
+        glBindFramebuffer(GL_FRAMEBUFFER, target);
+        drawCachedBackdrop(scene, width, height, target);
+        return;
+      }
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, backdropFbo_);
+    glViewport(0, 0, width, height);
+    drawBackdrop(scene, aspect);
+    ++stats_.backdropRedraws;
+    backdropKey_ = {scene.camera, scene.style, width, height, samples};
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, backdropFbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(0, 0, width, height);
+  if (!drainGlErrors().empty()) {  // e.g. a window whose sample layout cannot take the copy
+    backdropCacheBroken_ = true;
+    clear(scene.style);
+    drawBackdrop(scene, aspect);
+    return;
+  }
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_DEPTH_BUFFER_BIT);
 }
 
 void Renderer::drawBackdrop(const Scene& scene, float aspect) {

@@ -27,6 +27,7 @@ struct FrameStats {
   int translucentInstances = 0;
   int shadowBlobs = 0;
   int bufferGrowths = 0;  // buffer re-allocations so far (0 after warm-up in a steady scene)
+  int backdropRedraws = 0;  // times the sky and floor were shaded (the rest of the frames copy the cache)
 };
 
 class Renderer {
@@ -64,6 +65,10 @@ class Renderer {
   void collect(const Scene& scene);
   void drawShadowTexture();
   void drawBackdrop(const Scene& scene, float aspect);
+  // Draws the backdrop through a cache: re-rendered only when the camera, style, size or samples change,
+  // else copied (glBlitFramebuffer) into the bound target. Falls back to drawing when the copy is impossible.
+  void drawCachedBackdrop(const Scene& scene, int width, int height, GLuint target);
+  bool backdropCacheValid(const Scene& scene, int width, int height, int samples) const;
   void drawFloorShadow(const Scene& scene, const glm::mat4& viewProj);
   void drawFigures(const Scene& scene, const glm::mat4& view, const glm::mat4& projection);
   void drawBatch(Batch& batch);
@@ -76,6 +81,15 @@ class Renderer {
   std::vector<glm::vec4> blobs_;  // x, z, radius, strength
   glm::vec4 shadowRect_{0.0f, 0.0f, 1.0f, 1.0f};  // x0, z0, 1 / width, 1 / depth
   FrameStats stats_;
+  // Backdrop cache: a framebuffer like the target holding the last sky + floor, and what it was drawn for.
+  struct BackdropKey {
+    Camera camera;
+    Style style;
+    int width = 0, height = 0, samples = -1;
+  };
+  GLuint backdropFbo_ = 0, backdropColour_ = 0;
+  BackdropKey backdropKey_;
+  bool backdropCacheBroken_ = false;
 
   struct MeshUniforms {
     GLint viewProj, cylinder, eye, lightDir, sky, ground;
