@@ -1,7 +1,7 @@
 // Offscreen frames at 1280x720 (OSMesa + llvmpipe, read back every frame) with 1, 6 and 20 walking skeletons,
 // beside an empty frame (clear + resolve + read back) in the same run, with 4x MSAA (the default target) and
 // without. Goal: 6 skeletons <= 2x the empty frame. The skeleton is hand-made (tests/render/test_figures.h,
-// 19 joints + tips = 26 points, 25 bones; a CMU ASF skeleton has 31 joints), animated every frame.
+// 21 joints + tips = 27 spheres, 25 bones; a CMU ASF skeleton has 31 joints), animated every frame.
 // Run: build/bench/render_bench   (single-threaded llvmpipe, CPU cost only: LP_NUM_THREADS=0 build/bench/render_bench)
 #include <benchmark/benchmark.h>
 
