@@ -34,6 +34,7 @@ mm::render::Offscreen* offscreen(int samples) {
 void BM_EmptyFrame(benchmark::State& state) {
   mm::render::Offscreen* o = offscreen(static_cast<int>(state.range(0)));
   mm::render::Style style;
+  (void)o->renderEmpty(style);  // warm-up: llvmpipe compiles shader variants on first use
   for (auto _ : state) {
     if (!o->renderEmpty(style).ok()) state.SkipWithError("render failed");
     benchmark::DoNotOptimize(o->image().pixels.data());
@@ -56,6 +57,7 @@ void BM_Skeletons(benchmark::State& state) {
   mm::render::frameScene(scene, o->aspect());
   mm::Pose pose;
   int frame = 0;
+  (void)o->render(scene);  // warm-up: shader variants, the backdrop cache
   for (auto _ : state) {
     // Animate: every figure gets a new pose each frame (figureFromPose reuses the figure's storage).
     for (int i = 0; i < count; ++i) {
