@@ -9,6 +9,7 @@ void addCommands(CLI::App& app, CommandContext& ctx) {
   addDtwCommand(app, ctx);
   addFeaturesCommand(app, ctx);
   addInfoCommand(app, ctx);
+  addRenderCommand(app, ctx);
 }
 
 }  // namespace mm::app

@@ -19,5 +19,7 @@ void addDtwCommand(CLI::App& app, CommandContext& ctx);
 void addFeaturesCommand(CLI::App& app, CommandContext& ctx);
 // One function per sub-command (cmd_<name>.cpp).
 void addInfoCommand(CLI::App& app, CommandContext& ctx);  // modemorph info
+// `modemorph render`: PNG screenshots of a clip, offscreen (cmd_render.cpp).
+void addRenderCommand(CLI::App& app, CommandContext& ctx);
 
 }  // namespace mm::app

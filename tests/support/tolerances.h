@@ -36,4 +36,10 @@ inline constexpr double kStyledFootFloorMetres = 0.09;   // the same for the sty
 inline constexpr double kAsfRoundTripMetres = 1e-9;      // joint positions through writeAsf -> parseAsf
 inline constexpr double kAsfRoundTripRotation = 1e-12;   // axis matrices (entries) through writeAsf -> parseAsf
 
+// Renderer (golden images, OSMesa + llvmpipe): a pixel differs when a channel moves by more than the threshold;
+// an image matches when at most this share of its pixels differ (llvmpipe is bit-identical run to run; this
+// absorbs a few anti-aliased edge pixels across Mesa builds).
+inline constexpr int kGoldenChannelThreshold = 24;    // of 255
+inline constexpr double kGoldenDifferingShare = 0.002;  // 0.2 % of the pixels
+
 }  // namespace mm::test
