@@ -42,7 +42,7 @@ bool hasLength(const Joint& j) {
   return std::find(j.channels.begin(), j.channels.end(), Channel::kL) != j.channels.end();
 }
 
-Status checkMotion(const Skeleton& s, const Motion& m) {
+Status checkInput(const Skeleton& s, const Motion& m) {
   if (s.joints.empty()) return makeError("the skeleton has no joints");
   if (m.values.cols() != s.dofCount())
     return makeError("motion has " + std::to_string(m.values.cols()) + " values per frame, the skeleton " +
@@ -69,7 +69,7 @@ void putEuler(const Eigen::Matrix3d& r, const std::array<int, 3>& axes, const Jo
 }  // namespace
 
 Result<BvhClip> asfToBvh(const Skeleton& asf, const Motion& motion) {
-  if (auto s = checkMotion(asf, motion); !s) return s.error();
+  if (auto s = checkInput(asf, motion); !s) return s.error();
   BvhClip out;
   Skeleton& b = out.skeleton;
   b.name = asf.name;
@@ -118,7 +118,7 @@ Result<BvhClip> asfToBvh(const Skeleton& asf, const Motion& motion) {
 }
 
 Result<BvhClip> bvhToAsf(const Skeleton& bvh, const Motion& motion) {
-  if (auto s = checkMotion(bvh, motion); !s) return s.error();
+  if (auto s = checkInput(bvh, motion); !s) return s.error();
   if (bvh.convention != EulerConvention::kFirstOutermost)
     return makeError("bvhToAsf expects a BVH skeleton (first listed rotation outermost)");
   for (const Joint& j : bvh.joints)
