@@ -13,5 +13,6 @@ struct CommandContext {
 void addCommands(CLI::App& app, CommandContext& ctx);
 
 void addManifestCommand(CLI::App& app, CommandContext& ctx);
+void addConvertCommand(CLI::App& app, CommandContext& ctx);  // cmd_convert.cpp
 
 }  // namespace mm::app

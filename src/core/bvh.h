@@ -16,18 +16,13 @@
 #include <string>
 #include <string_view>
 
+#include "core/clip_io.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/motion.h"
 #include "core/skeleton.h"
 
 namespace mm {
-
-// A skeleton with its motion, as read from one BVH file.
-struct BvhClip {
-  Skeleton skeleton;
-  Motion motion;
-};
 
 enum class BvhPositions {
   kAbsolute,     // position channels give the joint's position in its parent frame (replace OFFSET): default
@@ -40,8 +35,8 @@ struct BvhReadOptions {
 };
 
 // Parses BVH text. `fileName` is used in error messages only. Errors name file:line:column and what was expected.
-Result<BvhClip> parseBvh(std::string_view text, const std::string& fileName, const BvhReadOptions& options = {});
-Result<BvhClip> loadBvh(const std::filesystem::path& path, const BvhReadOptions& options = {});
+Result<Clip> parseBvh(std::string_view text, const std::string& fileName, const BvhReadOptions& options = {});
+Result<Clip> loadBvh(const std::filesystem::path& path, const BvhReadOptions& options = {});
 
 struct BvhWriteOptions {
   double metresToUnit = 100.0;  // lengths are written in this unit per metre (centimetres by default)

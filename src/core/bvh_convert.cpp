@@ -68,9 +68,9 @@ void putEuler(const Eigen::Matrix3d& r, const std::array<int, 3>& axes, const Jo
 
 }  // namespace
 
-Result<BvhClip> asfToBvh(const Skeleton& asf, const Motion& motion) {
+Result<Clip> asfToBvh(const Skeleton& asf, const Motion& motion) {
   if (auto s = checkInput(asf, motion); !s) return s.error();
-  BvhClip out;
+  Clip out;
   Skeleton& b = out.skeleton;
   b.name = asf.name;
   b.convention = EulerConvention::kFirstOutermost;
@@ -117,35 +117,81 @@ Result<BvhClip> asfToBvh(const Skeleton& asf, const Motion& motion) {
   return out;
 }
 
-Result<BvhClip> bvhToAsf(const Skeleton& bvh, const Motion& motion) {
+namespace {
+
+// An ASF bone name: blanks, commas and parentheses (separators in ASF) become '_'; unique among `taken`.
+std::string asfName(std::string name, const Skeleton& taken) {
+  for (char& c : name)
+    if (c == ' ' || c == '\t' || c == ',' || c == '(' || c == ')') c = '_';
+  if (name.empty()) name = "joint";
+  std::string out = name;
+  for (int k = 2; taken.findJoint(out) >= 0; ++k) out = name + "_" + std::to_string(k);
+  return out;
+}
+
+}  // namespace
+
+Result<Clip> bvhToAsf(const Skeleton& bvh, const Motion& motion) {
   if (auto s = checkInput(bvh, motion); !s) return s.error();
   if (bvh.convention != EulerConvention::kFirstOutermost)
     return makeError("bvhToAsf expects a BVH skeleton (first listed rotation outermost)");
   for (const Joint& j : bvh.joints)
     if (hasLength(j)) return makeError("joint '" + j.name + "' has a length channel, which BVH skeletons do not have");
-  BvhClip out;
+  constexpr double kSamePoint = 1e-9;  // metres
+  const int n = bvh.jointCount();
+  Clip out;
   Skeleton& a = out.skeleton;
   a.name = bvh.name;
   a.convention = EulerConvention::kFirstInnermost;
   a.lengthToMetres = bvh.lengthToMetres;
   a.sourceAnglesInDegrees = true;
-  for (const Joint& src : bvh.joints) {
+  std::vector<int> newIndex(static_cast<size_t>(n), -1);
+  std::vector<int> source;  // per new joint: its BVH joint, or -1 for an inserted link bone
+  // The root sits at the origin and moves by TX TY TZ (its OFFSET folded into them); its children start at one
+  // point: 0 if one of them is there, else the first child's offset.
+  const std::vector<int> rootKids = bvh.children(0);
+  Eigen::Vector3d rootPoint = Eigen::Vector3d::Zero();
+  if (!rootKids.empty()) rootPoint = bvh.joints[static_cast<size_t>(rootKids[0])].offset;
+  for (int k : rootKids)
+    if (bvh.joints[static_cast<size_t>(k)].offset.norm() <= kSamePoint) rootPoint.setZero();
+  for (int i = 0; i < n; ++i) {
+    const Joint& src = bvh.joints[static_cast<size_t>(i)];
     Joint j;
-    j.name = src.name;
-    j.parent = src.parent;
-    j.offset = src.offset;
-    j.tip = src.tip;
-    if (hasTranslation(src)) j.channels = {Channel::kTx, Channel::kTy, Channel::kTz};
+    j.name = asfName(src.name, a);
+    j.tip = i == 0 ? Eigen::Vector3d::Zero() : src.tip;  // an ASF root has no segment
     std::vector<Channel> rot;
     for (Channel c : src.channels)
       if (isRotation(c)) rot.push_back(c);
     const bool fixedRotation = !src.axis.isIdentity(0.0) || !src.rest.isIdentity(0.0);
-    if (rot.size() == 3 || (fixedRotation && !rot.empty()) || (fixedRotation && src.parent < 0)) {
-      for (Channel c : {Channel::kRx, Channel::kRy, Channel::kRz}) j.channels.push_back(c);
+    if (i == 0) {
+      j.channels = {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRx, Channel::kRy, Channel::kRz};
     } else {
-      j.channels.insert(j.channels.end(), rot.rbegin(), rot.rend());  // same matrix under the ASF convention
+      if (hasTranslation(src)) j.channels = {Channel::kTx, Channel::kTy, Channel::kTz};
+      if (rot.size() == 3 || fixedRotation) {
+        for (Channel c : {Channel::kRx, Channel::kRy, Channel::kRz}) j.channels.push_back(c);
+      } else {
+        j.channels.insert(j.channels.end(), rot.rbegin(), rot.rend());  // same matrix under the ASF convention
+      }
+      // ASF bones chain tip to origin: a joint elsewhere hangs from a dof-less link bone that reaches it.
+      int parent = newIndex[static_cast<size_t>(src.parent)];
+      const Eigen::Vector3d start = src.parent == 0 ? rootPoint : bvh.joints[static_cast<size_t>(src.parent)].tip;
+      j.offset = src.offset;
+      if ((src.offset - start).norm() > kSamePoint) {
+        Joint link;
+        link.name = asfName(j.name + "_link", a);
+        link.parent = parent;
+        link.offset = start;
+        link.tip = src.offset - start;
+        a.joints.push_back(std::move(link));
+        source.push_back(-1);
+        parent = a.jointCount() - 1;
+        j.offset = src.offset - start;
+      }
+      j.parent = parent;
     }
+    newIndex[static_cast<size_t>(i)] = a.jointCount();
     a.joints.push_back(std::move(j));
+    source.push_back(i);
   }
   a.assignDofIndices();
 
@@ -157,22 +203,25 @@ Result<BvhClip> bvhToAsf(const Skeleton& bvh, const Motion& motion) {
     const double* in = motion.values.row(f).data();
     double* row = m.values.row(f).data();
     const double* prev = f > 0 ? m.values.row(f - 1).data() : nullptr;
-    for (size_t i = 0; i < bvh.joints.size(); ++i) {
-      const Joint& src = bvh.joints[i];
-      const Joint& j = a.joints[i];
-      const int ji = static_cast<int>(i);
+    for (int ai = 0; ai < a.jointCount(); ++ai) {
+      const int si = source[static_cast<size_t>(ai)];
+      if (si < 0) continue;
+      const Joint& src = bvh.joints[static_cast<size_t>(si)];
+      const Joint& j = a.joints[static_cast<size_t>(ai)];
       if (hasTranslation(j)) {
-        const Eigen::Vector3d t = src.axis * channelTranslation(bvh, ji, in);
+        Eigen::Vector3d t = src.axis * channelTranslation(bvh, si, in);
+        if (si == 0) t += src.offset;
         for (int k = 0; k < 3; ++k) row[j.firstDof + k] = t[k];
       }
       const int nrot = static_cast<int>(std::count_if(j.channels.begin(), j.channels.end(), isRotation));
       if (nrot == 3) {
-        putEuler(localRotation(bvh, ji, in), kZyx, j, prev, row);  // M = Rz * Ry * Rx: dof rx ry rz
+        putEuler(localRotation(bvh, si, in), kZyx, j, prev, row);  // M = Rz * Ry * Rx: dof rx ry rz
       } else {
         for (size_t k = 0; k < j.channels.size(); ++k) {  // copy each rotation value to its axis' slot
           if (!isRotation(j.channels[k])) continue;
           for (size_t q = 0; q < src.channels.size(); ++q)
-            if (src.channels[q] == j.channels[k]) row[j.firstDof + static_cast<int>(k)] = in[src.firstDof + static_cast<int>(q)];
+            if (src.channels[q] == j.channels[k])
+              row[j.firstDof + static_cast<int>(k)] = in[src.firstDof + static_cast<int>(q)];
         }
       }
     }

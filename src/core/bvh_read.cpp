@@ -110,7 +110,7 @@ struct Parser {
   Scanner sc;
   const BvhReadOptions& opt;
   size_t textSize;
-  BvhClip clip;
+  Clip clip;
 
   Result<Ok> expect(std::string_view word, const char* what) {
     const std::string_view t = sc.next();
@@ -324,7 +324,7 @@ Status Parser::motion() {
 
 }  // namespace
 
-Result<BvhClip> parseBvh(std::string_view text, const std::string& fileName, const BvhReadOptions& options) {
+Result<Clip> parseBvh(std::string_view text, const std::string& fileName, const BvhReadOptions& options) {
   if (!(options.lengthToMetres > 0) || !std::isfinite(options.lengthToMetres))
     return makeError(fileName, 0, 0, "the BVH length unit must be a positive number of metres");
   Parser p{Scanner(text, fileName), options, text.size(), {}};
@@ -336,7 +336,7 @@ Result<BvhClip> parseBvh(std::string_view text, const std::string& fileName, con
   return std::move(p.clip);
 }
 
-Result<BvhClip> loadBvh(const std::filesystem::path& path, const BvhReadOptions& options) {
+Result<Clip> loadBvh(const std::filesystem::path& path, const BvhReadOptions& options) {
   auto text = readFile(path);
   if (!text) return text.error();
   return parseBvh(*text, path.string(), options);

@@ -2,6 +2,7 @@
 
 #include "core/amc.h"
 #include "core/asf.h"
+#include "core/bvh.h"
 #include "core/skeleton_builder.h"
 
 namespace mm {
@@ -95,8 +96,12 @@ Result<Clip> loadAnyClip(const fs::path& first, const std::optional<fs::path>& s
     if (!asf) return asf.error();
     return loadAsfAmc(*asf, first, fps);
   }
+  if (ext == ".bvh") {
+    if (second) return makeError(second->string(), 0, 0, "a BVH file holds its own skeleton; give it alone");
+    return loadBvh(first);  // the file's own frame rate; lengths in centimetres (see bvh.h)
+  }
   return makeError(first.string(), 0, 0,
-                   "unsupported extension '" + ext + "'; expected .asf (with an optional .amc) or .amc");
+                   "unsupported extension '" + ext + "'; expected .asf (with an optional .amc), .amc or .bvh");
 }
 
 }  // namespace mm

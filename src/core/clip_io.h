@@ -31,7 +31,8 @@ Status saveAsf(const std::filesystem::path& path, const Skeleton& skeleton, cons
 Result<std::filesystem::path> pairedAsf(const std::filesystem::path& amcPath);
 
 // Loads a clip by extension: "x.asf" (skeleton only, or with `second` = its AMC), "x.amc" (its ASF found by
-// pairedAsf, or given as `second`). Other extensions: an "unsupported extension" error.
+// pairedAsf, or given as `second`), "x.bvh" (alone; its own frame rate, centimetres: loadBvh).
+// Other extensions: an "unsupported extension" error.
 Result<Clip> loadAnyClip(const std::filesystem::path& first, const std::optional<std::filesystem::path>& second,
                          double fps = 120.0);
 

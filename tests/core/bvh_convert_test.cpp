@@ -148,19 +148,55 @@ TEST(BvhConvert, TwoRotationBvhJointsKeepTheirValues) {
   s.convention = EulerConvention::kFirstOutermost;
   Joint r;
   r.name = "root";
-  r.channels = {Channel::kRx, Channel::kRz};
-  r.tip = {0, 1, 0};
-  s.joints = {r};
+  r.offset = {0.5, 1, 0};
+  Joint c;
+  c.name = "arm";
+  c.parent = 0;
+  c.offset = {0, 1, 0};
+  c.tip = {1, 0, 0};
+  c.channels = {Channel::kRx, Channel::kRz};
+  s.joints = {r, c};
   s.assignDofIndices();
   Motion m;
   m.values.resize(1, 2);
   m.values << 0.3, -1.2;
   auto a = bvhToAsf(s, m);
   ASSERT_TRUE(a) << a.error().what();
-  EXPECT_EQ(a->skeleton.joints[0].channels, (std::vector<Channel>{Channel::kRz, Channel::kRx}));
-  EXPECT_DOUBLE_EQ(a->motion.values(0, 0), -1.2);
-  EXPECT_DOUBLE_EQ(a->motion.values(0, 1), 0.3);
-  EXPECT_LT(maxDistance(allPoints(s, m), allPoints(a->skeleton, a->motion)), test::kExact);
+  ASSERT_EQ(a->skeleton.jointCount(), 2);
+  EXPECT_EQ(a->skeleton.joints[0].channels.size(), 6u);  // the root always gets TX TY TZ RX RY RZ
+  EXPECT_EQ(a->skeleton.joints[1].channels, (std::vector<Channel>{Channel::kRz, Channel::kRx}));
+  EXPECT_DOUBLE_EQ(a->motion.values(0, 6), -1.2);
+  EXPECT_DOUBLE_EQ(a->motion.values(0, 7), 0.3);
+  EXPECT_DOUBLE_EQ(a->motion.values(0, 0), 0.5);  // the root OFFSET moved into TX
+  EXPECT_LT(maxDistanceByName(s, m, a->skeleton, a->motion), test::kExact);
+}
+
+TEST(BvhConvert, JointsAwayFromTheParentTipHangFromLinkBones) {
+  // Root children at two points (like IMUSim's femurs at the hips): the second gets a dof-less link bone.
+  Skeleton s;
+  s.convention = EulerConvention::kFirstOutermost;
+  Joint r;
+  r.name = "root";
+  r.channels = {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRz, Channel::kRx, Channel::kRy};
+  Joint spine;
+  spine.name = "spine";
+  spine.parent = 0;
+  spine.tip = {0, 0.3, 0};
+  spine.channels = {Channel::kRz, Channel::kRx, Channel::kRy};
+  Joint leg = spine;
+  leg.name = "leg";
+  leg.offset = {0.1, -0.1, 0};
+  leg.tip = {0, -0.4, 0};
+  s.joints = {r, spine, leg};
+  s.assignDofIndices();
+  const Motion m = randomMotion(s, 5, 9);
+  auto a = bvhToAsf(s, m);
+  ASSERT_TRUE(a) << a.error().what();
+  ASSERT_EQ(a->skeleton.jointCount(), 4);
+  const int link = a->skeleton.findJoint("leg_link");
+  ASSERT_GE(link, 0);
+  EXPECT_TRUE(a->skeleton.joints[static_cast<size_t>(link)].channels.empty());
+  EXPECT_LT(maxDistanceByName(s, m, a->skeleton, a->motion), 1e-12);
 }
 
 TEST(BvhConvert, ParentLengthDofBecomesPositionChannels) {

@@ -1,0 +1,15 @@
+# Runs CMD (a ;-list), then checks its exit code against EXPECT_CODE ("0" or "nonzero") and its combined output
+# against the regular expression REGEX. Used by the command-line tests: CTest alone cannot check both.
+execute_process(COMMAND ${CMD} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(all "${out}${err}")
+if(EXPECT_CODE STREQUAL "nonzero")
+  if(code EQUAL 0)
+    message(FATAL_ERROR "expected a non-zero exit, got 0; output:\n${all}")
+  endif()
+elseif(NOT code EQUAL EXPECT_CODE)
+  message(FATAL_ERROR "expected exit ${EXPECT_CODE}, got ${code}; output:\n${all}")
+endif()
+if(NOT all MATCHES "${REGEX}")
+  message(FATAL_ERROR "output does not match '${REGEX}':\n${all}")
+endif()
+message(STATUS "exit ${code}; output:\n${all}")
