@@ -72,10 +72,13 @@ Result<std::string> writeBvh(const Skeleton& sk, const Motion& m, const BvhWrite
   std::string out = "HIERARCHY\n";
   std::vector<int> order;  // depth-first pre-order: the order of the values in each frame
   auto indent = [&](int depth) { out.append(static_cast<size_t>(depth) * 2, ' '); };
+  bool overflow = false;  // a length that becomes infinite in the output unit
   auto vec = [&](const Eigen::Vector3d& v) {
     for (int k = 0; k < 3; ++k) {
       out += ' ';
-      appendNumber(out, v[k] * opt.metresToUnit, opt.decimals);
+      const double x = v[k] * opt.metresToUnit;
+      overflow |= !std::isfinite(x);
+      appendNumber(out, x, opt.decimals);
     }
     out += '\n';
   };
@@ -130,6 +133,7 @@ Result<std::string> writeBvh(const Skeleton& sk, const Motion& m, const BvhWrite
     for (auto k = ch.rbegin(); k != ch.rend(); ++k) stack.push_back({*k, it.depth + 1, false});
   }
 
+  if (overflow) return makeError("an OFFSET or End Site is out of range in the BVH length unit");
   out += "MOTION\nFrames: " + std::to_string(m.frameCount()) + "\nFrame Time: ";
   {
     char buf[64];
@@ -149,6 +153,8 @@ Result<std::string> writeBvh(const Skeleton& sk, const Motion& m, const BvhWrite
         const Channel c = j.channels[k];
         double v = row[j.firstDof + static_cast<int>(k)];
         v = isRotation(c) ? v * kDeg : (v + j.offset[channelAxis(c)]) * opt.metresToUnit;
+        if (!std::isfinite(v))
+          return makeError("frame " + std::to_string(f + 1) + ", joint '" + j.name + "': value out of range for BVH");
         if (!first) out += ' ';
         first = false;
         appendNumber(out, v, opt.decimals);
