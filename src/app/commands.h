@@ -13,6 +13,8 @@ struct CommandContext {
 void addCommands(CLI::App& app, CommandContext& ctx);
 
 void addManifestCommand(CLI::App& app, CommandContext& ctx);
+void addDtwCommand(CLI::App& app, CommandContext& ctx);
+void addFeaturesCommand(CLI::App& app, CommandContext& ctx);
 void addConvertCommand(CLI::App& app, CommandContext& ctx);  // cmd_convert.cpp
 
 }  // namespace mm::app
