@@ -13,8 +13,8 @@
 // MotionBuilder filtered or re-fitted the rotation curves; that puts the left hand up to 42 cm off in frame 3.
 // Near the clip's end (frames 455-460) the same curve fitting leaves the feet and right hand 1.3-2.0 cm off.
 // Per-joint medians are at most 0.21 cm (the toes, at the ends of the longest chains).
-// So the tolerance below is the honest one: mean 0.3 cm, 99th percentile 1.5 cm, per-joint median 0.3 cm, root
-// 0.01 cm; the "about 1 cm" holds for 99 % of the joint-frames, not for the frames MotionBuilder smoothed.
+// So the tolerances (tests/support/tolerances.h) are the honest ones: mean 0.3 cm, 99th percentile 1.5 cm,
+// per-joint median 0.3 cm, root 0.01 cm; the "about 1 cm" holds for 99 % of the joint-frames, not for the frames MotionBuilder smoothed.
 // Reading the BVH's position channels as added to the root OFFSET would put everything 180.6 cm off (last test).
 #include <gtest/gtest.h>
 
@@ -114,10 +114,10 @@ TEST_F(CrossFormat16_15, JointPositionsAgree) {
   std::printf("[ figure ] all %zu joint-frames: mean %.4f cm, 99th percentile %.4f cm, max %.4f cm\n", all.size(),
               mean, p99, all.back());
 
-  EXPECT_LT(table[0].maxCm, 0.01) << "root";  // the BVH prints the root position to 0.001 cm
-  EXPECT_LT(mean, 0.3);
-  EXPECT_LT(p99, 1.5);
-  for (const JointError& e : table) EXPECT_LT(e.medianCm, 0.3) << e.name;
+  EXPECT_LT(table[0].maxCm, test::kCrossFormatRootCm) << "root";
+  EXPECT_LT(mean, test::kCrossFormatMeanCm);
+  EXPECT_LT(p99, test::kCrossFormatP99Cm);
+  for (const JointError& e : table) EXPECT_LT(e.medianCm, test::kCrossFormatMedianCm) << e.name;
 }
 
 TEST_F(CrossFormat16_15, AddingTheRootOffsetWouldMisplaceEverythingBy1_8m) {

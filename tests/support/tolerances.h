@@ -29,4 +29,11 @@ inline constexpr double kProjectedError = 1e-7;   // sqrt(1 - |G|^2/|X|^2): canc
 inline constexpr double kHooiFitSlack = 1e-12;     // HOOI fit may not drop by more than round-off per sweep
 inline constexpr double kSynthesisCell = 1e-12;    // one-hot synthesis vs the reconstructed cell, relative
 
+// BVH (bvh_cross_format_test.cpp): cmu 16_15 AMC vs its MotionBuilder BVH conversion, which filtered the rotation
+// curves (see the test's comment for what was measured). Centimetres, over 29 joints x 471 frames.
+inline constexpr double kCrossFormatRootCm = 0.01;      // root position: the BVH prints 3 decimals of a cm
+inline constexpr double kCrossFormatMeanCm = 0.3;       // measured 0.124
+inline constexpr double kCrossFormatP99Cm = 1.5;        // measured 0.86
+inline constexpr double kCrossFormatMedianCm = 0.3;     // per joint; measured at most 0.21
+
 }  // namespace mm::test
