@@ -120,6 +120,25 @@ TEST_F(CrossFormat16_15, JointPositionsAgree) {
   for (const JointError& e : table) EXPECT_LT(e.medianCm, test::kCrossFormatMedianCm) << e.name;
 }
 
+TEST_F(CrossFormat16_15, OffsetsAreTheAsfBoneVectorsInCentimetres) {
+  // Each BVH OFFSET (read as cm) is as long as the ASF distance between the same two joints: the ASF bone length
+  // (length unit 0.45 -> 0.056444 m), e.g. lradius 29.0864 cm = lhumerus 5.1531 * 5.6444.
+  std::vector<double> zeros(static_cast<size_t>(amc.skeleton.dofCount()), 0.0);
+  const Pose rest = computePose(amc.skeleton, zeros.data());
+  double worst = 0;
+  for (int jb = 1; jb < bvh.skeleton.jointCount(); ++jb) {
+    const Joint& j = bvh.skeleton.joints[static_cast<size_t>(jb)];
+    const int ja = amc.skeleton.findJoint(j.name);
+    const int pa2 = amc.skeleton.findJoint(bvh.skeleton.joints[static_cast<size_t>(j.parent)].name);
+    ASSERT_GE(ja, 0);
+    ASSERT_GE(pa2, 0);
+    const double asfCm = (rest.origin[static_cast<size_t>(ja)] - rest.origin[static_cast<size_t>(pa2)]).norm() * 100;
+    worst = std::max(worst, std::abs(j.offset.norm() * 100 - asfCm));
+  }
+  std::printf("[ figure ] 16_15 BVH OFFSET lengths vs ASF bone lengths: max difference %.2g cm\n", worst);
+  EXPECT_LT(worst, 1e-3);  // the BVH prints 6 significant digits
+}
+
 TEST_F(CrossFormat16_15, AddingTheRootOffsetWouldMisplaceEverythingBy1_8m) {
   // The BVH's root OFFSET equals frame 1's position channels: they are absolute, not added to the OFFSET.
   BvhReadOptions add;

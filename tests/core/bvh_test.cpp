@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "core/kinematics.h"
@@ -182,7 +183,10 @@ TEST(BvhReal, Cmu16_15RoundTripsThroughTheWriter) {
   }
   EXPECT_LE(maxDeg, 0.5e-6 + 1e-12);
   const Eigen::MatrixXd pa = allPoints(a->skeleton, a->motion), pb = allPoints(b->skeleton, b->motion);
-  EXPECT_LT((pa - pb).cwiseAbs().maxCoeff(), test::kRoundTripMetres * 10);
+  const double maxPos = (pa - pb).cwiseAbs().maxCoeff();
+  EXPECT_LT(maxPos, test::kRoundTripMetres * 10);
+  std::printf("[ figure ] 16_15.bvh read -> write -> read: max rotation change %.3g deg, max position change %.3g m\n",
+              maxDeg, maxPos);
   // Writing again gives the same text.
   auto again = writeBvh(b->skeleton, b->motion);
   ASSERT_TRUE(again);
