@@ -10,6 +10,7 @@ void addCommands(CLI::App& app, CommandContext& ctx) {
   addFeaturesCommand(app, ctx);
   addInfoCommand(app, ctx);
   addRenderCommand(app, ctx);
+  addConvertCommand(app, ctx);
 }
 
 }  // namespace mm::app

@@ -21,5 +21,6 @@ void addFeaturesCommand(CLI::App& app, CommandContext& ctx);
 void addInfoCommand(CLI::App& app, CommandContext& ctx);  // modemorph info
 // `modemorph render`: PNG screenshots of a clip, offscreen (cmd_render.cpp).
 void addRenderCommand(CLI::App& app, CommandContext& ctx);
+void addConvertCommand(CLI::App& app, CommandContext& ctx);  // cmd_convert.cpp
 
 }  // namespace mm::app

@@ -42,4 +42,11 @@ inline constexpr double kAsfRoundTripRotation = 1e-12;   // axis matrices (entri
 inline constexpr int kGoldenChannelThreshold = 24;    // of 255
 inline constexpr double kGoldenDifferingShare = 0.002;  // 0.2 % of the pixels
 
+// BVH (bvh_cross_format_test.cpp): cmu 16_15 AMC vs its MotionBuilder BVH conversion, which filtered the rotation
+// curves (see the test's comment for what was measured). Centimetres, over 29 joints x 471 frames.
+inline constexpr double kCrossFormatRootCm = 0.01;      // root position: the BVH prints 3 decimals of a cm
+inline constexpr double kCrossFormatMeanCm = 0.3;       // measured 0.124
+inline constexpr double kCrossFormatP99Cm = 1.5;        // measured 0.86
+inline constexpr double kCrossFormatMedianCm = 0.3;     // per joint; measured at most 0.21
+
 }  // namespace mm::test
