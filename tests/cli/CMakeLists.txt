@@ -63,7 +63,7 @@ endif()
 
 
 # mm_cli_expect(NAME CODE REGEX ARGS...): runs `modemorph ARGS...`, expects exit CODE (or "nonzero") and REGEX.
-function(mm_cli_test name code regex)
+function(mm_cli_expect name code regex)
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:modemorph>;${ARGN}" -DEXPECT_CODE=${code}
                    "-DREGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
