@@ -23,7 +23,8 @@ struct DtwArgs {
   std::string asfA, asfB;
   std::string features = "com_acc,feet_acc,hands_acc";
   std::string algorithm = "imdtw";
-  int radius = 8;
+  int radius = ImdtwOptions{}.radius;
+  int coarsest = ImdtwOptions{}.coarsestFrames;
   int window = 4;
   std::string png;
   std::string path;
@@ -83,6 +84,7 @@ int runDtw(const DtwArgs& args) {
   } else {
     ImdtwOptions opt;
     opt.radius = args.radius;
+    opt.coarsestFrames = args.coarsest;
     Result<ImdtwResult> r = imdtw(f->a, f->b, opt);
     if (!r) return fail(kExitBadInput, r.error().what());
     result = std::move(r->dtw);
@@ -133,6 +135,9 @@ void addDtwCommand(CLI::App& app, CommandContext& ctx) {
       ->check(CLI::IsMember({"exact", "imdtw"}))
       ->capture_default_str();
   c->add_option("--radius", args->radius, "IMDTW tube radius, cells")->check(CLI::NonNegativeNumber)->capture_default_str();
+  c->add_option("--coarsest", args->coarsest, "IMDTW: coarsen while the shorter clip keeps this many windows")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   c->add_option("--window", args->window, "Frames summed into a window feature")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--png", args->png, "Write the cost matrix with the path (PNG)");
   c->add_option("--image-size", args->imageSize, "Longer side of the picture, pixels")->check(CLI::Range(16, 8192))->capture_default_str();

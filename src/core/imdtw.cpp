@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "core/feature_distance.h"
@@ -86,7 +87,9 @@ Result<DtwResult> tubeDtw(const FeatureMatrix& a, const FeatureMatrix& b, const 
     maxWidth = std::max(maxWidth, tube.hi[static_cast<std::size_t>(i)] - tube.lo[static_cast<std::size_t>(i)] + 1);
   // Accumulated costs of two rows only; per cell one byte saying which predecessor was taken
   // (0 diagonal, 1 up, 2 left; ties prefer diagonal, then up), enough to backtrack.
-  std::vector<std::uint8_t> step(static_cast<std::size_t>(tube.cellCount()));
+  // Not value-initialised: every cell is written in the forward pass before backtracking reads it.
+  const std::size_t cellCount = static_cast<std::size_t>(tube.cellCount());
+  std::unique_ptr<std::uint8_t[]> step(new std::uint8_t[cellCount]);
   std::vector<double> rows(2 * static_cast<std::size_t>(maxWidth));
   std::vector<double> padded(static_cast<std::size_t>(maxWidth) + 1);  // pad[k] = D(i-1, lo-1+k), k = 0..w
   double* prevRow = rows.data();
@@ -95,7 +98,7 @@ Result<DtwResult> tubeDtw(const FeatureMatrix& a, const FeatureMatrix& b, const 
   for (int i = 0; i < n; ++i) {
     const std::size_t ui = static_cast<std::size_t>(i);
     const int lo = tube.lo[ui], w = tube.hi[ui] - lo + 1;
-    std::uint8_t* dir = step.data() + tube.offset[ui];
+    std::uint8_t* dir = step.get() + tube.offset[ui];
     Eigen::Map<Eigen::VectorXd> c(cur, w);
     c.noalias() = b.middleRows(lo, w) * a.row(i).transpose();
     c = (1.0 - c.array()).matrix();
@@ -146,7 +149,7 @@ Result<DtwResult> tubeDtw(const FeatureMatrix& a, const FeatureMatrix& b, const 
     r.path.push_back({i, j});
   }
   std::reverse(r.path.begin(), r.path.end());
-  r.bytesAllocated = step.capacity() + (rows.capacity() + padded.capacity()) * sizeof(double) +
+  r.bytesAllocated = cellCount + (rows.capacity() + padded.capacity()) * sizeof(double) +
                      r.path.capacity() * sizeof(PathStep) + tube.bytes();
   return r;
 }

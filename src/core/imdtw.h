@@ -44,7 +44,10 @@ Result<DtwResult> tubeDtw(const FeatureMatrix& a, const FeatureMatrix& b, const 
 
 struct ImdtwOptions {
   int radius = 8;           // tube half-width added around the projected path, cells, >= 0
-  int coarsestFrames = 32;  // coarsen while the shorter sequence keeps at least this many windows
+  // Coarsen while the shorter sequence keeps at least this many windows. 256 keeps the coarsest (exact) level
+  // detailed enough for repetitive motion: on looped real features (dtw_bench) radius 8 gave +0.6 % cost with 256
+  // and +2.7 % with 32, at about the same cell count. Clips shorter than 512 frames are then solved exactly.
+  int coarsestFrames = 256;
   int maxLevels = 30;       // upper bound on the number of coarsenings (0 = plain exact DTW)
 };
 

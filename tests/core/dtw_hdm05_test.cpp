@@ -1,6 +1,7 @@
 // The accuracy figure: every HDM05 grabHighR clip against the first one (HDM_bd_grabHighR_001_120),
 // features com_acc,feet_acc,hands_acc: IMDTW's path cost within 1 % of exact DTW's for at least 95 % of pairs,
-// at the clips' 120 Hz and resampled to 30 Hz (the paper's rate). The distribution is printed.
+// at the clips' 120 Hz and resampled to 30 Hz (the paper's rate), with the coarsest level at >= 32 windows so
+// that the clips (170-460 frames) are really coarsened (2-3 levels at 120 Hz). The distribution is printed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -59,7 +60,9 @@ void checkAgainstFirst(double fps) {
         dtwFeatures(ex, opt, clips[0].skeleton, clips[0].motion, clips[k].skeleton, clips[k].motion);
     ASSERT_TRUE(f.ok()) << f.error().what();
     Result<DtwResult> exact = exactDtw(f->a, f->b);
-    Result<ImdtwResult> im = imdtw(f->a, f->b);
+    ImdtwOptions io;
+    io.coarsestFrames = 32;  // these clips are short: with the default (256) IMDTW would be exact DTW
+    Result<ImdtwResult> im = imdtw(f->a, f->b, io);
     ASSERT_TRUE(exact.ok() && im.ok());
     ASSERT_TRUE(isValidPath(im->dtw.path, static_cast<int>(f->a.rows()), static_cast<int>(f->b.rows())));
     EXPECT_GE(im->dtw.cost, exact->cost - 1e-9);  // the tube can only lose

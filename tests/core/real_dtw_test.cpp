@@ -43,8 +43,11 @@ TEST(RealDtw, RecoversTheStretchOfARealWalk) {
   Result<FeaturePair> f = dtwFeatures(defaultFeatureExtractor(), opt, a.skeleton, a.motion, a.skeleton, b);
   ASSERT_TRUE(f.ok()) << f.error().what();
   Result<DtwResult> exact = exactDtw(f->a, f->b);
-  Result<ImdtwResult> im = imdtw(f->a, f->b);
+  ImdtwOptions io;
+  io.coarsestFrames = 32;  // coarsen this short clip (358 frames) for real
+  Result<ImdtwResult> im = imdtw(f->a, f->b, io);
   ASSERT_TRUE(exact.ok() && im.ok());
+  EXPECT_GE(im->levels, 2);
   EXPECT_NEAR(im->dtw.cost, exact->cost, test::kImdtwRelativeCost * exact->cost);
   for (const WarpPath* path : {&exact->path, &im->dtw.path}) {
     ASSERT_TRUE(isValidPath(*path, a.motion.frameCount(), b.frameCount()));
