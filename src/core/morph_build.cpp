@@ -28,8 +28,10 @@ Result<Clip> loadCell(const Manifest& m, const ManifestCell& c) {
   return clip;
 }
 
+// `refBlocks`: the reference's feature blocks, extracted once for all cells.
 Result<Motion> alignToReference(const Manifest& m, const ManifestCell& c, const Clip& ref, const Clip& clip,
-                                const FeatureExtractor& extractor, const DtwFeatureOptions& features) {
+                                const FeatureExtractor& extractor, const DtwFeatureOptions& features,
+                                const std::vector<FeatureBlock>& refBlocks) {
   const int n = ref.motion.frameCount();
   const int other = clip.motion.frameCount();
   switch (m.alignment.method) {
@@ -47,8 +49,12 @@ Result<Motion> alignToReference(const Manifest& m, const ManifestCell& c, const 
     }
     case AlignmentMethod::kDtw: break;
   }
-  auto f = dtwFeatures(extractor, features, ref.skeleton, ref.motion, clip.skeleton, clip.motion);
+  auto blocks = extractor.extract(features.features, clip.skeleton, clip.motion);
+  if (!blocks) return cellError(m, c, "features: " + blocks.error().what());
+  auto f = combineFeatures(refBlocks, *blocks);
   if (!f) return cellError(m, c, "features: " + f.error().what());
+  f->a = windowFeatures(f->a, features.window);
+  f->b = windowFeatures(f->b, features.window);
   WarpPath path;
   if (m.alignment.algorithm == "exact") {
     auto r = exactDtw(f->a, f->b);
@@ -118,6 +124,12 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
     if (!fs) return fs.error();
     features.features = std::move(*fs);
   }
+  std::vector<FeatureBlock> refBlocks;
+  if (manifest.alignment.method == AlignmentMethod::kDtw) {
+    auto b = extractor.extract(features.features, ref.skeleton, ref.motion);
+    if (!b) return cellError(manifest, *byIndex[static_cast<size_t>(d.referenceCell)], "features: " + b.error().what());
+    refBlocks = std::move(*b);
+  }
   d.aligned.resize(cells);
   for (size_t i = 0; i < cells; ++i) {
     if (cancelled()) return makeError("model build cancelled");
@@ -127,7 +139,7 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
       d.aligned[i] = ref.motion;
       continue;
     }
-    auto a = alignToReference(manifest, *byIndex[i], ref, clips[i], extractor, features);
+    auto a = alignToReference(manifest, *byIndex[i], ref, clips[i], extractor, features, refBlocks);
     if (!a) return a.error();
     d.aligned[i] = std::move(*a);
   }
