@@ -4,6 +4,7 @@ namespace mm::app {
 
 void addCommands(CLI::App& app, CommandContext& ctx) {
   addManifestCommand(app, ctx);
+  addPreprocessCommand(app, ctx);
 }
 
 }  // namespace mm::app

@@ -13,5 +13,6 @@ struct CommandContext {
 void addCommands(CLI::App& app, CommandContext& ctx);
 
 void addManifestCommand(CLI::App& app, CommandContext& ctx);
+void addPreprocessCommand(CLI::App& app, CommandContext& ctx);
 
 }  // namespace mm::app

@@ -1,0 +1,143 @@
+// The preprocessing chain (Lee-Shin filter binomial 5, normalise, resample 120 -> 30 Hz, channels -> quaternions ->
+// channels) over every HDM05 clip, beside parsing the same clips from in-memory AMC text (parseAmc + buildMotion
+// with the already built skeleton), measured in the same run. Counter `frames_per_second` counts input frames.
+// BM_ChainVsParse times both in each iteration and reports chain_over_parse = chain time / parse time (goal < 1).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/amc.h"
+#include "core/asf.h"
+#include "core/clip_io.h"
+#include "core/data_root.h"
+#include "core/file_io.h"
+#include "core/preprocess.h"
+#include "core/skeleton_builder.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Corpus {
+  std::vector<mm::Skeleton> skeletons;
+  std::vector<std::string> amcText;  // in-memory AMC files
+  std::vector<int> skeletonOf;       // index into skeletons per clip
+  std::vector<mm::Motion> motions;   // parsed once, input of the chain
+  long frames = 0;
+};
+
+const Corpus& corpus() {
+  static const Corpus c = [] {
+    Corpus k;
+    const fs::path root = mm::defaultDataRoot() / "hdm05" / "amc";
+    std::vector<fs::path> files;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator(); ++it)
+      if (it->path().extension() == ".amc") files.push_back(it->path());
+    std::sort(files.begin(), files.end());
+    std::map<std::string, int> asfIndex;
+    for (const fs::path& f : files) {
+      auto asf = mm::pairedAsf(f);
+      if (!asf) continue;
+      auto found = asfIndex.find(asf->string());
+      if (found == asfIndex.end()) {
+        auto s = mm::loadAsf(*asf);
+        if (!s) continue;
+        found = asfIndex.emplace(asf->string(), static_cast<int>(k.skeletons.size())).first;
+        k.skeletons.push_back(std::move(*s));
+      }
+      auto text = mm::readFile(f);
+      if (!text) continue;
+      auto raw = mm::parseAmc(*text, f.string());
+      if (!raw) continue;
+      auto m = mm::buildMotion(*raw, k.skeletons[static_cast<size_t>(found->second)], 120.0, f.stem().string());
+      if (!m) continue;
+      k.frames += m->frameCount();
+      k.amcText.push_back(std::move(*text));
+      k.skeletonOf.push_back(found->second);
+      k.motions.push_back(std::move(*m));
+    }
+    std::fprintf(stderr, "HDM05 corpus: %zu clips, %ld frames, %zu skeletons\n", k.motions.size(), k.frames,
+                 k.skeletons.size());
+    return k;
+  }();
+  return c;
+}
+
+double parseAll(const Corpus& c) {
+  double sum = 0.0;
+  for (size_t i = 0; i < c.amcText.size(); ++i) {
+    auto raw = mm::parseAmc(c.amcText[i], "bench.amc");
+    auto m = mm::buildMotion(*raw, c.skeletons[static_cast<size_t>(c.skeletonOf[i])], 120.0);
+    sum += m->values(0, 0);
+  }
+  return sum;
+}
+
+double chainAll(const Corpus& c, const mm::PreprocessOptions& o) {
+  double sum = 0.0;
+  for (size_t i = 0; i < c.motions.size(); ++i) {
+    auto m = mm::preprocess(c.skeletons[static_cast<size_t>(c.skeletonOf[i])], c.motions[i], o);
+    sum += m->values(0, 0);
+  }
+  return sum;
+}
+
+void report(benchmark::State& state, const Corpus& c) {
+  state.counters["frames_per_second"] =
+      benchmark::Counter(static_cast<double>(c.frames), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["clips"] = static_cast<double>(c.motions.size());
+}
+
+void BM_ParseHdm05(benchmark::State& state) {
+  const Corpus& c = corpus();
+  if (c.motions.empty()) return state.SkipWithError("no HDM05 clips found (set MODEMORPH_DATA)");
+  for (auto _ : state) benchmark::DoNotOptimize(parseAll(c));
+  report(state, c);
+}
+BENCHMARK(BM_ParseHdm05)->Unit(benchmark::kMillisecond);
+
+void BM_ChainHdm05(benchmark::State& state) {
+  const Corpus& c = corpus();
+  if (c.motions.empty()) return state.SkipWithError("no HDM05 clips found (set MODEMORPH_DATA)");
+  mm::PreprocessOptions o;
+  o.filter = state.range(0) & 1;
+  o.normalize = state.range(0) & 2;
+  o.resample = state.range(0) & 4;
+  for (auto _ : state) benchmark::DoNotOptimize(chainAll(c, o));
+  report(state, c);
+}
+// 7: filter + normalise + resample; 1, 2, 4: one step each; 0: conversions only (channels -> quaternions -> channels).
+BENCHMARK(BM_ChainHdm05)->Arg(7)->Arg(1)->Arg(2)->Arg(4)->Arg(0)->Unit(benchmark::kMillisecond);
+
+void BM_ChainVsParse(benchmark::State& state) {
+  const Corpus& c = corpus();
+  if (c.motions.empty()) return state.SkipWithError("no HDM05 clips found (set MODEMORPH_DATA)");
+  const mm::PreprocessOptions o;
+  double parse = 0.0, chain = 0.0;
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    benchmark::DoNotOptimize(parseAll(c));
+    const auto t1 = Clock::now();
+    benchmark::DoNotOptimize(chainAll(c, o));
+    const auto t2 = Clock::now();
+    parse += std::chrono::duration<double>(t1 - t0).count();
+    chain += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["parse_frames_per_second"] = static_cast<double>(c.frames) * n / parse;
+  state.counters["chain_frames_per_second"] = static_cast<double>(c.frames) * n / chain;
+  state.counters["chain_over_parse"] = chain / parse;
+}
+BENCHMARK(BM_ChainVsParse)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
