@@ -1,6 +1,5 @@
 #include "core/rotations.h"
 
-#include <Eigen/SVD>
 #include <cmath>
 #include <numbers>
 
@@ -17,28 +16,21 @@ double wrapPi(double x) {
   return x <= -kPi ? x + kTwoPi : x;
 }
 
-Eigen::Vector3d unit(int axis) { return Eigen::Vector3d::Unit(axis); }
+// e_a x e_b = crossSign(a, b) e_(3-a-b) for a != b.
+double crossSign(int a, int b) { return (b - a + 3) % 3 == 1 ? 1.0 : -1.0; }
 
-// Angle c of a rotation matrix known to be R_k(c).
-double angleAbout(int k, const Eigen::Matrix3d& r) {
-  const int p = (k + 1) % 3, q = (k + 2) % 3;
-  return std::atan2(r(q, p), r(p, p));
+// v <- R_axis(-angle) v, given the angle's cosine and sine.
+void rotateBack(int axis, double c, double s, Eigen::Vector3d& v) {
+  const int p = (axis + 1) % 3, q = (axis + 2) % 3;
+  const double vp = v[p], vq = v[q];
+  v[p] = c * vp + s * vq;
+  v[q] = -s * vp + c * vq;
 }
 
 Eigen::Quaterniond axisQuaternion(int axis, double angle) {
   Eigen::Quaterniond q(std::cos(0.5 * angle), 0.0, 0.0, 0.0);
   q.vec()[axis] = std::sin(0.5 * angle);
   return q;
-}
-
-// b, c from a for M = R_i(a) R_j(b) R_k(c).
-void innerAngles(const RotationLayout& l, const Eigen::Matrix3d& m, double a, double& b, double& c) {
-  const int j = l.axis[1], k = l.axis[2];
-  const Eigen::Matrix3d n = Eigen::AngleAxisd(a, unit(l.axis[0])).toRotationMatrix().transpose() * m;
-  const Eigen::Vector3d w = n.col(k);  // = R_j(b) e_k
-  b = std::atan2(w.dot(unit(j).cross(unit(k))), w[k]);
-  const Eigen::Matrix3d p = Eigen::AngleAxisd(b, unit(j)).toRotationMatrix().transpose() * n;
-  c = angleAbout(k, p);
 }
 
 // Moves each angle next to the previous frame's (or wraps it) and returns the squared distance.
@@ -52,39 +44,48 @@ double settle(const RotationLayout& l, double* angles, const double* previous) {
   return d;
 }
 
+// M = R_i(a) R_j(b) R_k(c). a from (M e_k) . (R_i(a) e_j) = 0; then R_i(a)^T M e_k = R_j(b) e_k gives b and
+// R_j(b)^T R_i(a)^T M e_p = R_k(c) e_p (p the axis after k) gives c. The other solution is
+// (a + pi, pi - b, c + pi) when i != k and (a + pi, -b, c + pi) when i == k.
 void threeDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
   const Eigen::Matrix3d m = q.normalized().toRotationMatrix();
   const int i = l.axis[0], j = l.axis[1], k = l.axis[2];
   const Eigen::Vector3d v = m.col(k);
-  const double y = -v.dot(unit(j)), x = v.dot(unit(i).cross(unit(j)));
-  double a0;
-  if (std::hypot(x, y) < kGimbalLock)
-    a0 = previous ? previous[l.column[0]] : 0.0;
-  else
-    a0 = std::atan2(y, x);
-  double best[3] = {0, 0, 0};
-  double bestDistance = 0.0;
-  for (int candidate = 0; candidate < 2; ++candidate) {
-    double ang[3];
-    ang[0] = a0 + candidate * kPi;
-    innerAngles(l, m, ang[0], ang[1], ang[2]);
-    const double d = settle(l, ang, previous);
-    if (candidate == 0 || d < bestDistance) {
-      bestDistance = d;
-      best[0] = ang[0], best[1] = ang[1], best[2] = ang[2];
-    }
+  const double y = -v[j], x = crossSign(i, j) * v[3 - i - j];
+  const double h = std::hypot(x, y);
+  double a, ca, sa;
+  if (h < kGimbalLock) {
+    a = previous ? previous[l.column[0]] : 0.0;
+    ca = std::cos(a), sa = std::sin(a);
+  } else {
+    a = std::atan2(y, x), ca = x / h, sa = y / h;
   }
+  Eigen::Vector3d w = v;
+  rotateBack(i, ca, sa, w);
+  const double bs = crossSign(j, k) * w[3 - j - k], bc = w[k];
+  const double b = std::atan2(bs, bc), bn = std::hypot(bs, bc);
+  const int p = (k + 1) % 3, pq = (k + 2) % 3;
+  Eigen::Vector3d e = m.col(p);
+  rotateBack(i, ca, sa, e);
+  rotateBack(j, bc / bn, bs / bn, e);
+  const double c = std::atan2(e[pq], e[p]);
+  double first[3] = {a, b, c};
+  double second[3] = {a + kPi, i == k ? -b : kPi - b, c + kPi};
+  const double d1 = settle(l, first, previous);
+  const double d2 = settle(l, second, previous);
+  const double* best = d2 < d1 ? second : first;
   for (int s = 0; s < 3; ++s) out[l.column[static_cast<size_t>(s)]] = best[s];
 }
 
+// Top singular pair of B = [[w, q_j], [q_i, s q_u]]: y the top eigenvector of B^T B (angle phi), x ~ B y.
 void twoDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
   const int i = l.axis[0], j = l.axis[1], u = 3 - i - j;
-  const double s = unit(i).cross(unit(j))[u];
-  Eigen::Matrix2d b;
-  b << q.w(), q.vec()[j], q.vec()[i], s * q.vec()[u];
-  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(b, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Vector2d x = svd.matrixU().col(0), yv = svd.matrixV().col(0);
-  double ang[3] = {2.0 * std::atan2(x[1], x[0]), 2.0 * std::atan2(yv[1], yv[0]), 0.0};
+  const double s = crossSign(i, j);
+  const double b00 = q.w(), b01 = q.vec()[j], b10 = q.vec()[i], b11 = s * q.vec()[u];
+  const double p = b00 * b00 + b10 * b10, r = b00 * b01 + b10 * b11, t = b01 * b01 + b11 * b11;
+  const double phi = 0.5 * std::atan2(2.0 * r, p - t);
+  const double cp = std::cos(phi), sp = std::sin(phi);
+  double ang[3] = {2.0 * std::atan2(b10 * cp + b11 * sp, b00 * cp + b01 * sp), 2.0 * phi, 0.0};
   settle(l, ang, previous);
   out[l.column[0]] = ang[0];
   out[l.column[1]] = ang[1];
@@ -139,14 +140,27 @@ void quaternionToEuler(const RotationLayout& l, const Eigen::Quaterniond& q, con
 
 Eigen::Vector3d logMap(const Eigen::Quaterniond& qIn) {
   const Eigen::Quaterniond q = qIn.w() < 0.0 ? Eigen::Quaterniond(-qIn.coeffs()) : qIn;
-  const double s = q.vec().norm();
-  if (s < 1e-12) return q.vec();  // atan2(s, w) / s -> 1 for w -> 1
+  const double s2 = q.vec().squaredNorm();
+  if (q.w() > 0.9 && s2 < 0.01 * q.w() * q.w()) {
+    // atan(x)/x = sum (-1)^n x^2n / (2n+1) for x = s/w < 0.1: 9 terms leave < 1e-19.
+    const double x2 = s2 / (q.w() * q.w());
+    double f = 1.0 / 17.0;
+    for (int n = 7; n >= 0; --n) f = 1.0 / (2 * n + 1) - x2 * f;
+    return q.vec() * (f / q.w());
+  }
+  const double s = std::sqrt(s2);
   return q.vec() * (std::atan2(s, q.w()) / s);
 }
 
 Eigen::Quaterniond expMap(const Eigen::Vector3d& v) {
-  const double t = v.norm();
-  if (t < 1e-12) return Eigen::Quaterniond(1.0, v.x(), v.y(), v.z()).normalized();
+  const double t2 = v.squaredNorm();
+  if (t2 < 0.01) {
+    // |v| < 0.1: Taylor series of cos t and sin(t)/t to t^12 (remainder < 1e-21).
+    const double c = 1 - t2 / 2 * (1 - t2 / 12 * (1 - t2 / 30 * (1 - t2 / 56 * (1 - t2 / 90 * (1 - t2 / 132)))));
+    const double sc = 1 - t2 / 6 * (1 - t2 / 20 * (1 - t2 / 42 * (1 - t2 / 72 * (1 - t2 / 110 * (1 - t2 / 156)))));
+    return Eigen::Quaterniond(c, sc * v.x(), sc * v.y(), sc * v.z());
+  }
+  const double t = std::sqrt(t2);
   const Eigen::Vector3d s = v * (std::sin(t) / t);
   return Eigen::Quaterniond(std::cos(t), s.x(), s.y(), s.z());
 }
