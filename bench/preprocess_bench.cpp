@@ -1,7 +1,9 @@
 // The preprocessing chain (Lee-Shin filter binomial 5, normalise, resample 120 -> 30 Hz, channels -> quaternions ->
 // channels) over every HDM05 clip, beside parsing the same clips from in-memory AMC text (parseAmc + buildMotion
 // with the already built skeleton), measured in the same run. Counter `frames_per_second` counts input frames.
-// BM_ChainVsParse times both in each iteration and reports chain_over_parse = chain time / parse time (goal < 1).
+// BM_ChainVsParse times both in each iteration and reports chain_over_parse = chain time / parse time (goal < 1);
+// with Arg(1) the chain also computes the physics features (physics_features.h, defaults) on the filtered,
+// normalised 120 Hz clip (one extra quaternion -> channel conversion at 120 Hz) before resampling.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -17,6 +19,7 @@
 #include "core/clip_io.h"
 #include "core/data_root.h"
 #include "core/file_io.h"
+#include "core/physics_features.h"
 #include "core/preprocess.h"
 #include "core/skeleton_builder.h"
 
@@ -80,6 +83,22 @@ double parseAll(const Corpus& c) {
   return sum;
 }
 
+double chainWithFeatures(const Corpus& c, const mm::PreprocessOptions& o) {
+  double sum = 0.0;
+  for (size_t i = 0; i < c.motions.size(); ++i) {
+    const mm::Skeleton& s = c.skeletons[static_cast<size_t>(c.skeletonOf[i])];
+    auto q = mm::toQuatMotion(s, c.motions[i]);
+    (void)mm::filterLeeShin(*q, o.filterOptions);
+    (void)mm::normalizeRootAndFacing(s, *q, o.normalizeOptions);
+    const mm::Motion m120 = mm::toMotion(*q, c.motions[i].values.row(0).data());
+    auto features = mm::computePhysicsFeatures(s, m120);
+    auto r = mm::resample(*q, o.fps);
+    const mm::Motion m30 = mm::toMotion(*r, m120.values.row(0).data());
+    sum += m30.values(0, 0) + features->com(0, 1);
+  }
+  return sum;
+}
+
 double chainAll(const Corpus& c, const mm::PreprocessOptions& o) {
   double sum = 0.0;
   for (size_t i = 0; i < c.motions.size(); ++i) {
@@ -126,7 +145,7 @@ void BM_ChainVsParse(benchmark::State& state) {
     const auto t0 = Clock::now();
     benchmark::DoNotOptimize(parseAll(c));
     const auto t1 = Clock::now();
-    benchmark::DoNotOptimize(chainAll(c, o));
+    benchmark::DoNotOptimize(state.range(0) ? chainWithFeatures(c, o) : chainAll(c, o));
     const auto t2 = Clock::now();
     parse += std::chrono::duration<double>(t1 - t0).count();
     chain += std::chrono::duration<double>(t2 - t1).count();
@@ -136,7 +155,7 @@ void BM_ChainVsParse(benchmark::State& state) {
   state.counters["chain_frames_per_second"] = static_cast<double>(c.frames) * n / chain;
   state.counters["chain_over_parse"] = chain / parse;
 }
-BENCHMARK(BM_ChainVsParse)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ChainVsParse)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 
