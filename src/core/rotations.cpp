@@ -28,8 +28,10 @@ void rotateBack(int axis, double c, double s, Eigen::Vector3d& v) {
 }
 
 Eigen::Quaterniond axisQuaternion(int axis, double angle) {
-  Eigen::Quaterniond q(std::cos(0.5 * angle), 0.0, 0.0, 0.0);
-  q.vec()[axis] = std::sin(0.5 * angle);
+  double s, c;
+  sinCos(0.5 * angle, s, c);
+  Eigen::Quaterniond q(c, 0.0, 0.0, 0.0);
+  q.vec()[axis] = s;
   return q;
 }
 
@@ -92,6 +94,33 @@ void twoDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double* 
 }
 
 }  // namespace
+
+void sinCos(double x, double& s, double& c) {
+  if (!(std::abs(x) < 1e6)) {  // large or not finite: the library (NaN stays NaN)
+    s = std::sin(x), c = std::cos(x);
+    return;
+  }
+  // x = k pi/2 + r, |r| <= pi/4, pi/2 split in a 33-bit head (k * head is exact) and a tail (fdlibm's pio2_1, _1t).
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kPio2Head = 1.57079632673412561417e+00;
+  constexpr double kPio2Tail = 6.07710050650619224932e-11;
+  const double k = std::nearbyint(x * kTwoOverPi);
+  const double r = (x - k * kPio2Head) - k * kPio2Tail;
+  const double r2 = r * r;
+  // Taylor series to r^17 (sin) and r^16 (cos): remainders below 1e-17 for |r| <= pi/4.
+  const double sr = r + r * r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
+                    r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000 +
+                    r2 * (1.0 / 355687428096000))))))));
+  const double cr = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
+                    r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 +
+                    r2 * (1.0 / 20922789888000))))))));
+  switch (static_cast<long long>(k) & 3) {
+    case 0: s = sr, c = cr; return;
+    case 1: s = cr, c = -sr; return;
+    case 2: s = -sr, c = -cr; return;
+    default: s = -cr, c = sr; return;
+  }
+}
 
 Result<RotationLayout> rotationLayout(const Skeleton& skeleton, int joint) {
   const Joint& jt = skeleton.joints[static_cast<size_t>(joint)];

@@ -66,6 +66,10 @@ Eigen::Quaterniond slerpShortest(const Eigen::Quaterniond& a, const Eigen::Quate
 // Angle between two rotations in radians, in [0, pi].
 double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
 
+// sin x and cos x within a few 1e-16 for |x| < 1e6 (Cody-Waite reduction, Taylor series; the library beyond):
+// the conversions' hot path, several times faster than std::sin + std::cos.
+void sinCos(double x, double& s, double& c);
+
 // x + 2 pi k closest to `reference`.
 double unwrapNear(double x, double reference);
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -169,6 +170,26 @@ TEST(Rotations, RepeatedNeighbouringAxesAreRefused) {
   const Result<RotationLayout> l = rotationLayout(s, 0);
   ASSERT_FALSE(l.ok());
   EXPECT_NE(l.error().message.find("same axis"), std::string::npos);
+}
+
+TEST(Rotations, SinCosMatchesTheLibrary) {
+  std::mt19937 rng(1);
+  for (double range : {1.0, 10.0, 1000.0, 9e5}) {
+    std::uniform_real_distribution<double> x(-range, range);
+    for (int n = 0; n < 20000; ++n) {
+      const double v = x(rng);
+      double s, c;
+      sinCos(v, s, c);
+      ASSERT_NEAR(s, std::sin(v), 4e-16 + 1e-16 * range * 1e-3) << v;
+      ASSERT_NEAR(c, std::cos(v), 4e-16 + 1e-16 * range * 1e-3) << v;
+    }
+  }
+  double s, c;
+  sinCos(0.0, s, c);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_EQ(c, 1.0);
+  sinCos(std::numeric_limits<double>::quiet_NaN(), s, c);
+  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
 
 TEST(Rotations, LogExpSlerp) {
