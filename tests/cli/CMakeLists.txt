@@ -40,6 +40,22 @@ mm_cli_test(info_unsupported_message ARGS info ${MM_FIXTURES}/small.txt PASS "un
 mm_cli_test(info_no_args_exit ARGS info WILL_FAIL)
 mm_cli_test(info_help ARGS info --help PASS "SKELETON.asf \\[MOTION.amc\\]")
 
+# preprocess: Lee-Shin filter, normalisation, resampling; outputs in the build folder, inputs never replaced.
+set(MM_OUT ${CMAKE_CURRENT_BINARY_DIR})
+mm_cli_test(preprocess_small ARGS preprocess ${MM_FIXTURES}/small.asf ${MM_FIXTURES}/small.amc -o ${MM_OUT}/pre_small.amc
+            PASS "wrote .*pre_small\\.amc: 1 frames at 30 Hz \\(from 3 at 120 Hz; filter binomial 5, normalise on\\)")
+mm_cli_test(preprocess_keep_rate ARGS preprocess ${MM_FIXTURES}/small.asf ${MM_FIXTURES}/small.amc
+            -o ${MM_OUT}/pre_small_120.amc --no-resample --no-filter --no-normalize PASS "3 frames at 120 Hz.*filter off, normalise off")
+mm_cli_test(preprocess_refuses_input_exit ARGS preprocess ${MM_FIXTURES}/small.asf ${MM_FIXTURES}/small.amc
+            -o ${MM_FIXTURES}/small.amc WILL_FAIL)
+mm_cli_test(preprocess_refuses_input_message ARGS preprocess ${MM_FIXTURES}/small.asf ${MM_FIXTURES}/small.amc
+            -o ${MM_FIXTURES}/small.amc PASS "refusing to overwrite an input file")
+mm_cli_test(preprocess_even_width ARGS preprocess ${MM_FIXTURES}/small.asf ${MM_FIXTURES}/small.amc
+            -o ${MM_OUT}/pre_bad.amc --filter-width 4 PASS "filter width must be an odd number")
+mm_cli_test(preprocess_no_output_exit ARGS preprocess ${MM_FIXTURES}/small.asf ${MM_FIXTURES}/small.amc WILL_FAIL)
+mm_cli_test(preprocess_broken_message ARGS preprocess ${MM_FIXTURES}/small.asf ${MM_BROKEN}/nan_value.amc
+            -o ${MM_OUT}/pre_bad.amc PASS "nan_value.amc:11:11: 'nan' is not a finite number")
+
 if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
   mm_cli_test(info_hdm05 ARGS info ${MM_DATA}/hdm05/asf/HDM_bd.asf
               ${MM_DATA}/hdm05/amc/squat1Reps/HDM_bd_squat1Reps_001_120.amc
@@ -48,6 +64,12 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
               PASS "cmu/asf/35\\.asf.*31 joints.*frames: 360")
   mm_cli_test(info_cmu_fps ARGS info ${MM_DATA}/cmu/amc/35_07.amc --fps 30 PASS "frame rate: 30 Hz.*duration: 11\\.967 s")
   mm_cli_test(info_mismatched_pair ARGS info ${MM_DATA}/cmu/asf/35.asf ${MM_FIXTURES}/small.amc WILL_FAIL)
+  mm_cli_test(preprocess_hdm05_kick ARGS preprocess ${MM_DATA}/hdm05/asf/HDM_bd.asf
+              ${MM_DATA}/hdm05/amc/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc -o ${MM_OUT}/pre_kick.amc
+              PASS "41 frames at 30 Hz \\(from 161 at 120 Hz; filter binomial 5, normalise on\\)")
+  mm_cli_test(preprocess_hdm05_50hz ARGS preprocess ${MM_DATA}/hdm05/asf/HDM_bd.asf
+              ${MM_DATA}/hdm05/amc/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc -o ${MM_OUT}/pre_kick50.amc
+              --fps 50 --filter-sigma 1.5 PASS "67 frames at 50 Hz.*filter gaussian sigma 1\\.5")
 else()
   message(STATUS "modemorph: mocap data not found at ${MM_DATA}; data-dependent CLI tests left out")
 endif()
