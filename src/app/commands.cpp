@@ -11,6 +11,7 @@ void addCommands(CLI::App& app, CommandContext& ctx) {
   addInfoCommand(app, ctx);
   addRenderCommand(app, ctx);
   addConvertCommand(app, ctx);
+  addPreprocessCommand(app, ctx);
 }
 
 }  // namespace mm::app

@@ -22,5 +22,6 @@ void addInfoCommand(CLI::App& app, CommandContext& ctx);  // modemorph info
 // `modemorph render`: PNG screenshots of a clip, offscreen (cmd_render.cpp).
 void addRenderCommand(CLI::App& app, CommandContext& ctx);
 void addConvertCommand(CLI::App& app, CommandContext& ctx);  // cmd_convert.cpp
+void addPreprocessCommand(CLI::App& app, CommandContext& ctx);
 
 }  // namespace mm::app
