@@ -1,0 +1,163 @@
+#include "app/model_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/kinematics.h"
+#include "render/scene_builder.h"
+
+namespace mm::app {
+
+void installModel(AppState& state, std::unique_ptr<BuiltModel> built) {
+  ModelView& v = state.view;
+  v.built = std::move(built);
+  const MorphModel& m = v.built->model;
+  const Manifest& man = m.manifest();
+  v.weights.clear();
+  v.weightModes.assign(man.modes.size(), WeightMode::kInterpolate);
+  for (size_t i = 0; i < man.modes.size(); ++i) {
+    const int n = static_cast<int>(man.modes[i].labels.size());
+    const int ref = i < man.reference.size() ? man.reference[i] : 0;
+    v.weights.push_back(oneHot(n, ref));
+  }
+  v.ranks = m.ranks();
+  v.showCell.assign(static_cast<size_t>(m.cellCount()), 1);
+  v.selectedCell = std::clamp(static_cast<int>(man.linearIndex(man.reference)), 0, std::max(0, m.cellCount() - 1));
+  v.frameErrorCell = -1;
+  v.weightsChanged = true;
+  v.ranksChanged = false;
+  v.errorsStale = true;
+  state.options.framed = false;
+  state.dtw = DtwView{};
+  state.dtw.cellB = std::min(1, std::max(0, m.cellCount() - 1));
+  setClip(state.playback, m.frameCount(), m.fps());
+  state.datasetName = man.name;
+  state.info("model '" + man.name + "': " + std::to_string(m.cellCount()) + " clips, " +
+             std::to_string(m.frameCount()) + " frames, built in " +
+             std::to_string(static_cast<int>(std::lround(v.built->seconds * 1000.0))) + " ms");
+}
+
+void pollModelJob(AppState& state) {
+  auto result = state.job.take();
+  if (!result) return;
+  if (!result->ok()) {
+    state.error("model '" + state.job.name() + "' failed: " + result->error().what());
+    return;
+  }
+  installModel(state, std::move(result->value()));
+}
+
+bool updateModel(AppState& state) {
+  ModelView& v = state.view;
+  MorphModel* m = v.model();
+  if (!m) return false;
+  if (v.ranksChanged) {
+    v.ranksChanged = false;
+    if (Status st = m->setRanks(v.ranks); !st) {
+      state.error("truncation: " + st.error().what());
+    }
+    v.ranks = m->ranks();
+    v.weightsChanged = true;
+    v.frameErrorCell = -1;
+  }
+  v.storedNumbers = m->storedNumbers();
+  if (v.errorsStale) {
+    v.errors = m->errors();
+    v.errorsStale = false;
+  }
+  if (v.frameErrorCell != v.selectedCell) {
+    v.frameErrorCm = frameErrorsCm(*m, v.selectedCell);
+    v.frameErrorCell = v.selectedCell;
+  }
+  if (!v.weightsChanged) return false;
+  v.weightsChanged = false;
+  Result<Motion> synth = m->synthesize(v.weights);
+  ++v.synthesisCount;
+  if (!synth) {
+    v.synthesizedOk = false;
+    state.error("synthesis: " + synth.error().what());
+    return false;
+  }
+  v.synthesized = std::move(synth.value());
+  v.synthesizedOk = true;
+  if (state.options.trails) {
+    const int last = v.synthesized.frameCount() - 1;
+    v.trail = render::jointTrail(m->skeleton(), v.synthesized, 0, 0, last, 2, render::kYellow);
+    v.trail.radius = 0.006f;
+    v.trail.opacity = 0.6f;
+  }
+  return true;
+}
+
+std::vector<int> blendedCells(const MorphModel& model, const std::vector<Eigen::VectorXd>& weights) {
+  const Manifest& man = model.manifest();
+  std::vector<std::pair<double, int>> found;
+  for (int c = 0; c < model.cellCount(); ++c) {
+    const auto& at = man.cells[static_cast<size_t>(c)].at;
+    double w = 1.0;
+    for (size_t m = 0; m < weights.size() && m < at.size(); ++m) w *= weights[m][at[m]];
+    if (std::abs(w) > 1e-9) found.emplace_back(-std::abs(w), c);
+  }
+  std::stable_sort(found.begin(), found.end());
+  std::vector<int> out;
+  for (const auto& [w, c] : found) out.push_back(c);
+  return out;
+}
+
+std::string cellName(const MorphModel& model, int cell) {
+  const Manifest& man = model.manifest();
+  if (cell < 0 || cell >= static_cast<int>(man.cells.size())) return "?";
+  std::string out;
+  const auto& at = man.cells[static_cast<size_t>(cell)].at;
+  for (size_t m = 0; m < at.size() && m < man.modes.size(); ++m) {
+    if (!out.empty()) out += " ";
+    out += man.modes[m].labels[static_cast<size_t>(at[m])];
+  }
+  return out;
+}
+
+std::vector<float> frameErrorsCm(const MorphModel& model, int cell) {
+  std::vector<float> out;
+  if (cell < 0 || cell >= model.cellCount()) return out;
+  const Skeleton& s = model.cellSkeleton(cell);
+  const Motion& orig = model.alignedClip(cell);
+  const Motion rec = model.reconstructCell(cell);
+  const int frames = std::min(orig.frameCount(), rec.frameCount());
+  if (rec.values.cols() != orig.values.cols()) return out;
+  Pose a, b;
+  for (int f = 0; f < frames; ++f) {
+    computePose(s, orig.values.row(f).data(), a);
+    computePose(s, rec.values.row(f).data(), b);
+    double sum = 0.0;
+    for (size_t j = 0; j < a.origin.size(); ++j) sum += (a.origin[j] - b.origin[j]).norm();
+    out.push_back(static_cast<float>(100.0 * sum / static_cast<double>(std::max<size_t>(1, a.origin.size()))));
+  }
+  return out;
+}
+
+Status applyScripts(AppState& state, const std::vector<std::string>& scripts) {
+  MorphModel* m = state.view.model();
+  if (!m) return makeError("--set: no model is loaded");
+  const Manifest& man = m->manifest();
+  for (const std::string& text : scripts) {
+    auto script = parseWeightScript(text);
+    if (!script) return script.error();
+    int mode = -1;
+    for (size_t i = 0; i < man.modes.size(); ++i) {
+      if (man.modes[i].name == script->mode) mode = static_cast<int>(i);
+    }
+    if (mode < 0) return makeError("--set", 0, 0, "the data set has no mode '" + script->mode + "'");
+    if (Status st = applyWeightScript(*script, man.modes[static_cast<size_t>(mode)].labels,
+                                      state.view.weights[static_cast<size_t>(mode)]);
+        !st) {
+      return st;
+    }
+    if (std::abs(state.view.weights[static_cast<size_t>(mode)].sum() - 1.0) > 1e-9) {
+      state.view.weightModes[static_cast<size_t>(mode)] = WeightMode::kExtrapolate;
+    }
+    state.view.weightsChanged = true;
+  }
+  return okStatus();
+}
+
+}  // namespace mm::app

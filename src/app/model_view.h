@@ -1,0 +1,31 @@
+// What the loop does with the model each frame, outside the panels: installs a finished build, re-truncates
+// when a rank changed (setRanks), synthesises when a weight changed (at most once a frame), refreshes errors,
+// and measures the per-frame reconstruction error of the selected cell.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/app_state.h"
+
+namespace mm::app {
+
+// Takes a finished build from state.job (if any) and installs it; errors go to the message area.
+void pollModelJob(AppState& state);
+void installModel(AppState& state, std::unique_ptr<BuiltModel> built);
+// Applies pending rank and weight changes; returns true when the synthesised motion changed.
+bool updateModel(AppState& state);
+
+// Cells whose weight product is not zero (the originals the synthetic motion blends), largest first.
+std::vector<int> blendedCells(const MorphModel& model, const std::vector<Eigen::VectorXd>& weights);
+// "actor=bd, style=grabHighR, repetition=1" of a cell.
+std::string cellName(const MorphModel& model, int cell);
+
+// Per-frame mean joint-position error (cm) between a cell's aligned original and its reconstruction.
+std::vector<float> frameErrorsCm(const MorphModel& model, int cell);
+
+// Applies `--set mode=label:w,...` scripts to the weights (interpolation mode keeps them as given).
+Status applyScripts(AppState& state, const std::vector<std::string>& scripts);
+
+}  // namespace mm::app
