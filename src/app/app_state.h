@@ -12,6 +12,7 @@
 #include "app/model_job.h"
 #include "app/playback.h"
 #include "app/weights.h"
+#include "core/image.h"
 #include "core/kinematics.h"
 #include "core/morph_model.h"
 #include "core/motion.h"
@@ -77,8 +78,20 @@ struct DrawnFigure {
   Pose pose;
 };
 
+// The Figure 1 plot of the selected cell's original clip (made once per cell).
+struct PlotsView {
+  int cell = -1;
+  Image comPlot;
+  unsigned texture = 0;
+  bool textureStale = false;
+  double duration = 0.0;  // seconds of the original clip
+  int flightPhases = 0;
+  std::string error;
+};
+
 struct ExportState {
   std::string path = "synthesized.amc";
+  std::string manifestPath;
   std::string screenshotPath = "modemorph.png";
   bool screenshotRequested = false;
 };
@@ -92,9 +105,11 @@ struct AppState {
   ViewOptions options;
   Playback playback;
   DtwView dtw;
+  PlotsView plots;
   ExportState exporting;
   std::vector<LoadedClip> clips;
   std::vector<Message> messages;
+  std::vector<std::string> pendingScripts;       // --set values applied when the model arrives
   std::vector<std::filesystem::path> dropQueue;  // filled by the GLFW drop callback, handled each frame
   render::Scene scene;                           // rebuilt each frame, storage reused
   std::vector<DrawnFigure> drawn;

@@ -4,6 +4,9 @@ namespace mm::app {
 
 void addCommands(CLI::App& app, CommandContext& ctx) {
   addManifestCommand(app, ctx);
+#ifdef MODEMORPH_HAS_GUI
+  addGuiCommand(app, ctx);
+#endif
 }
 
 }  // namespace mm::app

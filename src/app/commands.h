@@ -13,5 +13,10 @@ struct CommandContext {
 void addCommands(CLI::App& app, CommandContext& ctx);
 
 void addManifestCommand(CLI::App& app, CommandContext& ctx);
+#ifdef MODEMORPH_HAS_GUI
+void addGuiCommand(CLI::App& app, CommandContext& ctx);
+// The app on the default data set (`modemorph` without a command).
+int runDefaultGui();
+#endif
 
 }  // namespace mm::app

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/image.h"
 #include "core/motion.h"
 #include "core/skeleton.h"
@@ -37,5 +38,21 @@ struct DtwView {
   bool playing = false;
   bool showInScene = true;    // draw both clips, in sync along the path, in the 3D view
 };
+
+}  // namespace mm::app
+
+namespace mm {
+struct Manifest;
+class FeatureExtractor;
+}  // namespace mm
+
+namespace mm::app {
+
+// The feature extractor of the inspector: the core's kinematic features plus the physics ones (com_*).
+FeatureExtractor inspectorFeatures();
+
+// Loads the two cells' original clips when they changed, extracts the features, runs exact DTW or IMDTW and
+// draws the cost picture with the path. Errors are returned (and kept in view.error by the caller).
+Status computeDtw(DtwView& view, const Manifest& manifest, int imageSize = 400);
 
 }  // namespace mm::app

@@ -20,8 +20,12 @@ int main(int argc, char** argv) {
     return mm::app::kExitInternal;
   }
   if (app.get_subcommands().empty()) {
+#ifdef MODEMORPH_HAS_GUI
+    return mm::app::runDefaultGui();  // no command: the interactive app on the default data set
+#else
     std::fputs(app.help().c_str(), stdout);
     return mm::app::kExitOk;
+#endif
   }
   return ctx.exitCode;
 }

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/clip_files.h"
+#include "app/manifest_toml.h"
+#include "core/data_root.h"
 #include "core/kinematics.h"
 #include "render/scene_builder.h"
 
@@ -45,6 +48,10 @@ void pollModelJob(AppState& state) {
     return;
   }
   installModel(state, std::move(result->value()));
+  if (!state.pendingScripts.empty()) {
+    if (Status st = applyScripts(state, state.pendingScripts); !st) state.error(st.error().what());
+    state.pendingScripts.clear();
+  }
 }
 
 bool updateModel(AppState& state) {
@@ -133,6 +140,44 @@ std::vector<float> frameErrorsCm(const MorphModel& model, int cell) {
     out.push_back(static_cast<float>(100.0 * sum / static_cast<double>(std::max<size_t>(1, a.origin.size()))));
   }
   return out;
+}
+
+void openManifest(AppState& state, const std::filesystem::path& path) {
+  auto manifest = readManifest(path, defaultDataRoot());
+  if (!manifest) {
+    state.error(manifest.error().what());
+    return;
+  }
+  state.manifestPath = path;
+  state.info("building model '" + manifest->name + "' (" + std::to_string(manifest->cells.size()) + " clips)");
+  state.job.startManifest(*manifest);
+}
+
+void handleDrops(AppState& state) {
+  if (state.dropQueue.empty()) return;
+  const DropPlan plan = planDrop(state.dropQueue);
+  state.dropQueue.clear();
+  for (const auto& p : plan.ignored) {
+    state.error(p.string() + ": not a clip or a manifest (expected .asf, .amc, .bvh or .toml)");
+  }
+  for (const auto& [first, second] : plan.clips) {
+    auto clip = loadClipFile(first, second, 120.0);
+    if (!clip) {
+      state.error(clip.error().what());
+      continue;
+    }
+    if (clip->motion.frameCount() == 0) {
+      state.error(first.string() + ": a skeleton without motion; drop its AMC together with it");
+      continue;
+    }
+    LoadedClip c;
+    c.name = clip->motion.name;
+    c.skeleton = std::move(clip->skeleton);
+    c.motion = std::move(clip->motion);
+    state.info("loaded " + c.name + " (" + std::to_string(c.motion.frameCount()) + " frames)");
+    state.clips.push_back(std::move(c));
+  }
+  for (const auto& m : plan.manifests) openManifest(state, m);
 }
 
 Status applyScripts(AppState& state, const std::vector<std::string>& scripts) {

@@ -25,6 +25,11 @@ std::string cellName(const MorphModel& model, int cell);
 // Per-frame mean joint-position error (cm) between a cell's aligned original and its reconstruction.
 std::vector<float> frameErrorsCm(const MorphModel& model, int cell);
 
+// Starts a background build of a manifest file (data root: $MODEMORPH_DATA or ../shared/mocap).
+void openManifest(AppState& state, const std::filesystem::path& path);
+// Handles the files dropped on the window since the last frame (state.dropQueue).
+void handleDrops(AppState& state);
+
 // Applies `--set mode=label:w,...` scripts to the weights (interpolation mode keeps them as given).
 Status applyScripts(AppState& state, const std::vector<std::string>& scripts);
 

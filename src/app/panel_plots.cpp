@@ -1,0 +1,89 @@
+// Plots: the centre-of-mass acceleration of the selected cell's original clip with its flight phases shaded
+// (paper Figure 1, drawn by core/feature_plot.h and shown as a texture), and the per-frame reconstruction error
+// of that cell under the current truncation, with the playback frame marked.
+#include <imgui.h>
+
+#include <cmath>
+#include <limits>
+
+#include "app/clip_files.h"
+#include "app/model_view.h"
+#include "app/panels.h"
+#include "core/feature_plot.h"
+#include "core/physics_features.h"
+
+namespace mm::app {
+namespace {
+
+void makeComPlot(AppState& state, const MorphModel& model, int cell) {
+  PlotsView& p = state.plots;
+  p.cell = cell;
+  p.error.clear();
+  auto clip = loadCellClip(model.manifest(), cell);
+  if (!clip) {
+    p.error = clip.error().what();
+    return;
+  }
+  PhysicsOptions options;
+  options.body.massKg = model.manifest().bodyMass;
+  options.segmentMomenta = false;
+  auto f = computePhysicsFeatures(clip->skeleton, clip->motion, options);
+  if (!f) {
+    p.error = f.error().what();
+    return;
+  }
+  PlotOptions plot;
+  plot.width = 800;
+  plot.height = 360;
+  plot.title = cellName(model, cell);
+  p.comPlot = plotComAcceleration(f->comAcceleration, f->fps, f->flight, plot);
+  p.textureStale = true;
+  p.duration = clip->motion.duration();
+  p.flightPhases = static_cast<int>(f->flight.size());
+}
+
+}  // namespace
+
+void drawPlotsPanel(AppState& state) {
+  ModelView& v = state.view;
+  const MorphModel* model = v.model();
+  if (!model) {
+    ImGui::TextDisabled("no model yet");
+    return;
+  }
+  const std::string preview = cellName(*model, v.selectedCell);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 60.0f);
+  if (ImGui::BeginCombo("clip", preview.c_str())) {
+    for (int c = 0; c < model->cellCount(); ++c) {
+      if (ImGui::Selectable(cellName(*model, c).c_str(), c == v.selectedCell)) v.selectedCell = c;
+    }
+    ImGui::EndCombo();
+  }
+  if (state.plots.cell != v.selectedCell) makeComPlot(state, *model, v.selectedCell);
+  PlotsView& p = state.plots;
+  ImGui::Text("Centre-of-mass acceleration (m/s^2), flight phases shaded");
+  if (!p.error.empty()) {
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", p.error.c_str());
+  } else if (p.comPlot.width > 0) {
+    if (p.textureStale) {
+      uploadTexture(p.comPlot, p.texture);
+      p.textureStale = false;
+    }
+    const float w = ImGui::GetContentRegionAvail().x;
+    const float h = w * static_cast<float>(p.comPlot.height) / static_cast<float>(p.comPlot.width);
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(p.texture)), ImVec2(w, h));
+    ImGui::TextDisabled("%.2f s, %d flight phase(s) (original clip, x y z components)", p.duration, p.flightPhases);
+  }
+  ImGui::Spacing();
+  ImGui::Text("Reconstruction error per frame (cm), current truncation");
+  std::vector<float> xs(v.frameErrorCm.size());
+  for (size_t i = 0; i < xs.size(); ++i) xs[i] = static_cast<float>(i);
+  float mean = 0.0f;
+  for (float e : v.frameErrorCm) mean += e;
+  if (!v.frameErrorCm.empty()) mean /= static_cast<float>(v.frameErrorCm.size());
+  char overlay[48];
+  std::snprintf(overlay, sizeof overlay, "mean %.2f cm", static_cast<double>(mean));
+  plotCurve("frame-error", xs, v.frameErrorCm, static_cast<float>(state.playback.frame()), 70.0f, overlay);
+}
+
+}  // namespace mm::app
