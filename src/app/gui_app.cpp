@@ -86,6 +86,7 @@ Status GuiSession::init(const GuiOptions& options) {
   auto renderer = render::Renderer::create();
   if (!renderer) return renderer.error();
   renderer_ = std::move(renderer.value());
+  view_ = std::make_unique<ViewTarget>();
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -140,6 +141,7 @@ GuiSession::~GuiSession() {
     if (ImGui::GetIO().IniFilename) ImGui::SaveIniSettingsToDisk(ImGui::GetIO().IniFilename);
     ImGui::DestroyContext();
   }
+  view_.reset();
   renderer_.reset();
   context_.reset();
 }
@@ -221,12 +223,22 @@ void GuiSession::frame(double dt) {
   advance(state_.playback, platformReady_ ? static_cast<double>(io.DeltaTime) : dt);
   const float aspect = static_cast<float>(o.viewportW) / static_cast<float>(o.viewportH);
   buildScene(state_, aspect);
+  // The 3D view is drawn into its own target and shown behind the panels.
+  if (!view_->resize(o.viewportW, o.viewportH, 4)) state_.error("3D view: framebuffer incomplete");
+  view_->bind();
+  renderer_->draw(state_.scene, o.viewportW, o.viewportH);
+  view_->resolve();
+  const float top = io.DisplaySize.y - static_cast<float>(o.viewportY + o.viewportH) / sy;
+  ImGui::GetBackgroundDrawList()->AddImage(
+      reinterpret_cast<ImTextureID>(static_cast<intptr_t>(view_->texture())),
+      ImVec2(static_cast<float>(o.viewportX) / sx, top),
+      ImVec2(static_cast<float>(o.viewportX + o.viewportW) / sx, top + static_cast<float>(o.viewportH) / sy),
+      ImVec2(0, 1), ImVec2(1, 0));
   ImGui::Render();
 
   context_->beginFrame();
-  glViewport(o.viewportX, o.viewportY, o.viewportW, o.viewportH);
-  renderer_->draw(state_.scene, o.viewportW, o.viewportH);
-  glViewport(0, 0, w, h);
+  glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (state_.exporting.screenshotRequested) saveScreenshot();
   context_->endFrame();

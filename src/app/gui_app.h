@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/app_state.h"
+#include "app/view_target.h"
 #include "core/error.h"
 #include "core/image.h"
 
@@ -67,6 +68,7 @@ class GuiSession {
   AppState state_;
   std::unique_ptr<render::Context> context_;
   std::unique_ptr<render::Renderer> renderer_;
+  std::unique_ptr<ViewTarget> view_;
   std::string iniPath_;
   bool imguiReady_ = false, platformReady_ = false, rendererReady_ = false;
   Image frameImage_;

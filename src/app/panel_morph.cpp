@@ -19,7 +19,7 @@ void modeWeights(AppState& state, size_t m) {
   const int n = static_cast<int>(mode.labels.size());
   ImGui::PushID(static_cast<int>(m));
   ImGui::TextColored(ImVec4(0.98f, 0.84f, 0.18f, 1.0f), "%s", mode.name.c_str());
-  ImGui::SameLine(ImGui::GetContentRegionAvail().x - 190.0f);
+  ImGui::SameLine(110.0f);
   int interp = wm == WeightMode::kInterpolate ? 0 : 1;
   bool modeChanged = ImGui::RadioButton("interpolate", &interp, 0);
   ImGui::SameLine();
