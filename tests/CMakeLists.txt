@@ -54,3 +54,18 @@ add_test(NAME layering.core_includes_no_gl
 add_test(NAME layering.render_includes_no_imgui
          COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/src/render "-DFORBIDDEN=imgui|app/|CLI/"
                  -P ${PROJECT_SOURCE_DIR}/cmake/CheckIncludes.cmake)
+
+# The app's binary run headless (issue 7): 5 frames on OSMesa write a PNG; without a display the interactive app
+# says so, points to xvfb-run and the offscreen mode, and exits with 3.
+if(TARGET modemorph AND TARGET modemorph_render)
+  set(MM_APP_OUT ${CMAKE_CURRENT_BINARY_DIR}/app_out)
+  file(MAKE_DIRECTORY ${MM_APP_OUT})
+  add_test(NAME app.headless_binary_screenshot
+           COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:modemorph>
+                   "-DARGS=gui;--builtin;--frames;5;--size;640x360;--offscreen;--screenshot;${MM_APP_OUT}/five.png"
+                   -DCODE=0 -DOUT=${MM_APP_OUT}/five.png -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_headless.cmake)
+  add_test(NAME app.no_display_message
+           COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:modemorph> "-DARGS=gui;--builtin" -DCODE=3 -DUNSET_DISPLAY=1
+                   "-DREGEX=no display.*xvfb-run -a modemorph.*--offscreen" -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_headless.cmake)
+  set_tests_properties(app.headless_binary_screenshot app.no_display_message PROPERTIES LABELS app)
+endif()

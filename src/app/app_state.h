@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,7 @@ struct AppState {
   std::vector<DrawnFigure> drawn;
   enum class Tab { kMorph, kTruncation, kDtw, kPlots, kFiles };
   Tab activeTab = Tab::kMorph;
+  std::optional<Tab> requestedTab;  // selects a tab on the next frame (tests, scripts)
   int panelWidth = 430;
   int timelineHeight = 64;
 

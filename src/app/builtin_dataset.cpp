@@ -71,8 +71,9 @@ Skeleton walkerSkeleton(double k) {
     s.joints.push_back(clav);
     const int c = static_cast<int>(s.joints.size()) - 1;
     const int hum = addJoint(s, p + "humerus", c, Vector3d(0, -0.29, 0) * k);
-    const int rad = addJoint(s, p + "radius", hum, Vector3d(0, -0.25, 0) * k);
-    addJoint(s, p + "hand", rad, Vector3d(0, -0.08, 0) * k, false);
+    const int rad = addJoint(s, p + "radius", hum, Vector3d(0, -0.22, 0) * k);
+    const int wrist = addJoint(s, p + "wrist", rad, Vector3d(0, -0.03, 0) * k, false);
+    addJoint(s, p + "hand", wrist, Vector3d(0, -0.08, 0) * k, false);
   }
   s.assignDofIndices();
   return s;

@@ -29,6 +29,7 @@ void addGuiCommand(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--screenshot", options->screenshot, "Headless: write the last frame as PNG");
   cmd->add_option("--size", *size, "Window or offscreen size, WxH");
   cmd->add_option("--set", options->sets, "Weights before the first frame: MODE=LABEL:W[,LABEL:W...] (repeatable)");
+  cmd->add_option("--tab", options->tab, "Panel tab to open: morph, truncation, dtw, plots, files");
   cmd->add_flag("--offscreen", options->offscreen, "Render on OSMesa (no display needed)");
   cmd->callback([&ctx, options, size, manifest] {
     GuiOptions o = *options;

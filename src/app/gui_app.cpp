@@ -103,6 +103,13 @@ Status GuiSession::init(const GuiOptions& options) {
     }
   }
   registerSettingsHandler(state_);
+  static constexpr std::pair<const char*, AppState::Tab> kTabs[] = {
+      {"morph", AppState::Tab::kMorph}, {"truncation", AppState::Tab::kTruncation}, {"dtw", AppState::Tab::kDtw},
+      {"plots", AppState::Tab::kPlots}, {"files", AppState::Tab::kFiles}};
+  for (const auto& [name, tab] : kTabs) {
+    if (options.tab == name) state_.requestedTab = tab;
+  }
+  if (!options.tab.empty() && !state_.requestedTab) return makeError("--tab: expected morph, truncation, dtw, plots or files, got '" + options.tab + "'");
   state_.pendingScripts = headless ? std::vector<std::string>{} : options.sets;
   ImGui::StyleColorsDark();
   ImGuiStyle& style = ImGui::GetStyle();

@@ -28,6 +28,7 @@ struct GuiOptions {
   int width = 1280, height = 720;
   std::vector<std::string> sets;   // --set mode=label:w,... applied before the first frame
   bool offscreen = false;          // OSMesa even when a display exists
+  std::string tab;                 // panel tab to open first: morph, truncation, dtw, plots, files
   bool persistSettings = true;     // ImGui ini in the user's config dir (headless runs never persist)
 };
 

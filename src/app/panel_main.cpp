@@ -29,7 +29,9 @@ void status(AppState& state) {
 }
 
 void tab(AppState& state, const char* label, AppState::Tab which, void (*draw)(AppState&)) {
-  if (ImGui::BeginTabItem(label)) {
+  const bool select = state.requestedTab && *state.requestedTab == which;
+  if (ImGui::BeginTabItem(label, nullptr, select ? ImGuiTabItemFlags_SetSelected : 0)) {
+    if (select) state.requestedTab.reset();
     state.activeTab = which;
     ImGui::BeginChild("tab-body", ImVec2(0, 0), false);
     draw(state);

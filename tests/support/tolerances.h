@@ -30,4 +30,9 @@ inline constexpr double kProjectedError = 1e-7;   // sqrt(1 - |G|^2/|X|^2): canc
 inline constexpr double kHooiFitSlack = 1e-12;     // HOOI fit may not drop by more than round-off per sweep
 inline constexpr double kSynthesisCell = 1e-12;    // one-hot synthesis vs the reconstructed cell, relative
 
+// --- interactive app (gui) ---
+inline constexpr double kDrawnPoseCm = 1e-6;      // drawn synthetic pose vs FK of synthesize(), centimetres
+inline constexpr int kGoldenChannel = 24;         // app screenshot vs golden: per-channel difference counted
+inline constexpr double kGoldenShare = 0.01;      // ... and at most 1 % of the pixels may differ
+
 }  // namespace mm::test
