@@ -79,6 +79,7 @@ Status GuiSession::init(const GuiOptions& options) {
   co.width = options.width;
   co.height = options.height;
   co.vsync = !headless;
+  co.samples = 1;  // ImGui needs no multisampling; the 3D view has its own 4x target (view_target.h)
   co.title = "modemorph";
   auto ctx = render::createContext(co);
   if (!ctx) return ctx.error();
