@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 
@@ -36,6 +37,10 @@ bool haveDisplay() {
   const char* w = std::getenv("WAYLAND_DISPLAY");
   return (d && *d) || (w && *w);
 }
+
+// Ctrl-C / SIGTERM end the loop normally, so the settings are saved (the one process-wide flag a signal needs).
+volatile std::sig_atomic_t gStopRequested = 0;
+void onStopSignal(int) { gStopRequested = 1; }
 
 void onDrop(GLFWwindow* window, int count, const char** paths) {
   auto* state = static_cast<AppState*>(glfwGetWindowUserPointer(window));
@@ -302,8 +307,10 @@ int runGui(const GuiOptions& options) {
     if (!options.screenshot.empty() && !std::filesystem::exists(options.screenshot)) return kExitWriteFailed;
     return kExitOk;
   }
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
   auto last = std::chrono::steady_clock::now();
-  while (!s.shouldClose()) {
+  while (!s.shouldClose() && gStopRequested == 0) {
     const auto now = std::chrono::steady_clock::now();
     s.frame(std::chrono::duration<double>(now - last).count());
     last = now;
