@@ -1,22 +1,12 @@
-// STAND-IN for the lead's MorphModel implementation (branch gui only, replaced when main's lands): loads the
-// cells, resamples each linearly to the reference's length, and synthesises the full-rank multilinear blend
-// sum_cells prod_modes w[mode][label] * cell. Truncation is recorded but not applied; errors() are zero.
 #include "core/morph_model.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/clip_io.h"
+#include "core/kinematics.h"
+#include "core/morph_model_data.h"
 
 namespace mm {
-
-struct MorphModelData {
-  Manifest manifest;
-  std::vector<Skeleton> skeletons;
-  std::vector<Motion> clips;
-  std::vector<int> ranks;
-  int reference = 0;
-};
 
 MorphModel::MorphModel() : d_(std::make_unique<MorphModelData>()) {}
 MorphModel::~MorphModel() = default;
@@ -24,103 +14,143 @@ MorphModel::MorphModel(MorphModel&&) noexcept = default;
 MorphModel& MorphModel::operator=(MorphModel&&) noexcept = default;
 
 const Manifest& MorphModel::manifest() const { return d_->manifest; }
-int MorphModel::frameCount() const { return d_->clips.empty() ? 0 : d_->clips[0].frameCount(); }
-double MorphModel::fps() const { return d_->manifest.fps; }
-int MorphModel::cellCount() const { return static_cast<int>(d_->clips.size()); }
-const Skeleton& MorphModel::skeleton() const { return d_->skeletons[static_cast<size_t>(d_->reference)]; }
+int MorphModel::frameCount() const { return d_->frames; }
+double MorphModel::fps() const { return d_->fps; }
+int MorphModel::cellCount() const { return static_cast<int>(d_->aligned.size()); }
+bool MorphModel::hasClips() const { return !d_->aligned.empty(); }
+const Skeleton& MorphModel::skeleton() const {
+  return d_->skeletons[d_->skeletons.size() == 1 ? 0 : static_cast<size_t>(d_->referenceCell)];
+}
 const Skeleton& MorphModel::cellSkeleton(int cell) const { return d_->skeletons[static_cast<size_t>(cell)]; }
-const Motion& MorphModel::alignedClip(int cell) const { return d_->clips[static_cast<size_t>(cell)]; }
-
-std::vector<std::string> MorphModel::modeNames() const {
-  std::vector<std::string> out = {"frame", "dof"};
-  for (const auto& m : d_->manifest.modes) out.push_back(m.name);
-  return out;
-}
-std::vector<int> MorphModel::fullRanks() const {
-  std::vector<int> out = {frameCount(), d_->clips.empty() ? 0 : static_cast<int>(d_->clips[0].values.cols())};
-  for (const auto& m : d_->manifest.modes) out.push_back(static_cast<int>(m.labels.size()));
-  return out;
-}
-int MorphModel::firstNaturalMode() const { return 2; }
-
-Status MorphModel::setRanks(const std::vector<int>& ranks) {
-  const std::vector<int> full = fullRanks();
-  if (ranks.size() != full.size()) return makeError("setRanks: one rank per mode expected");
-  d_->ranks = ranks;
-  for (size_t i = 0; i < full.size(); ++i) d_->ranks[i] = std::clamp(ranks[i], 1, full[i]);
-  return okStatus();
-}
+const Motion& MorphModel::alignedClip(int cell) const { return d_->aligned[static_cast<size_t>(cell)]; }
+std::vector<std::string> MorphModel::modeNames() const { return d_->modeNames; }
+int MorphModel::firstNaturalMode() const { return d_->technicalModes(); }
 const std::vector<int>& MorphModel::ranks() const { return d_->ranks; }
-size_t MorphModel::storedNumbers() const {
-  size_t n = 1;
-  for (int r : d_->ranks) n *= static_cast<size_t>(r);
-  const std::vector<int> full = fullRanks();
-  for (size_t i = 0; i < full.size(); ++i) n += static_cast<size_t>(full[i]) * static_cast<size_t>(d_->ranks[i]);
-  return n;
-}
-
-Result<Motion> MorphModel::synthesize(const std::vector<Eigen::VectorXd>& weights) const {
-  const auto& modes = d_->manifest.modes;
-  if (weights.size() != modes.size()) return makeError("synthesize: one weight vector per natural mode expected");
-  Motion out = d_->clips[0];
-  out.values.setZero();
-  out.name = "synthesized";
-  for (size_t c = 0; c < d_->clips.size(); ++c) {
-    const auto& at = d_->manifest.cells[c].at;
-    double w = 1.0;
-    for (size_t m = 0; m < modes.size(); ++m) w *= weights[m][at[m]];
-    if (w != 0.0) out.values += w * d_->clips[c].values;
-  }
-  return out;
-}
-
-Motion MorphModel::reconstructCell(int cell) const { return d_->clips[static_cast<size_t>(cell)]; }
-ModelErrors MorphModel::errors() const { return {}; }
+size_t MorphModel::storedNumbers() const { return static_cast<size_t>(d_->truncated.storedNumbers()); }
 MorphModelData& MorphModel::data() { return *d_; }
 const MorphModelData& MorphModel::data() const { return *d_; }
 
-namespace {
-Motion resample(const Motion& in, int frames, double fps) {
-  Motion out;
-  out.fps = fps;
-  out.name = in.name;
-  out.values.resize(frames, in.values.cols());
-  for (int f = 0; f < frames; ++f) {
-    const double t = frames > 1 ? static_cast<double>(f) * (in.frameCount() - 1) / (frames - 1) : 0.0;
-    const int a = std::min(static_cast<int>(t), in.frameCount() - 1);
-    const int b = std::min(a + 1, in.frameCount() - 1);
-    out.values.row(f) = (1.0 - (t - a)) * in.values.row(a) + (t - a) * in.values.row(b);
-  }
-  return out;
+std::vector<int> MorphModel::fullRanks() const {
+  std::vector<int> r;
+  for (Eigen::Index x : d_->full.ranks()) r.push_back(static_cast<int>(x));
+  return r;
 }
-}  // namespace
 
-Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& progress, const CancelToken* cancel) {
-  if (Status st = manifest.validate(); !st) return st.error();
-  MorphModel model;
-  MorphModelData& d = model.data();
-  d.manifest = manifest;
-  std::sort(d.manifest.cells.begin(), d.manifest.cells.end(), [&](const ManifestCell& a, const ManifestCell& b) {
-    return manifest.linearIndex(a.at) < manifest.linearIndex(b.at);
-  });
-  std::vector<Clip> clips;
-  for (size_t c = 0; c < d.manifest.cells.size(); ++c) {
-    if (cancel && (*cancel)()) return makeError("cancelled");
-    const ManifestCell& cell = d.manifest.cells[c];
-    auto clip = loadAnyClip(manifest.resolve(cell.skeleton), manifest.resolve(cell.motion), manifest.sourceFps);
-    if (!clip) return clip.error();
-    if (cell.at == manifest.reference) d.reference = static_cast<int>(c);
-    clips.push_back(std::move(clip.value()));
-    if (progress) progress(static_cast<double>(c + 1) / static_cast<double>(d.manifest.cells.size()), "loading clips");
+Status MorphModel::setRanks(const std::vector<int>& ranks) {
+  const std::vector<int> full = fullRanks();
+  if (ranks.size() != full.size())
+    return makeError("expected " + std::to_string(full.size()) + " ranks, one per mode, got " + std::to_string(ranks.size()));
+  TensorDims r;
+  for (size_t k = 0; k < ranks.size(); ++k) r.push_back(std::clamp(ranks[k], 1, full[k]));
+  auto t = truncateModel(d_->full, r);
+  if (!t) return t.error();
+  std::vector<bool> natural(full.size(), false);
+  for (size_t k = static_cast<size_t>(d_->technicalModes()); k < natural.size(); ++k) natural[k] = true;
+  auto s = Synthesizer::make(*t, natural);
+  if (!s) return s.error();
+  d_->truncated = std::move(*t);
+  d_->synthesizer.emplace(std::move(*s));
+  d_->ranks.clear();
+  for (Eigen::Index x : r) d_->ranks.push_back(static_cast<int>(x));
+  return okStatus();
+}
+
+Result<Motion> MorphModel::synthesize(const std::vector<Eigen::VectorXd>& weights) const {
+  const int t = d_->technicalModes();
+  const size_t natural = d_->manifest.modes.size();
+  if (weights.size() != natural)
+    return makeError("expected " + std::to_string(natural) + " weight vectors, one per natural mode");
+  std::vector<Eigen::VectorXd> all(static_cast<size_t>(t));
+  for (size_t k = 0; k < natural; ++k) {
+    if (weights[k].size() != static_cast<Eigen::Index>(d_->manifest.modes[k].labels.size()))
+      return makeError("mode '" + d_->manifest.modes[k].name + "' needs " +
+                       std::to_string(d_->manifest.modes[k].labels.size()) + " weights");
+    all.push_back(weights[k]);
   }
-  const Motion& ref = clips[static_cast<size_t>(d.reference)].motion;
-  const int frames = std::max(2, static_cast<int>(std::lround(ref.duration() * manifest.fps)) + 1);
-  for (Clip& c : clips) {
-    d.skeletons.push_back(c.skeleton);
-    d.clips.push_back(resample(c.motion, frames, manifest.fps));
+  Eigen::VectorXd out(d_->synthesizer->outputSize());
+  if (Status s = d_->synthesizer->run(all, out); !s) return s.error();
+  const int dofs = d_->codec->width();
+  const Eigen::Map<const Eigen::MatrixXd> block(out.data(), d_->frames, dofs);
+  Motion m = d_->codec->decode(block, d_->fps, d_->seed.size() ? d_->seed.data() : nullptr);
+  m.name = "synthesis";
+  return m;
+}
+
+Motion MorphModel::reconstructCell(int cell) const {
+  std::vector<Eigen::VectorXd> w;
+  const auto& at = d_->cellAt[static_cast<size_t>(cell)];
+  for (size_t k = 0; k < at.size(); ++k) {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(d_->manifest.modes[k].labels.size()));
+    v[at[k]] = 1.0;
+    w.push_back(v);
   }
-  d.ranks = model.fullRanks();
-  return model;
+  auto m = synthesize(w);
+  return m ? std::move(*m) : Motion{};
+}
+
+ModelErrors MorphModel::errors() const { return modelErrors(*d_, d_->truncated); }
+
+Tensor MorphModelData::arranged(Arrangement a) const {
+  if (a == Arrangement::kFrameDof) return data;
+  TensorDims dims = {data.dim(0) * data.dim(1)};
+  for (int k = 2; k < data.order(); ++k) dims.push_back(data.dim(k));
+  return data.reshaped(dims);
+}
+
+ModelErrors clipErrors(const MorphModelData& d, int cell, const Eigen::MatrixXd& values) {
+  const Motion& orig = d.aligned[static_cast<size_t>(cell)];
+  const Motion rec = d.codec->decode(values, d.fps, orig.values.rows() ? orig.values.row(0).data() : nullptr);
+  const Skeleton& sk = d.skeletons[static_cast<size_t>(cell)];
+  ModelErrors e;
+  double degSum = 0.0;
+  size_t degCount = 0;
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  for (int c : d.codec->rotationColumns())
+    for (Eigen::Index f = 0; f < orig.values.rows(); ++f) {
+      double diff = std::remainder((orig.values(f, c) - rec.values(f, c)) * kDeg, 360.0);
+      degSum += std::abs(diff);
+      ++degCount;
+    }
+  e.meanDegrees = degCount ? degSum / static_cast<double>(degCount) : 0.0;
+  Pose a, b;
+  double cmSum = 0.0;
+  size_t cmCount = 0;
+  for (Eigen::Index f = 0; f < orig.values.rows(); ++f) {
+    computePose(sk, orig.values.row(f).data(), a);
+    computePose(sk, rec.values.row(f).data(), b);
+    for (size_t j = 0; j < a.tip.size(); ++j) {
+      const double dist = (a.tip[j] - b.tip[j]).norm() * kCentimetresPerMetre;
+      cmSum += dist;
+      e.maxCm = std::max(e.maxCm, dist);
+      ++cmCount;
+    }
+  }
+  e.meanCm = cmCount ? cmSum / static_cast<double>(cmCount) : 0.0;
+  return e;
+}
+
+ModelErrors modelErrors(const MorphModelData& d, const TuckerModel& model) {
+  const int t = d.manifest.arrangement == Arrangement::kData ? 1 : 2;
+  std::vector<bool> natural(static_cast<size_t>(model.order()), false);
+  for (size_t k = static_cast<size_t>(t); k < natural.size(); ++k) natural[k] = true;
+  auto synth = Synthesizer::make(model, natural);
+  ModelErrors total;
+  if (!synth) return total;
+  Eigen::VectorXd out(synth->outputSize());
+  const int cells = static_cast<int>(d.aligned.size());
+  for (int c = 0; c < cells; ++c) {
+    std::vector<Eigen::VectorXd> w(static_cast<size_t>(t));
+    const auto& at = d.cellAt[static_cast<size_t>(c)];
+    for (size_t k = 0; k < at.size(); ++k)
+      w.push_back(oneHotWeights(static_cast<Eigen::Index>(d.manifest.modes[k].labels.size()), at[k]));
+    if (!synth->run(w, out)) continue;
+    const Eigen::Map<const Eigen::MatrixXd> block(out.data(), d.frames, d.codec->width());
+    const ModelErrors e = clipErrors(d, c, block);
+    total.meanDegrees += e.meanDegrees / cells;
+    total.meanCm += e.meanCm / cells;
+    total.maxCm = std::max(total.maxCm, e.maxCm);
+  }
+  return total;
 }
 
 }  // namespace mm
