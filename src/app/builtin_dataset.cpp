@@ -106,7 +106,7 @@ Motion walkerMotion(const Skeleton& s, const WalkParams& w, int frames) {
     }
     setRot(s, row, "lowerback", w.lean, 0.0, 0.0);
     setRot(s, row, "thorax", 0.0, 0.12 * w.armSwing * std::sin(phi), 0.0);
-    setRot(s, row, "root", 0.0, 0.06 * w.hipSwing * std::sin(phi), 0.0);
+    row[4] = 0.06 * w.hipSwing * std::sin(phi);  // root: tx ty tz rx ry rz; a little yaw with the hips
     row[2] = stride * w.pace * t;  // forward along +Z
     computePose(s, row, pose);
     double lowest = 1e9;

@@ -53,6 +53,19 @@ void frameCamera(AppState& state, const Skeleton& skeleton, const Motion& motion
   }
   if (lo.x > hi.x) return;
   lo.y = std::min(lo.y, 0.0f);
+  // A three-quarter front view of where the motion goes (walks), else the camera's current angle.
+  if (motion.frameCount() > 1) {
+    computePose(skeleton, motion.values.row(0).data(), pose);
+    const glm::vec3 a = toGlm(pose.origin[0]);
+    computePose(skeleton, motion.values.row(motion.frameCount() - 1).data(), pose);
+    glm::vec3 d = toGlm(pose.origin[0]) - a;
+    d.y = 0.0f;
+    if (glm::length(d) > 0.3f) {
+      d = glm::normalize(d);
+      const glm::vec3 eye = glm::normalize(glm::vec3(d.z, 0.0f, -d.x) + 0.7f * d);
+      state.options.camera.yawDegrees = glm::degrees(std::atan2(eye.x, eye.z));
+    }
+  }
   render::frameBox(state.options.camera, lo, hi, aspect, 1.25f);
   state.options.framed = true;
 }

@@ -97,6 +97,7 @@ TEST(GuiApp, BuiltinScreenshotMatchesGolden) {
   auto session = headless(builtinOptions(960, 540));
   ASSERT_TRUE(session);
   ASSERT_TRUE(applyScripts(session->state(), {"style=walk:0.5,march:0.5"}));
+  session->state().messages.clear();  // they hold build times and paths
   for (int f = 0; f < 10; ++f) session->frame(1.0 / 30.0);
   Image shot;
   ASSERT_TRUE(session->lastFrame(shot));
