@@ -4,8 +4,11 @@ namespace mm::app {
 
 void addCommands(CLI::App& app, CommandContext& ctx) {
   addManifestCommand(app, ctx);
+  addModelCommands(app, ctx);
+  addTableCommand(app, ctx);
   addDtwCommand(app, ctx);
   addFeaturesCommand(app, ctx);
+  addInfoCommand(app, ctx);
 #ifdef MODEMORPH_HAS_GUI
   addGuiCommand(app, ctx);
 #endif

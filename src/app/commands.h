@@ -13,8 +13,12 @@ struct CommandContext {
 void addCommands(CLI::App& app, CommandContext& ctx);
 
 void addManifestCommand(CLI::App& app, CommandContext& ctx);
+void addModelCommands(CLI::App& app, CommandContext& ctx);  // build, synth
+void addTableCommand(CLI::App& app, CommandContext& ctx);
 void addDtwCommand(CLI::App& app, CommandContext& ctx);
 void addFeaturesCommand(CLI::App& app, CommandContext& ctx);
+// One function per sub-command (cmd_<name>.cpp).
+void addInfoCommand(CLI::App& app, CommandContext& ctx);  // modemorph info
 #ifdef MODEMORPH_HAS_GUI
 void addGuiCommand(CLI::App& app, CommandContext& ctx);
 // The app on the default data set (`modemorph` without a command).
