@@ -1,0 +1,64 @@
+#include "app/clip_files.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/builtin_dataset.h"
+#include "core/kinematics.h"
+#include "support/tolerances.h"
+
+namespace mm::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path tempDir() {
+  const fs::path d = fs::temp_directory_path() / "modemorph_app_clip_files";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+double worstPositionError(const Skeleton& a, const Motion& ma, const Skeleton& b, const Motion& mb) {
+  const Eigen::MatrixXd pa = jointOrigins(a, ma), pb = jointOrigins(b, mb);
+  if (pa.rows() != pb.rows() || pa.cols() != pb.cols()) return 1e9;
+  return (pa - pb).cwiseAbs().maxCoeff();
+}
+
+TEST(ClipFiles, ExportsAmcWithItsAsfAndBvh) {
+  const fs::path dir = tempDir();
+  const Skeleton s = walkerSkeleton(1.0);
+  const Motion m = walkerMotion(s, WalkParams{}, 20);
+  auto amc = exportClip(dir / "synth.amc", s, m);
+  ASSERT_TRUE(amc) << amc.error().what();
+  ASSERT_EQ(amc->size(), 2u);
+  EXPECT_TRUE(fs::exists(dir / "synth.asf"));
+  auto pair = loadClipFile(dir / "synth.asf", dir / "synth.amc", m.fps);
+  ASSERT_TRUE(pair) << pair.error().what();
+  EXPECT_LT(worstPositionError(s, m, pair->skeleton, pair->motion), test::kBvhPositionMetres);
+  auto bvh = exportClip(dir / "synth.bvh", s, m);
+  ASSERT_TRUE(bvh) << bvh.error().what();
+  auto loaded = loadClipFile(dir / "synth.bvh", std::nullopt, m.fps);
+  ASSERT_TRUE(loaded) << loaded.error().what();
+  EXPECT_EQ(loaded->motion.frameCount(), 20);
+  EXPECT_LT(worstPositionError(s, m, loaded->skeleton, loaded->motion), test::kBvhPositionMetres);
+  EXPECT_FALSE(exportClip(dir / "synth.txt", s, m));
+  fs::remove_all(dir);
+}
+
+TEST(ClipFiles, PlansDrops) {
+  const DropPlan p = planDrop({"a/x.asf", "a/x_1.amc", "a/x_2.AMC", "b/set.toml", "c/walk.bvh", "d/notes.txt"});
+  ASSERT_EQ(p.manifests.size(), 1u);
+  ASSERT_EQ(p.clips.size(), 3u);  // the BVH, then each AMC paired with the one ASF
+  EXPECT_EQ(p.clips[0].first, fs::path("c/walk.bvh"));
+  EXPECT_EQ(p.clips[1].first, fs::path("a/x.asf"));
+  EXPECT_EQ(*p.clips[2].second, fs::path("a/x_2.AMC"));
+  ASSERT_EQ(p.ignored.size(), 1u);
+  const DropPlan alone = planDrop({"HDM_bd_01.amc"});
+  ASSERT_EQ(alone.clips.size(), 1u);
+  EXPECT_FALSE(alone.clips[0].second);  // its ASF is found by name when loading
+}
+
+}  // namespace
+}  // namespace mm::app
