@@ -62,7 +62,7 @@ DropPlan planDrop(const std::vector<std::filesystem::path>& paths) {
   std::vector<std::filesystem::path> asfs, amcs;
   for (const auto& p : paths) {
     const std::string ext = lowerExtension(p);
-    if (ext == ".toml") {
+    if (ext == ".toml" || ext == ".mmm") {
       plan.manifests.push_back(p);
     } else if (ext == ".asf") {
       asfs.push_back(p);

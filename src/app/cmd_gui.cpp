@@ -22,7 +22,7 @@ void addGuiCommand(CLI::App& app, CommandContext& ctx) {
   auto manifest = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("gui", "Open the interactive app (the default when no command is given)");
   cmd->add_option("manifest", *manifest,
-                  "Data set manifest (.toml); default: assets/datasets/hdm05-reach.toml when the data is present, "
+                  "Data set manifest (.toml) or model file (.mmm); default: assets/datasets/hdm05-reach.toml when the data is present, "
                   "else the built-in walking set");
   cmd->add_flag("--builtin", options->builtin, "Use the built-in walking data set");
   cmd->add_option("--frames", options->frames, "Headless: run N frames, then exit")->check(CLI::Range(1, 1000000));

@@ -68,6 +68,7 @@ bool updateModel(AppState& state) {
     v.frameErrorCell = -1;
   }
   v.storedNumbers = m->storedNumbers();
+  if (v.errorsStale && m->cellCount() == 0) v.errorsStale = false;  // a loaded model file keeps no originals
   if (v.errorsStale) {
     v.errors = m->errors();
     v.errorsStale = false;
@@ -143,6 +144,14 @@ std::vector<float> frameErrorsCm(const MorphModel& model, int cell) {
 }
 
 void openManifest(AppState& state, const std::filesystem::path& path) {
+  if (lowerExtension(path) == ".mmm") {  // a saved model: synthesis only (no aligned clips, no errors)
+    state.manifestPath = path;
+    state.info("loading model file " + path.string());
+    state.job.start(path.stem().string(), [path](const ProgressFn&, const CancelToken*) {
+      return MorphModel::load(path);
+    }, /*measure=*/false);
+    return;
+  }
   auto manifest = readManifest(path, defaultDataRoot());
   if (!manifest) {
     state.error(manifest.error().what());
