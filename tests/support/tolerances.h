@@ -17,6 +17,7 @@ inline constexpr double kDtwZeroCost = 1e-9;          // DTW cost of a sequence 
 inline constexpr double kDtwWarpFrames = 2.0;         // recovered path vs the known time warp, frames
 inline constexpr double kImdtwRelativeCost = 0.01;    // IMDTW path cost vs exact DTW, relative
 inline constexpr double kWarpDegrees = 1e-6;          // Euler -> rotation -> Euler, slerp against a reference
+
 // Physics features (anthropometry, derivatives, angular momentum, flight).
 inline constexpr double kFilterExact = 1e-9;        // Savitzky-Golay on a polynomial of its degree
 inline constexpr double kPhysicsInvariance = 1e-9;  // local features of a clip turned about Y and moved
@@ -48,5 +49,9 @@ inline constexpr double kCrossFormatRootCm = 0.01;      // root position: the BV
 inline constexpr double kCrossFormatMeanCm = 0.3;       // measured 0.124
 inline constexpr double kCrossFormatP99Cm = 1.5;        // measured 0.86
 inline constexpr double kCrossFormatMedianCm = 0.3;     // per joint; measured at most 0.21
+// --- interactive app (gui) ---
+inline constexpr double kDrawnPoseCm = 1e-6;      // drawn synthetic pose vs FK of synthesize(), centimetres
+inline constexpr int kGoldenChannel = 24;         // app screenshot vs golden: per-channel difference counted
+inline constexpr double kGoldenShare = 0.01;      // ... and at most 1 % of the pixels may differ
 
 }  // namespace mm::test
