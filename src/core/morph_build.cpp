@@ -144,6 +144,19 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
     d.aligned[i] = std::move(*a);
   }
 
+  // Euler angles of every clip on the branch nearest the reference's first frame (the same poses, continuous in
+  // time), so that the tensor does not average 360-degree wraps or the two Euler solutions of a joint across clips
+  // (an upside-down root halfway between two clips otherwise).
+  for (size_t i = 0; i < cells; ++i) {
+    if (static_cast<int>(i) == d.referenceCell) continue;
+    auto q = toQuatMotion(clips[i].skeleton, d.aligned[i]);
+    if (!q) return cellError(manifest, *byIndex[i], q.error().what());
+    Motion m = toMotion(*q, d.seed.data());
+    m.fps = d.aligned[i].fps;
+    m.name = d.aligned[i].name;
+    d.aligned[i] = std::move(m);
+  }
+
   // 3. The data tensor: frames x dofs x natural modes; cell blocks contiguous in linear cell order.
   auto codec = DofCodec::make(ref.skeleton, manifest.representation);
   if (!codec) return codec.error();

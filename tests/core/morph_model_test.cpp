@@ -208,3 +208,36 @@ TEST_F(MorphModelTest, HalfwayBlendReachesBetweenTheStyles) {
 
 }  // namespace
 }  // namespace mm
+
+namespace mm {
+namespace {
+
+// Blending Euler angles across clips must not mix 360-degree wraps or the two Euler solutions of a joint: the
+// halfway figure stands upright (head above the hips in every frame).
+TEST_F(MorphModelTest, EulerBlendsStayUpright) {
+  Manifest m;
+  m.name = "reach-euler";
+  m.dataRoot = test::dataRoot();
+  m.modes = {{"actor", {"bd", "tr"}}, {"style", {"grabHighR", "depositFloorR"}}, {"repetition", {"1"}}};
+  m.cells = {{{0, 0, 0}, "hdm05/amc/grabHighR/HDM_bd_grabHighR_001_120.amc", "hdm05/asf/HDM_bd.asf", 0},
+             {{1, 0, 0}, "hdm05/amc/grabHighR/HDM_tr_grabHighR_023_120.amc", "hdm05/asf/HDM_tr.asf", 0},
+             {{0, 1, 0}, "hdm05/amc/depositFloorR/HDM_bd_depositFloorR_001_120.amc", "hdm05/asf/HDM_bd.asf", 0},
+             {{1, 1, 0}, "hdm05/amc/depositFloorR/HDM_tr_depositFloorR_027_120.amc", "hdm05/asf/HDM_tr.asf", 0}};
+  m.reference = {0, 0, 0};
+  m.representation = Representation::kEuler;
+  auto model = buildMorphModel(m);
+  ASSERT_TRUE(model.ok()) << model.error().what();
+  const int head = model->skeleton().findJoint("head");
+  ASSERT_GE(head, 0);
+  for (double a : {0.0, 0.5, 1.0})
+    for (double s : {0.0, 0.5, 1.0}) {
+      auto clip = model->synthesize({Eigen::Vector2d(1 - a, a), Eigen::Vector2d(1 - s, s), Eigen::VectorXd::Ones(1)});
+      ASSERT_TRUE(clip.ok());
+      const Eigen::MatrixXd o = jointOrigins(model->skeleton(), *clip);
+      for (int f = 0; f < clip->frameCount(); ++f)
+        ASSERT_GT(o(f, 3 * head + 1), o(f, 1)) << "actor " << a << " style " << s << " frame " << f;
+    }
+}
+
+}  // namespace
+}  // namespace mm
