@@ -72,7 +72,18 @@ const Corpus& corpus() {
   return c;
 }
 
+// The one-pass reader that loadAmc uses.
 size_t parseAll(const Corpus& c) {
+  size_t frames = 0;
+  for (const AmcFile& f : c.files) {
+    mm::Result<mm::Motion> m = mm::readAmc(f.bytes, f.path.string(), *f.skeleton);
+    if (m) frames += static_cast<size_t>(m->frameCount());
+  }
+  return frames;
+}
+
+// The two-step path (text -> RawAmc -> validate -> Motion) that readAmc falls back to on anything unusual.
+size_t parseAllTwoStep(const Corpus& c) {
   size_t frames = 0;
   for (const AmcFile& f : c.files) {
     mm::Result<mm::RawAmc> raw = mm::parseAmc(f.bytes, f.path.string());
@@ -115,6 +126,13 @@ void BM_ParseAmc(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.totalBytes));
 }
 BENCHMARK(BM_ParseAmc)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ParseAmcTwoStep(benchmark::State& state) {
+  const Corpus& c = corpus();
+  for (auto _ : state) benchmark::DoNotOptimize(parseAllTwoStep(c));
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.totalBytes));
+}
+BENCHMARK(BM_ParseAmcTwoStep)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Only the text -> RawAmc step (no validation, no Motion).
 void BM_ParseRawAmcOnly(benchmark::State& state) {
@@ -171,7 +189,9 @@ void printSummary() {
   if (c.files.empty()) return;
   const double mb = static_cast<double>(c.totalBytes) / 1e6;
   size_t frames = 0, lines = 0;
+  size_t framesTwoStep = 0;
   const Timing parse = best(5, RUSAGE_SELF, [&] { frames = parseAll(c); });
+  const Timing twoStep = best(5, RUSAGE_SELF, [&] { framesTwoStep = parseAllTwoStep(c); });
   const Timing memLines = best(5, RUSAGE_SELF, [&] { lines = countLines(c); });
   const Timing wc = best(5, RUSAGE_CHILDREN, [&] { runWc(c); });
   std::printf("\nsummary (best of 5): %zu AMC files, %.1f MB, %zu lines, %zu frames\n", c.files.size(), mb, lines,
@@ -180,12 +200,15 @@ void printSummary() {
   auto row = [&](const char* name, const Timing& t) {
     std::printf("  %-24s %9.3f %9.1f %11.3f %10.1f\n", name, t.wall, mb / t.wall, t.cpu, t.cpu > 0 ? mb / t.cpu : 0.0);
   };
-  row("parse AMC -> Motion", parse);
+  row("readAmc (one pass)", parse);
+  row("parseAmc + buildMotion", twoStep);
   row("'\\n' count in memory", memLines);
   row("wc -l over the files", wc);
   std::printf("  parse speed / wc -l speed: %.3f wall-clock, %.3f cpu (goal >= 0.333 wall-clock)\n",
               wc.wall / parse.wall, parse.cpu > 0 ? wc.cpu / parse.cpu : 0.0);
   std::printf("  parse speed / in-memory line count: %.3f wall-clock\n", memLines.wall / parse.wall);
+  std::printf("  two-step path / wc -l speed: %.3f wall-clock, %.3f cpu (%zu frames)\n", wc.wall / twoStep.wall,
+              twoStep.cpu > 0 ? wc.cpu / twoStep.cpu : 0.0, framesTwoStep);
 }
 
 }  // namespace

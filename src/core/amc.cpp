@@ -1,6 +1,7 @@
 // AMC text -> RawAmc, the hot path of loading clips. See amc.h.
 #include "core/amc.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 
@@ -12,7 +13,8 @@ namespace {
 
 class AmcParser {
  public:
-  AmcParser(std::string_view text, std::string file) : s_(text, file) {
+  AmcParser(std::string_view text, std::string file, int maxFrames)
+      : s_(text, file), maxFrames_(std::clamp(maxFrames, 0, kMaxAmcFrames)) {
     raw_.file = std::move(file);
     // Generous estimates (reserving touches no pages): real AMC values take about 9 bytes, lines about 26.
     raw_.values.reserve(text.size() / 4 + 16);
@@ -66,6 +68,11 @@ class AmcParser {
       msg += std::to_string(n);
       msg += "; expected the number alone on its line";
       error_ = s_.error(std::move(msg));
+      return false;
+    }
+    if (raw_.frames.size() >= static_cast<size_t>(maxFrames_)) {
+      error_ = s_.error("frame " + std::to_string(n) + " is one too many: the limit is " +
+                        std::to_string(maxFrames_) + " frames per clip (split the file into shorter clips)");
       return false;
     }
     RawAmcFrame f;
@@ -128,11 +135,14 @@ class AmcParser {
   RawAmc raw_;
   Error error_;
   std::vector<int> successor_;
+  int maxFrames_ = kMaxAmcFrames;
   int predicted_ = -1, previous_ = -1, frameStart_ = -1;
 };
 
 }  // namespace
 
-Result<RawAmc> parseAmc(std::string_view text, std::string file) { return AmcParser(text, std::move(file)).run(); }
+Result<RawAmc> parseAmc(std::string_view text, std::string file, int maxFrames) {
+  return AmcParser(text, std::move(file), maxFrames).run();
+}
 
 }  // namespace mm

@@ -50,7 +50,18 @@ struct RawAmc {
   Status validate(const Skeleton& skeleton) const;
 };
 
-Result<RawAmc> parseAmc(std::string_view text, std::string file);
+// A clip may have at most this many frames (about 10 GB of values for a 62-dof skeleton); more is refused with an
+// error naming the limit before the values are stored.
+inline constexpr int kMaxAmcFrames = 10'000'000;
+
+// `maxFrames` (at most kMaxAmcFrames) lowers the frame limit, for tests.
+Result<RawAmc> parseAmc(std::string_view text, std::string file, int maxFrames = kMaxAmcFrames);
+
+// AMC text -> Motion in one pass, writing values straight into the Motion rows: the same result, bit for bit, and
+// the same errors as buildMotion(parseAmc(text, file), skeleton, fps, name) (anything unusual, including every
+// error, is handed to that two-step path). loadAmc uses it.
+Result<Motion> readAmc(std::string_view text, std::string file, const Skeleton& skeleton, double fps = 120.0,
+                       std::string name = "", int maxFrames = kMaxAmcFrames);
 
 // Validates and builds: frames x skeleton.dofCount(), radians and metres. `name` is stored in Motion::name.
 Result<Motion> buildMotion(const RawAmc& raw, const Skeleton& skeleton, double fps = 120.0, std::string name = "");

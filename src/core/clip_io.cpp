@@ -26,9 +26,7 @@ Result<Skeleton> loadAsf(const fs::path& path) {
 Result<Motion> loadAmc(const fs::path& path, const Skeleton& skeleton, double fps) {
   Result<std::string> text = readFile(path);
   if (!text) return text.error();
-  Result<RawAmc> raw = parseAmc(*text, path.string());
-  if (!raw) return raw.error();
-  return buildMotion(*raw, skeleton, fps, path.stem().string());
+  return readAmc(*text, path.string(), skeleton, fps, path.stem().string());
 }
 
 Result<Clip> loadAsfAmc(const fs::path& asfPath, const fs::path& amcPath, double fps) {

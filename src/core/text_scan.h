@@ -107,6 +107,10 @@ class TextScanner {
 // True for the separator bytes: ' ', '\t', '\v', '\f', '\r', ',', '(', ')'.
 bool isSeparator(unsigned char c);
 
+// [first, last) read as a finite double, accepting exactly what TextScanner::parseDouble accepts (a leading '+',
+// no NaN or infinities, the whole range consumed), with the same round-to-nearest result; false otherwise.
+bool parseFiniteDouble(const char* first, const char* last, double& value);
+
 // A token made safe to print in a message: non-printable bytes as \xNN, cut after `maxBytes` bytes.
 std::string printable(std::string_view token, size_t maxBytes = 40);
 

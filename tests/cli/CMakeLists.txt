@@ -51,3 +51,96 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
 else()
   message(STATUS "modemorph: mocap data not found at ${MM_DATA}; data-dependent CLI tests left out")
 endif()
+
+# Exit codes (0 ok, 1 bad input, 2 usage, 4 write failed) and messages, for manifest, build, synth and table.
+# mm_cli_exit(name CODE n [PASS regex] [FSIZE blocks] ARGS ...): the output must match "regex.*exit=n".
+set(MM_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(MAKE_DIRECTORY ${MM_WORK})
+set(MM_CLI_DATA ${CMAKE_CURRENT_SOURCE_DIR}/../data/cli)
+function(mm_cli_exit name)
+  cmake_parse_arguments(T "" "CODE;PASS;FSIZE" "ARGS;FIXTURES;SETUP;DEPENDS" ${ARGN})
+  set(limit "")
+  if(T_FSIZE)
+    set(limit --fsize ${T_FSIZE})
+  endif()
+  add_test(NAME cli.${name} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/exit_code.sh ${limit} ${MM_CLI} ${T_ARGS})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120 PASS_REGULAR_EXPRESSION "${T_PASS}.*exit=${T_CODE}\n")
+  if(T_FIXTURES)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED "${T_FIXTURES}")
+  endif()
+  if(T_SETUP)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP "${T_SETUP}")
+  endif()
+  if(T_DEPENDS)
+    set_tests_properties(cli.${name} PROPERTIES DEPENDS "${T_DEPENDS}")
+  endif()
+endfunction()
+
+# Usage errors (2): a missing input file (CLI11's check names it), a missing required option.
+mm_cli_exit(build_missing_manifest CODE 2 ARGS build ${MM_WORK}/no_such.toml -o ${MM_WORK}/x.mmm
+            PASS "no_such.toml")
+mm_cli_exit(synth_missing_model CODE 2 ARGS synth ${MM_WORK}/no_such.mmm -o ${MM_WORK}/x.amc PASS "no_such.mmm")
+mm_cli_exit(table_missing_manifest CODE 2 ARGS table ${MM_WORK}/no_such.toml PASS "no_such.toml")
+mm_cli_exit(build_no_output CODE 2 ARGS build ${MM_CLI_DATA}/rotate_arms.toml PASS "--output is required")
+# Bad input (1): a bad manifest line names file:line:column; a cell outside the modes names the cell.
+mm_cli_exit(build_bad_manifest_line CODE 1 ARGS build ${MM_CLI_DATA}/bad_fps.toml -o ${MM_WORK}/x.mmm
+            PASS "bad_fps.toml:5:[0-9]+: [^\n]*fps")
+mm_cli_exit(table_bad_manifest_line CODE 1 ARGS table ${MM_CLI_DATA}/bad_fps.toml PASS "bad_fps.toml:5:[0-9]+: [^\n]*fps")
+mm_cli_exit(synth_bad_manifest_line CODE 1 ARGS synth ${MM_CLI_DATA}/bad_fps.toml -o ${MM_WORK}/x.amc
+            PASS "bad_fps.toml:5:[0-9]+: [^\n]*fps")
+mm_cli_exit(build_bad_cell CODE 1 ARGS build ${MM_CLI_DATA}/bad_cell.toml -o ${MM_WORK}/x.mmm
+            PASS "bad_cell.toml:42:[0-9]+: [^\n]*walk")
+mm_cli_exit(manifest_no_index CODE 1 ARGS manifest --data ${MM_WORK}/no_such_root PASS "INDEX.tsv")
+
+if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  # A small model, built twice: both files must be identical (determinism across runs).
+  mm_cli_exit(build_model CODE 0 ARGS build ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA} -o ${MM_WORK}/model.mmm
+              PASS "wrote" SETUP cli_model)
+  mm_cli_exit(build_model_again CODE 0 ARGS build ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA}
+              -o ${MM_WORK}/model_again.mmm PASS "wrote" SETUP cli_model_again)
+  add_test(NAME cli.build_is_deterministic COMMAND ${CMAKE_COMMAND} -E compare_files ${MM_WORK}/model.mmm
+           ${MM_WORK}/model_again.mmm)
+  set_tests_properties(cli.build_is_deterministic PROPERTIES LABELS cli FIXTURES_REQUIRED "cli_model;cli_model_again")
+
+  # Bad weights and ranks.
+  mm_cli_exit(synth_unknown_style CODE 1 ARGS synth ${MM_WORK}/model.mmm --style walk -o ${MM_WORK}/x.amc
+              PASS "walk" FIXTURES cli_model)
+  mm_cli_exit(synth_unknown_mode CODE 1 ARGS synth ${MM_WORK}/model.mmm --weights mood=happy -o ${MM_WORK}/x.amc
+              PASS "no mode 'mood'" FIXTURES cli_model)
+  mm_cli_exit(synth_ranks_not_numbers CODE 2 ARGS synth ${MM_WORK}/model.mmm --ranks a,b -o ${MM_WORK}/x.amc
+              PASS "--ranks 'a,b'" FIXTURES cli_model)
+  mm_cli_exit(synth_ranks_too_large CODE 1 ARGS synth ${MM_WORK}/model.mmm --ranks 999,999,999,999,999
+              -o ${MM_WORK}/x.amc PASS "rank" FIXTURES cli_model)
+  mm_cli_exit(synth_ranks_wrong_count CODE 1 ARGS synth ${MM_WORK}/model.mmm --ranks 2,2 -o ${MM_WORK}/x.amc
+              PASS "rank" FIXTURES cli_model)
+
+  # Writes that fail (4) say what failed; an input is never overwritten without --force; an earlier file survives.
+  mm_cli_exit(synth_write_under_a_file CODE 4 ARGS synth ${MM_WORK}/model.mmm -o /etc/passwd/x.amc
+              PASS "/etc/passwd/x.amc" FIXTURES cli_model)
+  mm_cli_exit(synth_write_no_folder CODE 4 ARGS synth ${MM_WORK}/model.mmm -o ${MM_WORK}/no_such_dir/x.amc
+              PASS "no_such_dir/x.amc" FIXTURES cli_model)
+  mm_cli_exit(synth_refuses_to_overwrite_input CODE 4 ARGS synth ${MM_WORK}/model.mmm -o ${MM_WORK}/model.mmm
+              PASS "refusing to overwrite an input file[^\n]*--force" FIXTURES cli_model)
+  mm_cli_exit(build_write_under_a_file CODE 4 ARGS build ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA}
+              -o /etc/passwd/x.mmm PASS "/etc/passwd/x.mmm")
+  mm_cli_exit(build_refuses_to_overwrite_manifest CODE 4 ARGS build ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA}
+              -o ${MM_CLI_DATA}/rotate_arms.toml PASS "refusing to overwrite an input file")
+  mm_cli_exit(manifest_write_under_a_file CODE 4 ARGS manifest --data ${MM_DATA} --styles rotateArmsBothBackward1Reps
+              -o /etc/passwd/x.toml PASS "/etc/passwd/x.toml")
+  mm_cli_exit(table_write_under_a_file CODE 4 ARGS table ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA}
+              --md /etc/passwd/x.md PASS "/etc/passwd/x.md")
+  # Disk full while replacing an earlier output (file size limit, works as root): the earlier file stays intact.
+  mm_cli_exit(synth_earlier CODE 0 ARGS synth ${MM_WORK}/model.mmm -o ${MM_WORK}/earlier.amc PASS "wrote"
+              FIXTURES cli_model SETUP cli_earlier)
+  add_test(NAME cli.synth_earlier_copy COMMAND ${CMAKE_COMMAND} -E copy ${MM_WORK}/earlier.amc ${MM_WORK}/earlier.copy)
+  set_tests_properties(cli.synth_earlier_copy PROPERTIES LABELS cli FIXTURES_REQUIRED cli_earlier
+                       FIXTURES_SETUP cli_earlier_copy)
+  mm_cli_exit(synth_disk_full_keeps_earlier CODE 4 FSIZE 1 ARGS synth ${MM_WORK}/model.mmm --actor bk
+              -o ${MM_WORK}/earlier.amc PASS "earlier.amc" FIXTURES "cli_model;cli_earlier_copy" SETUP cli_disk_full)
+  add_test(NAME cli.synth_earlier_intact COMMAND ${CMAKE_COMMAND} -E compare_files ${MM_WORK}/earlier.amc
+           ${MM_WORK}/earlier.copy)
+  set_tests_properties(cli.synth_earlier_intact PROPERTIES LABELS cli FIXTURES_REQUIRED "cli_earlier_copy;cli_disk_full")
+endif()
+# A truncated model file is bad input naming the file.
+mm_cli_exit(synth_truncated_model CODE 1 ARGS synth ${MM_CLI_DATA}/truncated.mmm -o ${MM_WORK}/x.amc
+            PASS "truncated.mmm[^\n]*32-byte header")

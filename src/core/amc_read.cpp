@@ -1,0 +1,187 @@
+// readAmc: AMC text -> Motion in one pass (see amc.h). The fast path keeps no positions: at the first thing it
+// does not expect (an error, a header after the first frame, a bone spelled two ways, ...) it gives up and the
+// two-step path parseAmc + buildMotion decides, so results and error messages are those of that path.
+#include <algorithm>
+#include <numbers>
+#include <optional>
+
+#include "core/amc.h"
+#include "core/fast_decimal.h"
+#include "core/text_scan.h"
+
+namespace mm {
+
+namespace {
+
+inline bool isSep(char c) { return detail::kSeparator[static_cast<unsigned char>(c)]; }
+inline bool endsToken(const char* p, const char* end) { return p == end || *p == '\n' || isSep(*p); }
+
+class OnePassAmc {
+ public:
+  OnePassAmc(std::string_view text, const Skeleton& skeleton, int maxFrames)
+      : p_(text.data()), end_(text.data() + text.size()), sk_(skeleton), text_(text),
+        maxFrames_(static_cast<size_t>(std::clamp(maxFrames, 0, kMaxAmcFrames))) {}
+
+  // The motion, or nothing when the two-step path must decide.
+  std::optional<RowMatrix> run() {
+    dofs_ = sk_.dofCount();
+    if (dofs_ <= 0) return std::nullopt;
+    const size_t joints = sk_.joints.size();
+    spelling_.assign(joints, {});
+    successor_.assign(joints, -1);
+    stamp_.assign(joints, -1);
+    for (const Joint& j : sk_.joints) dofJoints_ += j.channels.empty() ? 0 : 1;
+    // Real AMC values take 9 bytes or more, so this is usually enough; otherwise the rows grow by half.
+    capacity_ = std::min<size_t>(text_.size() / (static_cast<size_t>(dofs_) * 8) + 16, maxFrames_ + 1);
+    values_.resize(static_cast<Eigen::Index>(capacity_), dofs_);
+    while (p_ != end_) {
+      while (p_ != end_ && isSep(*p_)) ++p_;
+      if (p_ == end_) break;
+      const char c = *p_;
+      if (c == '\n') {
+        ++p_;
+      } else if (c == '#') {
+        skipLine();
+      } else if (c == ':') {
+        if (frames_ > 0 || !header()) return std::nullopt;
+      } else if (c >= '0' && c <= '9') {
+        if (!frameNumber()) return std::nullopt;
+      } else if (frames_ == 0 || !boneLine()) {
+        return std::nullopt;
+      }
+    }
+    if (frames_ == 0 || seen_ != dofJoints_) return std::nullopt;
+    values_.conservativeResize(static_cast<Eigen::Index>(frames_), dofs_);
+    return std::move(values_);
+  }
+
+ private:
+  void skipLine() {
+    const void* nl = std::memchr(p_, '\n', static_cast<size_t>(end_ - p_));
+    p_ = nl ? static_cast<const char*>(nl) + 1 : end_;
+  }
+  const char* tokenEnd(const char* q) const {
+    while (!endsToken(q, end_)) ++q;
+    return q;
+  }
+  // Only separators up to the end of the line: moves past it.
+  bool lineEnds() {
+    while (p_ != end_ && isSep(*p_)) ++p_;
+    if (p_ == end_) return true;
+    if (*p_ != '\n') return false;
+    ++p_;
+    return true;
+  }
+
+  bool header() {
+    const char* e = tokenEnd(p_);
+    const std::string_view tok(p_, static_cast<size_t>(e - p_));
+    if (lowerEquals(tok, ":degrees")) degrees_ = true;
+    else if (lowerEquals(tok, ":radians")) degrees_ = false;
+    skipLine();
+    return true;
+  }
+
+  bool frameNumber() {
+    long long n = 0;
+    int digits = 0;
+    for (; p_ != end_ && detail::isDigit(*p_); ++p_, ++digits)
+      if (digits < 12) n = n * 10 + (*p_ - '0');
+    if (digits > 10 || n > 2147483647 || !endsToken(p_, end_) || !lineEnds()) return false;
+    if (frames_ == 0) {
+      first_ = n;
+      const double angle = degrees_.value_or(sk_.sourceAnglesInDegrees) ? std::numbers::pi / 180.0 : 1.0;
+      scale_.assign(static_cast<size_t>(dofs_), 1.0);
+      for (const Joint& j : sk_.joints)
+        for (size_t k = 0; k < j.channels.size(); ++k)
+          scale_[static_cast<size_t>(j.firstDof) + k] = isRotation(j.channels[k]) ? angle : sk_.lengthToMetres;
+    } else if (seen_ != dofJoints_ || n != first_ + static_cast<long long>(frames_)) {
+      return false;
+    }
+    if (frames_ >= maxFrames_) return false;
+    if (frames_ == capacity_) {
+      capacity_ = std::min<size_t>(capacity_ + capacity_ / 2 + 16, maxFrames_ + 1);
+      values_.conservativeResize(static_cast<Eigen::Index>(capacity_), dofs_);
+    }
+    row_ = values_.data() + frames_ * static_cast<size_t>(dofs_);
+    ++frames_;
+    seen_ = 0;
+    previous_ = -1;
+    return true;
+  }
+
+  int joint(std::string_view name) {
+    const int predicted = previous_ < 0 ? frameStart_ : successor_[static_cast<size_t>(previous_)];
+    if (predicted >= 0 && spelling_[static_cast<size_t>(predicted)] == name) return predicted;
+    for (size_t j = 0; j < spelling_.size(); ++j)
+      if (spelling_[j] == name) return static_cast<int>(j);
+    const int j = sk_.findJoint(name);
+    if (j >= 0 && spelling_[static_cast<size_t>(j)].empty()) spelling_[static_cast<size_t>(j)] = name;
+    return j;
+  }
+
+  bool boneLine() {
+    const char* e = tokenEnd(p_);
+    const int j = joint(std::string_view(p_, static_cast<size_t>(e - p_)));
+    p_ = e;
+    if (j < 0 || stamp_[static_cast<size_t>(j)] == static_cast<long long>(frames_)) return false;
+    stamp_[static_cast<size_t>(j)] = static_cast<long long>(frames_);
+    if (previous_ < 0) frameStart_ = j;
+    else successor_[static_cast<size_t>(previous_)] = j;
+    previous_ = j;
+    const Joint& joint = sk_.joints[static_cast<size_t>(j)];
+    const size_t count = joint.channels.size();
+    if (count > 0) ++seen_;
+    double* out = row_ + joint.firstDof;
+    const double* scale = scale_.data() + joint.firstDof;
+    for (size_t k = 0; k < count; ++k) {
+      while (p_ != end_ && isSep(*p_)) ++p_;
+      if (p_ == end_ || *p_ == '\n') return false;
+      double v;
+      bool exact = false;
+      const char* stop = detail::scanDecimal(p_, end_, v, exact);
+      if (!exact || !endsToken(stop, end_)) {
+        stop = tokenEnd(std::max(stop, p_ + 1));
+        if (!parseFiniteDouble(p_, stop, v)) return false;
+      }
+      p_ = stop;
+      out[k] = v * scale[k];
+    }
+    return lineEnds();
+  }
+
+  const char* p_;
+  const char* end_;
+  const Skeleton& sk_;
+  std::string_view text_;
+  std::optional<bool> degrees_;
+  std::vector<std::string_view> spelling_;  // the file's spelling of each joint seen so far
+  std::vector<int> successor_;             // the joint that followed each joint last time
+  std::vector<long long> stamp_;           // frame in which each joint was last seen
+  std::vector<double> scale_;
+  RowMatrix values_;
+  double* row_ = nullptr;
+  size_t maxFrames_, capacity_ = 0, frames_ = 0;
+  long long first_ = 0;
+  int dofs_ = 0, dofJoints_ = 0, seen_ = 0, previous_ = -1, frameStart_ = -1;
+};
+
+}  // namespace
+
+Result<Motion> readAmc(std::string_view text, std::string file, const Skeleton& skeleton, double fps, std::string name,
+                       int maxFrames) {
+  if (fps > 0.0 && fps <= 1e6) {
+    if (std::optional<RowMatrix> values = OnePassAmc(text, skeleton, maxFrames).run()) {
+      Motion m;
+      m.values = std::move(*values);
+      m.fps = fps;
+      m.name = std::move(name);
+      return m;
+    }
+  }
+  Result<RawAmc> raw = parseAmc(text, std::move(file), maxFrames);
+  if (!raw) return raw.error();
+  return buildMotion(*raw, skeleton, fps, std::move(name));
+}
+
+}  // namespace mm

@@ -1,0 +1,99 @@
+// The decimal fast path shared by TextScanner and the one-pass AMC reader: Clinger's exact case with SWAR digit
+// runs. Internal to the core readers (namespace mm::detail).
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+
+namespace mm::detail {
+
+inline constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+inline bool isDigit(char c) { return static_cast<unsigned>(c - '0') < 10u; }
+
+// Clinger's fast path: a decimal with at most 19 digits, a mantissa below 2^53 and a power of ten within 1e+-22 is
+// an exact integer times or over an exact power of ten, so one IEEE operation rounds it correctly (the same double
+// as from_chars). Scans from p and returns where it stopped; `exact` is false when the fast path does not apply
+// (then from_chars decides).
+// Up to 8 leading digits of p[0..8) at once (SWAR, as in fast_float): returns how many there are and their value.
+inline int eightDigits(const char* p, std::uint64_t& value) {
+  std::uint64_t v;
+  std::memcpy(&v, p, 8);
+  if constexpr (std::endian::native != std::endian::little) return -1;
+  const std::uint64_t nonDigit = ((v & 0xF0F0F0F0F0F0F0F0u) ^ 0x3030303030303030u) |
+                                 (((v + 0x0606060606060606u) & 0xF0F0F0F0F0F0F0F0u) ^ 0x3030303030303030u);
+  const int n = nonDigit == 0 ? 8 : std::countr_zero(nonDigit) / 8;
+  if (n == 0) {
+    value = 0;
+    return 0;
+  }
+  v -= 0x3030303030303030u;  // borrows only move towards later (higher) bytes, which are shifted out
+  v <<= 8 * (8 - n);         // the n digits at the top, zeros (leading zero digits) below
+  v = (v * 10) + (v >> 8);
+  v = (((v & 0x000000FF000000FFu) * (100 + (1000000ULL << 32))) +
+       (((v >> 16) & 0x000000FF000000FFu) * (1 + (10000ULL << 32)))) >> 32;
+  value = v;
+  return n;
+}
+
+// Digits from p: 8 at a time while 8 bytes are readable, then one by one. Adds them to m and counts them.
+inline const char* digitRun(const char* p, const char* end, std::uint64_t& m, int& count) {
+  static constexpr std::uint64_t kScale[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+  while (end - p >= 8) {
+    std::uint64_t v = 0;
+    const int n = eightDigits(p, v);
+    if (n < 0) break;
+    m = m * kScale[n] + v;  // may wrap when count > 19: the caller then falls back to from_chars
+    count += n;
+    p += n;
+    if (n < 8) return p;
+  }
+  for (; p != end && isDigit(*p); ++p, ++count) m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+  return p;
+}
+
+inline const char* scanDecimal(const char* p, const char* end, double& out, bool& exact) {
+  exact = false;
+  bool negative = false;
+  if (p != end) {
+    negative = *p == '-';
+    p += negative;
+    if (!negative && *p == '+') ++p;
+  }
+  std::uint64_t m = 0;
+  int digits = 0, exp10 = 0;
+  p = digitRun(p, end, m, digits);
+  if (p != end && *p == '.') {
+    int frac = 0;
+    p = digitRun(p + 1, end, m, frac);
+    exp10 = -frac;
+    digits += frac;
+  }
+  if (digits == 0) return p;
+  if (p != end && (*p == 'e' || *p == 'E')) {
+    ++p;
+    bool eNegative = false;
+    if (p != end && (*p == '-' || *p == '+')) eNegative = *p++ == '-';
+    int e = 0;
+    const char* e0 = p;
+    for (; p != end && isDigit(*p); ++p)
+      if (e < 100000) e = e * 10 + (*p - '0');
+    if (p == e0) return p;
+    exp10 += eNegative ? -e : e;
+  }
+  if (digits > 19 || m > (std::uint64_t{1} << 53)) return p;  // the mantissa may have wrapped: from_chars
+  if (m == 0) {
+    out = negative ? -0.0 : 0.0;
+  } else {
+    if (exp10 < -22 || exp10 > 22) return p;
+    double v = static_cast<double>(m);
+    v = exp10 < 0 ? v / kPow10[-exp10] : v * kPow10[exp10];
+    out = negative ? -v : v;
+  }
+  exact = true;
+  return p;
+}
+
+}  // namespace mm::detail
