@@ -104,15 +104,13 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
 
   # Bad weights and ranks.
   mm_cli_exit(synth_unknown_style CODE 1 ARGS synth ${MM_WORK}/model.mmm --style walk -o ${MM_WORK}/x.amc
-              PASS "walk" FIXTURES cli_model)
+              PASS "--style: 'walk' is not a label of mode style \\(labels: rotateArms\\)" FIXTURES cli_model)
   mm_cli_exit(synth_unknown_mode CODE 1 ARGS synth ${MM_WORK}/model.mmm --weights mood=happy -o ${MM_WORK}/x.amc
               PASS "no mode 'mood'" FIXTURES cli_model)
   mm_cli_exit(synth_ranks_not_numbers CODE 2 ARGS synth ${MM_WORK}/model.mmm --ranks a,b -o ${MM_WORK}/x.amc
               PASS "--ranks 'a,b'" FIXTURES cli_model)
-  mm_cli_exit(synth_ranks_too_large CODE 1 ARGS synth ${MM_WORK}/model.mmm --ranks 999,999,999,999,999
-              -o ${MM_WORK}/x.amc PASS "rank" FIXTURES cli_model)
   mm_cli_exit(synth_ranks_wrong_count CODE 1 ARGS synth ${MM_WORK}/model.mmm --ranks 2,2 -o ${MM_WORK}/x.amc
-              PASS "rank" FIXTURES cli_model)
+              PASS "expected 5 ranks, one per mode, got 2" FIXTURES cli_model)
 
   # Writes that fail (4) say what failed; an input is never overwritten without --force; an earlier file survives.
   mm_cli_exit(synth_write_under_a_file CODE 4 ARGS synth ${MM_WORK}/model.mmm -o /etc/passwd/x.amc

@@ -37,12 +37,12 @@ Manifest rotateArms() {
   return m;
 }
 
-struct Run {
+struct BuildRun {
   std::string modelBytes, amc;
 };
 
-Run buildAndSynthesize(const fs::path& dir, const std::string& tag) {
-  Run out;
+BuildRun buildAndSynthesize(const fs::path& dir, const std::string& tag) {
+  BuildRun out;
   Result<MorphModel> model = buildMorphModel(rotateArms());
   EXPECT_TRUE(model.ok()) << (model ? "" : model.error().what());
   if (!model) return out;
@@ -67,8 +67,8 @@ TEST(Determinism, SameManifestGivesTheSameModelFileAndClip) {
   MM_REQUIRE_DATA();
   const fs::path dir = fs::temp_directory_path() / ("modemorph-determinism-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const Run a = buildAndSynthesize(dir, "a");
-  const Run b = buildAndSynthesize(dir, "b");
+  const BuildRun a = buildAndSynthesize(dir, "a");
+  const BuildRun b = buildAndSynthesize(dir, "b");
   fs::remove_all(dir);
   ASSERT_FALSE(a.modelBytes.empty());
   ASSERT_FALSE(a.amc.empty());
