@@ -158,9 +158,10 @@ void BM_WcL(benchmark::State& state) {
 }
 BENCHMARK(BM_WcL)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-double cpuSeconds(int who) {
+double cpuSeconds(int who, bool userOnly = false) {
   rusage u{};
   getrusage(who, &u);
+  if (userOnly) return static_cast<double>(u.ru_utime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec);
   return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
@@ -168,6 +169,7 @@ double cpuSeconds(int who) {
 struct Timing {
   double wall = 1e300;  // best of the runs, seconds
   double cpu = 1e300;   // user + system of this process (or of the children, for wc)
+  double user = 1e300;  // user only
 };
 
 // Best of `runs`; the machine may be shared, so CPU time is reported beside wall-clock time.
@@ -175,11 +177,12 @@ template <class F>
 Timing best(int runs, int who, F f) {
   Timing t;
   for (int i = 0; i < runs; ++i) {
-    const double c0 = cpuSeconds(who);
+    const double c0 = cpuSeconds(who), u0 = cpuSeconds(who, true);
     const auto t0 = std::chrono::steady_clock::now();
     f();
     t.wall = std::min(t.wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     t.cpu = std::min(t.cpu, cpuSeconds(who) - c0);
+    t.user = std::min(t.user, cpuSeconds(who, true) - u0);
   }
   return t;
 }
@@ -196,9 +199,10 @@ void printSummary() {
   const Timing wc = best(5, RUSAGE_CHILDREN, [&] { runWc(c); });
   std::printf("\nsummary (best of 5): %zu AMC files, %.1f MB, %zu lines, %zu frames\n", c.files.size(), mb, lines,
               frames);
-  std::printf("  %-24s %9s %9s %11s %10s\n", "", "wall s", "MB/s", "cpu s", "MB/cpu-s");
+  std::printf("  %-24s %9s %9s %11s %10s %8s\n", "", "wall s", "MB/s", "cpu s", "MB/cpu-s", "user s");
   auto row = [&](const char* name, const Timing& t) {
-    std::printf("  %-24s %9.3f %9.1f %11.3f %10.1f\n", name, t.wall, mb / t.wall, t.cpu, t.cpu > 0 ? mb / t.cpu : 0.0);
+    std::printf("  %-24s %9.3f %9.1f %11.3f %10.1f %8.3f\n", name, t.wall, mb / t.wall, t.cpu,
+                t.cpu > 0 ? mb / t.cpu : 0.0, t.user);
   };
   row("readAmc (one pass)", parse);
   row("parseAmc + buildMotion", twoStep);
@@ -206,6 +210,7 @@ void printSummary() {
   row("wc -l over the files", wc);
   std::printf("  parse speed / wc -l speed: %.3f wall-clock, %.3f cpu (goal >= 0.333 wall-clock)\n",
               wc.wall / parse.wall, parse.cpu > 0 ? wc.cpu / parse.cpu : 0.0);
+  std::printf("  parse speed / wc -l speed, user cpu only: %.3f\n", parse.user > 0 ? wc.user / parse.user : 0.0);
   std::printf("  parse speed / in-memory line count: %.3f wall-clock\n", memLines.wall / parse.wall);
   std::printf("  two-step path / wc -l speed: %.3f wall-clock, %.3f cpu (%zu frames)\n", wc.wall / twoStep.wall,
               twoStep.cpu > 0 ? wc.cpu / twoStep.cpu : 0.0, framesTwoStep);
