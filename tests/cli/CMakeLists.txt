@@ -90,7 +90,8 @@ mm_cli_exit(synth_bad_manifest_line CODE 1 ARGS synth ${MM_CLI_DATA}/bad_fps.tom
             PASS "bad_fps.toml:5:[0-9]+: [^\n]*fps")
 mm_cli_exit(build_bad_cell CODE 1 ARGS build ${MM_CLI_DATA}/bad_cell.toml -o ${MM_WORK}/x.mmm
             PASS "bad_cell.toml:42:[0-9]+: [^\n]*walk")
-mm_cli_exit(manifest_no_index CODE 1 ARGS manifest --data ${MM_WORK}/no_such_root PASS "INDEX.tsv")
+mm_cli_exit(manifest_no_index CODE 1 ARGS manifest --data ${MM_WORK}/no_such_root --styles walk PASS "INDEX.tsv")
+mm_cli_exit(manifest_no_styles CODE 2 ARGS manifest --data ${MM_WORK}/no_such_root PASS "--styles is required")
 
 if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
   # A small model, built twice: both files must be identical (determinism across runs).
@@ -117,8 +118,9 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
               PASS "/etc/passwd/x.amc" FIXTURES cli_model)
   mm_cli_exit(synth_write_no_folder CODE 4 ARGS synth ${MM_WORK}/model.mmm -o ${MM_WORK}/no_such_dir/x.amc
               PASS "no_such_dir/x.amc" FIXTURES cli_model)
+  # synth can only write clips, so `synth model.mmm -o model.mmm` is refused before anything is written.
   mm_cli_exit(synth_refuses_to_overwrite_input CODE 4 ARGS synth ${MM_WORK}/model.mmm -o ${MM_WORK}/model.mmm
-              PASS "refusing to overwrite an input file[^\n]*--force" FIXTURES cli_model)
+              PASS "model.mmm: unknown output type '.mmm'" FIXTURES cli_model)
   mm_cli_exit(build_write_under_a_file CODE 4 ARGS build ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA}
               -o /etc/passwd/x.mmm PASS "/etc/passwd/x.mmm")
   mm_cli_exit(build_refuses_to_overwrite_manifest CODE 4 ARGS build ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA}
