@@ -56,7 +56,7 @@ endif()
 # mm_cli_exit(name CODE n [PASS regex] [FSIZE blocks] ARGS ...): the output must match "regex.*exit=n".
 set(MM_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${MM_WORK})
-set(MM_CLI_DATA ${CMAKE_CURRENT_SOURCE_DIR}/../data/cli)
+set(MM_CLI_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/../data/cli)
 function(mm_cli_exit name)
   cmake_parse_arguments(T "" "CODE;PASS;FSIZE" "ARGS;FIXTURES;SETUP;DEPENDS" ${ARGN})
   set(limit "")
@@ -81,23 +81,23 @@ mm_cli_exit(build_missing_manifest CODE 2 ARGS build ${MM_WORK}/no_such.toml -o 
             PASS "no_such.toml")
 mm_cli_exit(synth_missing_model CODE 2 ARGS synth ${MM_WORK}/no_such.mmm -o ${MM_WORK}/x.amc PASS "no_such.mmm")
 mm_cli_exit(table_missing_manifest CODE 2 ARGS table ${MM_WORK}/no_such.toml PASS "no_such.toml")
-mm_cli_exit(build_no_output CODE 2 ARGS build ${MM_CLI_DATA}/rotate_arms.toml PASS "--output is required")
+mm_cli_exit(build_no_output CODE 2 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml PASS "--output is required")
 # Bad input (1): a bad manifest line names file:line:column; a cell outside the modes names the cell.
-mm_cli_exit(build_bad_manifest_line CODE 1 ARGS build ${MM_CLI_DATA}/bad_fps.toml -o ${MM_WORK}/x.mmm
+mm_cli_exit(build_bad_manifest_line CODE 1 ARGS build ${MM_CLI_FIXTURES}/bad_fps.toml -o ${MM_WORK}/x.mmm
             PASS "bad_fps.toml:5:[0-9]+: [^\n]*fps")
-mm_cli_exit(table_bad_manifest_line CODE 1 ARGS table ${MM_CLI_DATA}/bad_fps.toml PASS "bad_fps.toml:5:[0-9]+: [^\n]*fps")
-mm_cli_exit(synth_bad_manifest_line CODE 1 ARGS synth ${MM_CLI_DATA}/bad_fps.toml -o ${MM_WORK}/x.amc
+mm_cli_exit(table_bad_manifest_line CODE 1 ARGS table ${MM_CLI_FIXTURES}/bad_fps.toml PASS "bad_fps.toml:5:[0-9]+: [^\n]*fps")
+mm_cli_exit(synth_bad_manifest_line CODE 1 ARGS synth ${MM_CLI_FIXTURES}/bad_fps.toml -o ${MM_WORK}/x.amc
             PASS "bad_fps.toml:5:[0-9]+: [^\n]*fps")
-mm_cli_exit(build_bad_cell CODE 1 ARGS build ${MM_CLI_DATA}/bad_cell.toml -o ${MM_WORK}/x.mmm
+mm_cli_exit(build_bad_cell CODE 1 ARGS build ${MM_CLI_FIXTURES}/bad_cell.toml -o ${MM_WORK}/x.mmm
             PASS "bad_cell.toml:42:[0-9]+: [^\n]*walk")
 mm_cli_exit(manifest_no_index CODE 1 ARGS manifest --data ${MM_WORK}/no_such_root --styles walk PASS "INDEX.tsv")
 mm_cli_exit(manifest_no_styles CODE 2 ARGS manifest --data ${MM_WORK}/no_such_root PASS "--styles is required")
 
 if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
   # A small model, built twice: both files must be identical (determinism across runs).
-  mm_cli_exit(build_model CODE 0 ARGS build ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA} -o ${MM_WORK}/model.mmm
+  mm_cli_exit(build_model CODE 0 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -o ${MM_WORK}/model.mmm
               PASS "wrote" SETUP cli_model)
-  mm_cli_exit(build_model_again CODE 0 ARGS build ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA}
+  mm_cli_exit(build_model_again CODE 0 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA}
               -o ${MM_WORK}/model_again.mmm PASS "wrote" SETUP cli_model_again)
   add_test(NAME cli.build_is_deterministic COMMAND ${CMAKE_COMMAND} -E compare_files ${MM_WORK}/model.mmm
            ${MM_WORK}/model_again.mmm)
@@ -121,13 +121,13 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
   # synth can only write clips, so `synth model.mmm -o model.mmm` is refused before anything is written.
   mm_cli_exit(synth_refuses_to_overwrite_input CODE 4 ARGS synth ${MM_WORK}/model.mmm -o ${MM_WORK}/model.mmm
               PASS "model.mmm: unknown output type '.mmm'" FIXTURES cli_model)
-  mm_cli_exit(build_write_under_a_file CODE 4 ARGS build ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA}
+  mm_cli_exit(build_write_under_a_file CODE 4 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA}
               -o /etc/passwd/x.mmm PASS "/etc/passwd/x.mmm")
-  mm_cli_exit(build_refuses_to_overwrite_manifest CODE 4 ARGS build ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA}
-              -o ${MM_CLI_DATA}/rotate_arms.toml PASS "refusing to overwrite an input file")
+  mm_cli_exit(build_refuses_to_overwrite_manifest CODE 4 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA}
+              -o ${MM_CLI_FIXTURES}/rotate_arms.toml PASS "refusing to overwrite an input file")
   mm_cli_exit(manifest_write_under_a_file CODE 4 ARGS manifest --data ${MM_DATA} --styles rotateArmsBothBackward1Reps
               -o /etc/passwd/x.toml PASS "/etc/passwd/x.toml")
-  mm_cli_exit(table_write_under_a_file CODE 4 ARGS table ${MM_CLI_DATA}/rotate_arms.toml --data ${MM_DATA}
+  mm_cli_exit(table_write_under_a_file CODE 4 ARGS table ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA}
               --md /etc/passwd/x.md PASS "/etc/passwd/x.md")
   # Disk full while replacing an earlier output (file size limit, works as root): the earlier file stays intact.
   mm_cli_exit(synth_earlier CODE 0 ARGS synth ${MM_WORK}/model.mmm -o ${MM_WORK}/earlier.amc PASS "wrote"
@@ -142,5 +142,5 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
   set_tests_properties(cli.synth_earlier_intact PROPERTIES LABELS cli FIXTURES_REQUIRED "cli_earlier_copy;cli_disk_full")
 endif()
 # A truncated model file is bad input naming the file.
-mm_cli_exit(synth_truncated_model CODE 1 ARGS synth ${MM_CLI_DATA}/truncated.mmm -o ${MM_WORK}/x.amc
+mm_cli_exit(synth_truncated_model CODE 1 ARGS synth ${MM_CLI_FIXTURES}/truncated.mmm -o ${MM_WORK}/x.amc
             PASS "truncated.mmm[^\n]*32-byte header")
