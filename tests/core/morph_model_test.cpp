@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -161,6 +162,48 @@ TEST_F(MorphModelTest, SavedModelSynthesisesTheSame) {
   EXPECT_TRUE(s1 == s2) << "model files differ";
   std::filesystem::remove(path);
   std::filesystem::remove(again);
+}
+
+}  // namespace
+}  // namespace mm
+
+namespace mm {
+namespace {
+
+// The paper's Figure 8 on our data: halfway between grabHighR and depositFloorR the right hand reaches to a
+// height between the two styles'.
+TEST_F(MorphModelTest, HalfwayBlendReachesBetweenTheStyles) {
+  Manifest m;
+  m.name = "reach";
+  m.dataRoot = test::dataRoot();
+  m.modes = {{"actor", {"bd", "bk"}}, {"style", {"grabHighR", "depositFloorR"}}, {"repetition", {"1"}}};
+  m.cells = {{{0, 0, 0}, "hdm05/amc/grabHighR/HDM_bd_grabHighR_001_120.amc", "hdm05/asf/HDM_bd.asf", 0},
+             {{1, 0, 0}, "hdm05/amc/grabHighR/HDM_bk_grabHighR_005_120.amc", "hdm05/asf/HDM_bk.asf", 0},
+             {{0, 1, 0}, "hdm05/amc/depositFloorR/HDM_bd_depositFloorR_001_120.amc", "hdm05/asf/HDM_bd.asf", 0},
+             {{1, 1, 0}, "hdm05/amc/depositFloorR/HDM_bk_depositFloorR_007_120.amc", "hdm05/asf/HDM_bk.asf", 0}};
+  m.reference = {0, 0, 0};
+  m.representation = Representation::kQuaternion;
+  auto model = buildMorphModel(m);
+  ASSERT_TRUE(model.ok()) << model.error().what();
+  const int hand = model->skeleton().findJoint("rhand");
+  ASSERT_GE(hand, 0);
+  auto extremes = [&](double high) {
+    auto clip = model->synthesize({Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(high, 1.0 - high), Eigen::VectorXd::Ones(1)});
+    EXPECT_TRUE(clip.ok());
+    const Eigen::MatrixXd tips = jointTips(model->skeleton(), *clip);
+    const Eigen::VectorXd y = tips.col(3 * hand + 1);
+    return std::pair<double, double>(y.minCoeff(), y.maxCoeff());
+  };
+  const auto grab = extremes(1.0), deposit = extremes(0.0), half = extremes(0.5);
+  std::printf("[ figures ] right hand height (m), min / max over the clip: grabHighR %.3f / %.3f, "
+              "depositFloorR %.3f / %.3f, halfway %.3f / %.3f\n",
+              grab.first, grab.second, deposit.first, deposit.second, half.first, half.second);
+  EXPECT_GT(grab.second, deposit.second + 0.2);  // the high grab reaches well above the deposit's start
+  EXPECT_LT(deposit.first, grab.first - 0.5);    // the deposit goes down to the floor
+  EXPECT_GT(half.second, deposit.second);
+  EXPECT_LT(half.second, grab.second);
+  EXPECT_GT(half.first, deposit.first);
+  EXPECT_LT(half.first, grab.first);
 }
 
 }  // namespace

@@ -36,4 +36,17 @@ inline constexpr double kStyledFootFloorMetres = 0.09;   // the same for the sty
 inline constexpr double kAsfRoundTripMetres = 1e-9;      // joint positions through writeAsf -> parseAsf
 inline constexpr double kAsfRoundTripRotation = 1e-12;   // axis matrices (entries) through writeAsf -> parseAsf
 
+// Renderer (golden images, OSMesa + llvmpipe): a pixel differs when a channel moves by more than the threshold;
+// an image matches when at most this share of its pixels differ (llvmpipe is bit-identical run to run; this
+// absorbs a few anti-aliased edge pixels across Mesa builds).
+inline constexpr int kGoldenChannelThreshold = 24;    // of 255
+inline constexpr double kGoldenDifferingShare = 0.002;  // 0.2 % of the pixels
+
+// BVH (bvh_cross_format_test.cpp): cmu 16_15 AMC vs its MotionBuilder BVH conversion, which filtered the rotation
+// curves (see the test's comment for what was measured). Centimetres, over 29 joints x 471 frames.
+inline constexpr double kCrossFormatRootCm = 0.01;      // root position: the BVH prints 3 decimals of a cm
+inline constexpr double kCrossFormatMeanCm = 0.3;       // measured 0.124
+inline constexpr double kCrossFormatP99Cm = 1.5;        // measured 0.86
+inline constexpr double kCrossFormatMedianCm = 0.3;     // per joint; measured at most 0.21
+
 }  // namespace mm::test
