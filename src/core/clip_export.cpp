@@ -20,7 +20,7 @@ Status exportClip(const std::filesystem::path& path, const Skeleton& skeleton, c
     return makeError(path.string(), 0, 0, "unknown output type '" + ext + "': expected .amc or .bvh");
   const Skeleton* sk = &skeleton;
   const Motion* m = &motion;
-  BvhClip converted;
+  Clip converted;
   if (!asfForm) {
     auto a = bvhToAsf(skeleton, motion);
     if (!a) return makeError(path.string(), 0, 0, "cannot convert to AMC: " + a.error().message);

@@ -49,7 +49,7 @@ TEST(Limits, BvhDeclaringABillionFramesIsRefusedBeforeAllocating) {
   const std::string text =
       "HIERARCHY\nROOT hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n"
       "  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 1000000000\nFrame Time: 0.01\n0 0 0\n";
-  Result<BvhClip> c = parseBvh(text, "billion.bvh");
+  Result<Clip> c = parseBvh(text, "billion.bvh");
   ASSERT_FALSE(c.ok());
   EXPECT_EQ(c.error().line, 12);
   EXPECT_TRUE(contains(c.error().message, "0 to 100000000")) << c.error().what();
