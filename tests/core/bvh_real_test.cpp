@@ -65,7 +65,10 @@ Clip throughAsfAmcText(const Clip& bvh) {
   EXPECT_TRUE(amc) << amc.error().what();
   auto motion = buildMotion(*amc, *skeleton, bvh.motion.fps);
   EXPECT_TRUE(motion) << motion.error().what();
-  return Clip{std::move(skeleton).value(), std::move(motion).value()};
+  Clip clip;
+  clip.skeleton = std::move(skeleton).value();
+  clip.motion = std::move(motion).value();
+  return clip;
 }
 
 class AmcToBvh : public ::testing::TestWithParam<const char*> {};
