@@ -211,3 +211,16 @@ if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
   mm_cli_expect(convert_real_bvh 0 "wrote .*imusim_16_15.amc: 471 frames"
               convert ${MM_CLI_DATA}/cmu/bvh/16_15.bvh -o ${MM_CLI_OUT}/imusim_16_15.amc --force)
 endif()
+
+# dtw: a real pair (IMDTW, picture and path written), an unknown feature, a one-frame clip.
+mm_cli_expect(dtw_help 0 "--algorithm" dtw --help)
+mm_cli_expect(dtw_unknown_feature 1 "unknown feature 'nose_acc'; expected one of: com_acc"
+              dtw ${MM_FIXTURES}/small.asf ${MM_FIXTURES}/small.amc --features nose_acc)
+if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_cli_expect(dtw_walks 0 "358 x 406 frames.*imdtw.*cost [0-9.]+.*cells evaluated [0-9]+.*wrote .*dtw_walks.png"
+                dtw ${MM_CLI_DATA}/cmu/amc/35_01.amc ${MM_CLI_DATA}/cmu/amc/35_02.amc --features com_acc,feet_acc:2
+                --png ${MM_CLI_OUT}/dtw_walks.png --path ${MM_CLI_OUT}/dtw_walks.csv --force)
+  mm_cli_expect(dtw_exact 0 "exact.*cells evaluated 145348"
+                dtw ${MM_CLI_DATA}/cmu/amc/35_01.amc ${MM_CLI_DATA}/cmu/amc/35_02.amc --features com_acc,feet_acc:2
+                --algorithm exact)
+endif()
