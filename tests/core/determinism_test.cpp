@@ -8,6 +8,7 @@
 #include "core/amc.h"
 #include "core/file_io.h"
 #include "core/morph_model.h"
+#include "support/small_manifest.h"
 #include "support/test_data.h"
 
 namespace mm {
@@ -16,24 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 
 Manifest rotateArms() {
-  Manifest m;
+  Manifest m = test::rotateArmsManifest();
   m.name = "determinism";
-  m.dataRoot = test::dataRoot();
-  m.modes = {{"actor", {"bd", "bk"}}, {"style", {"rotateArms"}}, {"repetition", {"1", "2"}}};
-  const char* files[2][2] = {{"HDM_bd_rotateArmsBothBackward1Reps_001_120.amc", "HDM_bd_rotateArmsBothBackward1Reps_002_120.amc"},
-                             {"HDM_bk_rotateArmsBothBackward1Reps_005_120.amc", "HDM_bk_rotateArmsBothBackward1Reps_006_120.amc"}};
-  const char* asf[2] = {"hdm05/asf/HDM_bd.asf", "hdm05/asf/HDM_bk.asf"};
-  for (int a = 0; a < 2; ++a)
-    for (int r = 0; r < 2; ++r) {
-      ManifestCell c;
-      c.at = {a, 0, r};
-      c.motion = std::string("hdm05/amc/rotateArmsBothBackward1Reps/") + files[a][r];
-      c.skeleton = asf[a];
-      m.cells.push_back(c);
-    }
-  m.reference = {0, 0, 0};
-  m.alignment.method = AlignmentMethod::kDtw;
-  m.alignment.features = "feet_acc:2,hands_acc";
   return m;
 }
 

@@ -9,35 +9,15 @@
 
 #include "core/kinematics.h"
 #include "core/morph_model_data.h"
+#include "support/small_manifest.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
 
 namespace mm {
 namespace {
 
-// 2 actors x 1 style x 2 repetitions of a short HDM05 class (about 25 frames at 30 Hz).
 Manifest smallManifest(Representation rep, Arrangement arr, AlignmentMethod align = AlignmentMethod::kDtw) {
-  Manifest m;
-  m.name = "test-rotate-arms";
-  m.dataRoot = test::dataRoot();
-  m.modes = {{"actor", {"bd", "bk"}}, {"style", {"rotateArms"}}, {"repetition", {"1", "2"}}};
-  const char* files[2][2] = {{"HDM_bd_rotateArmsBothBackward1Reps_001_120.amc", "HDM_bd_rotateArmsBothBackward1Reps_002_120.amc"},
-                             {"HDM_bk_rotateArmsBothBackward1Reps_005_120.amc", "HDM_bk_rotateArmsBothBackward1Reps_006_120.amc"}};
-  const char* asf[2] = {"hdm05/asf/HDM_bd.asf", "hdm05/asf/HDM_bk.asf"};
-  for (int a = 0; a < 2; ++a)
-    for (int r = 0; r < 2; ++r) {
-      ManifestCell c;
-      c.at = {a, 0, r};
-      c.motion = std::string("hdm05/amc/rotateArmsBothBackward1Reps/") + files[a][r];
-      c.skeleton = asf[a];
-      m.cells.push_back(c);
-    }
-  m.reference = {0, 0, 0};
-  m.representation = rep;
-  m.arrangement = arr;
-  m.alignment.method = align;
-  m.alignment.features = "feet_acc:2,hands_acc";
-  return m;
+  return test::rotateArmsManifest(rep, arr, align);
 }
 
 class MorphModelTest : public ::testing::Test {
