@@ -18,6 +18,7 @@
 #include "core/morph_model.h"
 #include "core/motion.h"
 #include "core/skeleton.h"
+#include "render/clip_scene.h"
 #include "render/scene.h"
 
 namespace mm::app {
@@ -54,6 +55,8 @@ struct ModelView {
   bool showBlended = true;                     // originals with a non-zero weight product
   int selectedCell = 0;                        // plots, reconstruction error
   render::Trail trail;                         // root path of the synthesized motion
+  render::FlightTrack flight;                  // flight frames of the synthesized motion (when markFlight)
+  long flightFor = -1;                         // the synthesisCount `flight` was computed for
   std::vector<float> frameErrorCm;             // per-frame reconstruction error of selectedCell
   int frameErrorCell = -1;                     // which cell frameErrorCm belongs to
 
@@ -68,6 +71,7 @@ struct ViewOptions {
   float spacing = 0.8f;      // metres between figures side by side
   bool onionSkin = false;
   bool trails = true;        // root trail of the synthetic figure
+  bool markFlight = false;   // violet ring under the synthetic figure's CoM on its flight frames (scene_view.cpp)
   bool framed = false;       // camera framed on the data once
   int viewportX = 0, viewportY = 0, viewportW = 1, viewportH = 1;  // 3D view, GL pixels (origin bottom left)
 };

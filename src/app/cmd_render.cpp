@@ -1,4 +1,5 @@
 // `modemorph render`: PNG screenshots of a clip, offscreen (OSMesa), no display needed.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -28,6 +29,7 @@ struct RenderArgs {
   int onionStep = 12;
   std::vector<std::string> trails;
   bool contacts = false;
+  std::vector<std::string> marks;  // flight, contacts
   int samples = 4;
   bool force = false;
 };
@@ -101,6 +103,21 @@ int runRender(const RenderArgs& a) {
   options.onion = a.onion;
   options.onionStep = a.onionStep;
   options.contacts = a.contacts;
+  std::optional<render::FlightTrack> flight;
+  for (const std::string& mark : a.marks) {
+    if (mark == "contacts") {
+      options.contacts = true;
+    } else if (mark == "flight") {
+      auto track = render::flightTrack(skeleton, motion);
+      if (!track) return fail(kExitBadInput, "--mark flight: " + track.error().what());
+      flight = std::move(*track);
+      options.flight = &*flight;
+      std::printf("flight: %d phase(s), %d frame(s)\n", flight->phases,
+                  static_cast<int>(std::count(flight->flags.begin(), flight->flags.end(), 1)));
+    } else {
+      return fail(kExitUsage, "--mark takes flight and/or contacts, got '" + mark + "'");
+    }
+  }
   for (const std::string& name : a.trails) {
     const int j = skeleton.findJoint(name);
     if (j < 0) return fail(kExitBadInput, "--trail: no joint named '" + name + "' in " + skeleton.name);
@@ -171,6 +188,9 @@ void addRenderCommand(CLI::App& app, CommandContext& ctx) {
   c->add_option("--onion-step", args->onionStep, "Frames between ghost poses")->capture_default_str();
   c->add_option("--trail", args->trails, "Joints whose path to draw (e.g. lhand,rtoes)")->delimiter(',');
   c->add_flag("--contacts", args->contacts, "Mark foot contacts with green discs");
+  c->add_option("--mark", args->marks,
+                "What to mark: flight (violet ring under the CoM on flight frames), contacts (green discs)")
+      ->delimiter(',');
   c->add_option("--samples", args->samples, "MSAA samples (0 = none)")->capture_default_str();
   c->add_flag("--force", args->force, "Allow overwriting an input file");
   c->callback([args, &ctx]() { ctx.exitCode = runRender(*args); });

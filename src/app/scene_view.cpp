@@ -99,6 +99,15 @@ void buildScene(AppState& state, float aspect) {
     if (state.view.showSynthesized) {
       addFigure(state, used, -1, model->skeleton(), state.view.synthesized, frame, render::kYellow, glm::vec3(0.0f));
       ++slot;
+      if (opt.markFlight) {  // flight phases of the synthesized motion, found once per synthesis
+        ModelView& v = state.view;
+        if (v.flightFor != v.synthesisCount) {
+          auto track = render::flightTrack(model->skeleton(), v.synthesized);
+          v.flight = track ? std::move(*track) : render::FlightTrack{};
+          v.flightFor = v.synthesisCount;
+        }
+        render::addFlightMarker(state.scene, v.flight, frame, glm::vec3(0.0f));
+      }
       if (opt.trails && !state.view.trail.points.empty()) state.scene.trails.push_back(state.view.trail);
     }
     if (state.view.showBlended) {

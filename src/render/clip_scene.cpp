@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/kinematics.h"
+#include "core/physics_features.h"
 #include "render/scene_builder.h"
 
 namespace mm::render {
@@ -40,6 +41,32 @@ void addClipFrame(Scene& scene, const Skeleton& skeleton, const Motion& motion, 
     scene.trails.push_back(std::move(t));
   }
   if (options.contacts) addFootContacts(scene, skeleton, motion, frame, options.offset);
+  if (options.flight != nullptr) addFlightMarker(scene, *options.flight, frame, options.offset);
+}
+
+Result<FlightTrack> flightTrack(const Skeleton& skeleton, const Motion& motion) {
+  PhysicsOptions options;
+  options.segmentMomenta = false;
+  auto features = computePhysicsFeatures(skeleton, motion, options);
+  if (!features) return features.error();
+  FlightTrack track;
+  track.flags = flightFlags(features->flight, motion.frameCount());
+  track.phases = static_cast<int>(features->flight.size());
+  track.com.reserve(static_cast<size_t>(features->com.rows()));
+  for (Eigen::Index f = 0; f < features->com.rows(); ++f) track.com.push_back(toGlm(features->com.row(f).transpose()));
+  return track;
+}
+
+void addFlightMarker(Scene& scene, const FlightTrack& track, int frame, glm::vec3 offset) {
+  if (!track.inFlight(frame) || frame >= static_cast<int>(track.com.size())) return;
+  const glm::vec3 c = track.com[static_cast<size_t>(frame)] + offset;
+  Marker ring;
+  ring.position = glm::vec3(c.x, scene.style.floorHeight + 0.002f, c.z);
+  ring.colour = kViolet;
+  ring.radius = 0.26f;
+  ring.innerRadius = 0.19f;
+  ring.opacity = 0.9f;
+  scene.markers.push_back(ring);
 }
 
 void addFootContacts(Scene& scene, const Skeleton& skeleton, const Motion& motion, int frame, glm::vec3 offset,

@@ -4,11 +4,25 @@
 
 #include <vector>
 
+#include "core/error.h"
 #include "core/motion.h"
 #include "core/skeleton.h"
 #include "render/scene.h"
 
 namespace mm::render {
+
+// A clip's flight phases (core/flight.h: CoM acceleration close to gravity) and its centre of mass per frame,
+// computed once per clip (core/physics_features.h) and then looked up per frame.
+struct FlightTrack {
+  std::vector<int> flags;      // 1 on flight frames
+  std::vector<glm::vec3> com;  // world, metres
+  int phases = 0;
+  bool inFlight(int frame) const {
+    return frame >= 0 && frame < static_cast<int>(flags.size()) && flags[static_cast<size_t>(frame)] != 0;
+  }
+};
+// Errors as computePhysicsFeatures: a skeleton without the CMU/HDM05 bone names, a bad motion.
+Result<FlightTrack> flightTrack(const Skeleton& skeleton, const Motion& motion);
 
 struct ClipSceneOptions {
   glm::vec3 colour = kRed;
@@ -18,6 +32,7 @@ struct ClipSceneOptions {
   std::vector<int> trailJoints;  // joints whose path is drawn over the trail window
   int trailFrames = 120;         // trail window: frames before (and after) the current one
   bool contacts = false;         // green discs under feet that touch the floor
+  const FlightTrack* flight = nullptr;  // when set: a violet ring on the floor under the CoM on flight frames
 };
 
 // Appends the figure of `frame` and its extras to `scene` (the camera is not touched).
@@ -28,6 +43,9 @@ void addClipFrame(Scene& scene, const Skeleton& skeleton, const Motion& motion, 
 // `heightMetres` above the floor and slower than `speed` m/s horizontally gets a marker.
 void addFootContacts(Scene& scene, const Skeleton& skeleton, const Motion& motion, int frame, glm::vec3 offset,
                      double heightMetres = 0.06, double speed = 0.6);
+
+// On a flight frame of `track`: a violet ring on the floor under the centre of mass (else nothing).
+void addFlightMarker(Scene& scene, const FlightTrack& track, int frame, glm::vec3 offset);
 
 // Frames the camera (keeping yaw and pitch) on the figure's poses over frames [first, last] (sampled), so a
 // fixed camera holds the whole range; aspect = width / height.

@@ -17,13 +17,14 @@ inline constexpr glm::vec3 kYellow{0.98f, 0.84f, 0.18f};
 inline constexpr glm::vec3 kBlue{0.22f, 0.47f, 0.82f};
 inline constexpr glm::vec3 kGreen{0.25f, 0.68f, 0.35f};
 inline constexpr glm::vec3 kGrey{0.55f, 0.57f, 0.60f};
+inline constexpr glm::vec3 kViolet{0.62f, 0.24f, 0.86f};  // flight phases
 
 // One skeleton in one pose: joints drawn as spheres, bones (index pairs into points) as cylinders.
 struct Figure {
   std::vector<glm::vec3> points;
   std::vector<std::array<int, 2>> segments;
   glm::vec3 colour = kRed;
-  float opacity = 1.0f;               // < 1: a ghost (onion skin), drawn blended after the opaque figures
+  float opacity = 1.0f;               // < 1: a ghost (onion skin), drawn blended, back to front, after the opaque
   glm::vec3 offset{0.0f};             // added to every point (side-by-side comparisons)
   float boneRadius = 0.022f;          // metres
   float jointRadius = 0.030f;
@@ -40,11 +41,12 @@ struct Trail {
   float opacity = 1.0f;
 };
 
-// A flat disc (foot contact, flight phase), lying on the plane y = position.y.
+// A flat disc or ring (foot contact, flight phase), lying on the plane y = position.y.
 struct Marker {
   glm::vec3 position{0.0f};
   glm::vec3 colour = kGreen;
   float radius = 0.07f;
+  float innerRadius = 0.0f;  // > 0: a ring from innerRadius to radius
   float opacity = 0.85f;
 };
 

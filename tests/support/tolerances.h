@@ -42,6 +42,8 @@ inline constexpr double kAsfRoundTripRotation = 1e-12;   // axis matrices (entri
 // absorbs a few anti-aliased edge pixels across Mesa builds).
 inline constexpr int kGoldenChannelThreshold = 24;    // of 255
 inline constexpr double kGoldenDifferingShare = 0.002;  // 0.2 % of the pixels
+inline constexpr double kFlightFootClearanceMetres = 0.05;  // lowest foot tip mid-flight of a hop vs standing
+inline constexpr int kBlendOrderChannel = 2;              // translucent scenes in either order: per-channel match
 
 // BVH (bvh_cross_format_test.cpp): cmu 16_15 AMC vs its MotionBuilder BVH conversion, which filtered the rotation
 // curves (see the test's comment for what was measured). Centimetres, over 29 joints x 471 frames.
