@@ -56,7 +56,7 @@ void main() {
   mat3 toWorld = transpose(mat3(uView));
   vec3 n = toWorld * nView;
   vec3 v = toWorld * (-d);
-  vec4 clip = uProjection * vec4(p, 1.0);
-  gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
+  // Window depth of p: clip z = P[2][2] z + P[3][2], clip w = -z (a perspective projection).
+  gl_FragDepth = 0.5 * (uProjection[2][2] * p.z + uProjection[3][2]) / -p.z + 0.5;
   fragColour = vec4(shade(vColour.rgb, n, v), vColour.a * coverage);
 }
