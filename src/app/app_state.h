@@ -102,6 +102,9 @@ struct AppState {
   std::string datasetName;
   std::filesystem::path manifestPath;  // "" for the built-in set
   ModelJob job;
+  DtwJob dtwJob;              // the DTW inspector's worker (dtw_view.h)
+  long modelGeneration = 0;   // counts installed models; background results of older ones are dropped
+  long dtwGeneration = 0;     // the model generation the running DTW job was started for
   ModelView view;
   ViewOptions options;
   Playback playback;

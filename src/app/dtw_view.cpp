@@ -1,13 +1,14 @@
 #include "app/dtw_view.h"
 
+#include <algorithm>
 #include <chrono>
 
+#include "app/app_state.h"
 #include "app/clip_files.h"
 #include "core/dtw_image.h"
 #include "core/feature_distance.h"
 #include "core/feature_set.h"
 #include "core/imdtw.h"
-#include "core/manifest.h"
 #include "core/physics_features.h"
 
 namespace mm::app {
@@ -15,15 +16,23 @@ namespace {
 
 RowMatrix toRows(const Eigen::MatrixXd& m) { return RowMatrix(m); }
 
-Status loadInto(DtwClip& clip, const Manifest& manifest, int cell) {
-  if (clip.cell == cell) return okStatus();
-  auto loaded = loadCellClip(manifest, cell);
-  if (!loaded) return loaded.error();
-  clip.cell = cell;
-  clip.skeleton = std::move(loaded->skeleton);
-  clip.motion = std::move(loaded->motion);
-  return okStatus();
+// The clip of `cell`: one the request already holds (either side, so swapping A and B reloads nothing), else
+// loaded from its file.
+Result<std::shared_ptr<const DtwClip>> loadClip(const DtwRequest& r, int cell) {
+  for (const auto* loaded : {&r.loadedA, &r.loadedB}) {
+    if (*loaded && (*loaded)->cell == cell) return *loaded;
+  }
+  const Manifest& manifest = r.manifest;
+  auto clip = loadCellClip(manifest, cell);
+  if (!clip) return clip.error();
+  auto out = std::make_shared<DtwClip>();
+  out->cell = cell;
+  out->skeleton = std::move(clip->skeleton);
+  out->motion = std::move(clip->motion);
+  return std::shared_ptr<const DtwClip>(std::move(out));
 }
+
+Error cancelled() { return makeError("cancelled"); }
 
 }  // namespace
 
@@ -42,43 +51,125 @@ FeatureExtractor inspectorFeatures() {
   return ex;
 }
 
-Status computeDtw(DtwView& v, const Manifest& manifest, int imageSize) {
+Result<DtwOutcome> computeDtw(const DtwRequest& r, const ProgressFn& progress, const CancelToken& cancel) {
   const auto t0 = std::chrono::steady_clock::now();
-  v.computed = false;
-  v.path.clear();
-  if (Status st = loadInto(v.a, manifest, v.cellA); !st) return st;
-  if (Status st = loadInto(v.b, manifest, v.cellB); !st) return st;
-  auto set = parseFeatureSet(v.features, "features");
+  auto report = [&progress](double f, const char* stage) {
+    if (progress) progress(f, stage);
+  };
+  const int cells = static_cast<int>(r.manifest.cells.size());
+  for (int c : {r.cellA, r.cellB}) {
+    if (c < 0 || c >= cells) return makeError("DTW: no clip " + std::to_string(c) + " in the data set");
+  }
+  auto set = parseFeatureSet(r.features, "features");  // first: a typo fails at once, before any loading
   if (!set) return set.error();
+  DtwOutcome out;
+  out.generation = r.generation;
+  report(0.0, "loading clip A");
+  auto a = loadClip(r, r.cellA);
+  if (!a) return a.error();
+  out.a = std::move(a.value());
+  if (cancel()) return cancelled();
+  report(0.2, "loading clip B");
+  auto b = r.cellB == r.cellA ? Result<std::shared_ptr<const DtwClip>>(out.a) : loadClip(r, r.cellB);
+  if (!b) return b.error();
+  out.b = std::move(b.value());
+  if (cancel()) return cancelled();
+  report(0.4, "features");
   DtwFeatureOptions options;
   options.features = *set;
-  options.window = std::max(1, v.window);
-  auto pair = dtwFeatures(inspectorFeatures(), options, v.a.skeleton, v.a.motion, v.b.skeleton, v.b.motion);
+  options.window = std::max(1, r.window);
+  auto pair = dtwFeatures(inspectorFeatures(), options, out.a->skeleton, out.a->motion, out.b->skeleton, out.b->motion);
   if (!pair) return pair.error();
+  if (cancel()) return cancelled();
+  report(0.6, r.multiscale ? "IMDTW" : "exact DTW");
   WarpPath path;
   Tube tube;
-  if (v.multiscale) {
-    auto r = imdtw(pair->a, pair->b);
-    if (!r) return r.error();
-    path = r->dtw.path;
-    v.cost = r->dtw.cost;
-    tube = r->tube;
+  if (r.multiscale) {
+    auto d = imdtw(pair->a, pair->b);
+    if (!d) return d.error();
+    path = std::move(d->dtw.path);
+    out.cost = d->dtw.cost;
+    tube = std::move(d->tube);
   } else {
-    auto r = exactDtw(pair->a, pair->b);
-    if (!r) return r.error();
-    path = r->path;
-    v.cost = r->cost;
+    auto d = exactDtw(pair->a, pair->b);
+    if (!d) return d.error();
+    path = std::move(d->path);
+    out.cost = d->cost;
     tube = fullTube(static_cast<int>(pair->a.rows()), static_cast<int>(pair->b.rows()));
   }
+  if (cancel()) return cancelled();
+  report(0.9, "drawing");
   DtwImageOptions image;
-  image.maxSize = imageSize;
-  v.image = drawDtwImage(pair->a, pair->b, tube, path, image);
+  image.maxSize = r.imageSize;
+  out.image = drawDtwImage(pair->a, pair->b, tube, path, image);
+  out.path.reserve(path.size());
+  for (const PathStep& s : path) out.path.push_back({s.i, s.j});
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+DtwRequest makeDtwRequest(const DtwView& v, const Manifest& manifest, long generation) {
+  DtwRequest r;
+  r.manifest = manifest;
+  r.cellA = v.cellA;
+  r.cellB = v.cellB;
+  r.features = v.features;
+  r.window = v.window;
+  r.multiscale = v.multiscale;
+  r.loadedA = v.a;
+  r.loadedB = v.b;
+  r.generation = generation;
+  return r;
+}
+
+void installDtw(DtwView& v, DtwOutcome outcome) {
+  v.a = std::move(outcome.a);
+  v.b = std::move(outcome.b);
+  v.path = std::move(outcome.path);
+  v.cost = outcome.cost;
+  v.seconds = outcome.seconds;
+  v.image = std::move(outcome.image);
   v.textureStale = true;
-  for (const PathStep& s : path) v.path.push_back({s.i, s.j});
-  v.pathPosition = std::min(v.pathPosition, static_cast<double>(v.path.size() - 1));
-  v.computed = true;
-  v.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return okStatus();
+  v.pathPosition = v.path.empty() ? 0.0 : std::min(v.pathPosition, static_cast<double>(v.path.size() - 1));
+  v.computed = !v.path.empty();
+  v.error.clear();
+}
+
+void pollDtwJob(AppState& state) {
+  DtwView& d = state.dtw;
+  if (auto result = state.dtwJob.take()) {
+    d.pending = false;
+    const bool superseded = d.requested || state.dtwGeneration != state.modelGeneration;
+    if (superseded) {
+      // a newer request follows, or the model changed: nothing to show
+    } else if (result->ok()) {
+      installDtw(d, std::move(result->value()));
+    } else {
+      d.computed = false;
+      d.error = result->error().what();
+      state.error("DTW: " + d.error);
+    }
+  }
+  if (!d.requested) return;
+  const MorphModel* model = state.view.model();
+  if (!model) {
+    d.requested = false;
+    return;
+  }
+  if (state.dtwJob.running()) {
+    state.dtwJob.cancel();  // its result is stale; start the new one once it stops
+    return;
+  }
+  DtwRequest request = makeDtwRequest(d, model->manifest(), state.modelGeneration);
+  if (!state.dtwJob.start("DTW", [request = std::move(request)](const ProgressFn& p, const CancelToken& c) {
+        return computeDtw(request, p, c);
+      })) {
+    return;
+  }
+  d.requested = false;
+  d.pending = true;
+  d.error.clear();
+  state.dtwGeneration = state.modelGeneration;
 }
 
 }  // namespace mm::app

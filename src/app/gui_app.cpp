@@ -140,7 +140,9 @@ Status GuiSession::init(const GuiOptions& options) {
 
 GuiSession::~GuiSession() {
   state_.job.cancel();
+  state_.dtwJob.cancel();
   state_.job.wait();
+  state_.dtwJob.wait();
   if (context_) (void)context_->makeCurrent();
   if (rendererReady_) ImGui_ImplOpenGL3_Shutdown();
   if (platformReady_) ImGui_ImplGlfw_Shutdown();
@@ -211,6 +213,11 @@ void GuiSession::frame(double dt) {
   context_->pollEvents();
   handleDrops(state_);
   pollModelJob(state_);
+  pollDtwJob(state_);
+  if (options_.syncJobs && state_.dtw.pending) {
+    state_.dtwJob.wait();
+    pollDtwJob(state_);
+  }
   ImGuiIO& io = ImGui::GetIO();
   const int w = context_->width(), h = context_->height();
   if (platformReady_) {
@@ -272,7 +279,9 @@ void GuiSession::saveScreenshot() {
 
 Status GuiSession::lastFrame(Image& out) { return context_->readPixels(out); }
 
-int runGui(const GuiOptions& options) {
+int runGui(const GuiOptions& runOptions) {
+  GuiOptions options = runOptions;
+  if (options.frames > 0) options.syncJobs = true;
   auto session = GuiSession::create(options);
   if (!session) {
     std::fprintf(stderr, "modemorph: %s\n", session.error().what().c_str());

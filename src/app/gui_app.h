@@ -30,6 +30,8 @@ struct GuiOptions {
   bool offscreen = false;          // OSMesa even when a display exists
   std::string tab;                 // panel tab to open first: morph, truncation, dtw, plots, files
   bool persistSettings = true;     // ImGui ini in the user's config dir (headless runs never persist)
+  bool syncJobs = false;           // wait for background jobs (DTW) the frame after they start: deterministic
+                                   // headless frames (runGui sets it for --frames N)
 };
 
 // The default manifest (assets/datasets/hdm05-reach.toml from the source tree) when its first clip exists

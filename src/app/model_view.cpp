@@ -31,7 +31,11 @@ void installModel(AppState& state, std::unique_ptr<BuiltModel> built) {
   v.ranksChanged = false;
   v.errorsStale = true;
   state.options.framed = false;
+  ++state.modelGeneration;
+  state.dtwJob.cancel();  // its result belongs to the old model (pollDtwJob drops it)
+  const unsigned dtwTexture = state.dtw.texture;
   state.dtw = DtwView{};
+  state.dtw.texture = dtwTexture;  // the GL texture is reused, not leaked
   state.dtw.cellB = std::min(1, std::max(0, m.cellCount() - 1));
   setClip(state.playback, m.frameCount(), m.fps());
   state.datasetName = man.name;

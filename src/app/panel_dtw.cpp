@@ -48,24 +48,26 @@ void drawDtwPanel(AppState& state) {
   ImGui::SameLine();
   d.requested |= ImGui::Checkbox("IMDTW", &d.multiscale);
   ImGui::SameLine();
-  if (ImGui::Button("compute") || (!d.computed && d.error.empty())) d.requested = true;
+  if (ImGui::Button("compute") || (!d.computed && !d.pending && !d.requested && d.error.empty())) d.requested = true;
 
-  if (d.requested) {
-    d.requested = false;
-    if (Status st = computeDtw(d, model->manifest()); !st) {
-      d.error = st.error().what();
-      state.error("DTW: " + d.error);
-    } else {
-      d.error.clear();
+  // The computation runs on the worker (pollDtwJob); the last result stays on screen meanwhile.
+  if (d.pending || d.requested) {
+    const std::string stage = "DTW: " + state.dtwJob.stage();
+    ImGui::ProgressBar(static_cast<float>(state.dtwJob.progress()), ImVec2(ImGui::GetContentRegionAvail().x - 70.0f, 0),
+                       stage.c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("cancel##dtw")) {
+      d.requested = false;
+      state.dtwJob.cancel();
     }
   }
   if (!d.error.empty()) {
     ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", d.error.c_str());
     return;
   }
-  if (!d.computed || d.path.empty()) return;
+  if (!d.computed || d.path.empty() || !d.a || !d.b) return;
   ImGui::Text("cost %.3f   path %zu steps   %d x %d frames   %.0f ms", d.cost, d.path.size(),
-              d.a.motion.frameCount(), d.b.motion.frameCount(), d.seconds * 1000.0);
+              d.a->motion.frameCount(), d.b->motion.frameCount(), d.seconds * 1000.0);
   if (d.textureStale) {
     uploadTexture(d.image, d.texture);
     d.textureStale = false;
@@ -80,8 +82,8 @@ void drawDtwPanel(AppState& state) {
   // Click on the matrix: jump to the path step nearest to the clicked cell.
   if (ImGui::IsItemHovered() && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
     const ImVec2 m = ImGui::GetMousePos();
-    const double ci = (m.y - p0.y) / size.y * d.a.motion.frameCount();
-    const double cj = (m.x - p0.x) / size.x * d.b.motion.frameCount();
+    const double ci = (m.y - p0.y) / size.y * d.a->motion.frameCount();
+    const double cj = (m.x - p0.x) / size.x * d.b->motion.frameCount();
     double best = 1e30;
     for (size_t k = 0; k < d.path.size(); ++k) {
       const double e = std::hypot(d.path[k][0] - ci, d.path[k][1] - cj);
@@ -92,8 +94,8 @@ void drawDtwPanel(AppState& state) {
     }
   }
   const size_t k = std::min(last, static_cast<size_t>(d.pathPosition));
-  const ImVec2 c(p0.x + (static_cast<float>(d.path[k][1]) + 0.5f) / static_cast<float>(d.b.motion.frameCount()) * size.x,
-                 p0.y + (static_cast<float>(d.path[k][0]) + 0.5f) / static_cast<float>(d.a.motion.frameCount()) * size.y);
+  const ImVec2 c(p0.x + (static_cast<float>(d.path[k][1]) + 0.5f) / static_cast<float>(d.b->motion.frameCount()) * size.x,
+                 p0.y + (static_cast<float>(d.path[k][0]) + 0.5f) / static_cast<float>(d.a->motion.frameCount()) * size.y);
   ImGui::GetWindowDrawList()->AddCircle(c, 6.0f, IM_COL32(255, 230, 40, 255), 16, 2.0f);
   // Scrubbing along the path; both clips follow in the 3D view.
   float pos = static_cast<float>(d.pathPosition);
@@ -108,7 +110,7 @@ void drawDtwPanel(AppState& state) {
   ImGui::Checkbox("3D", &d.showInScene);
   if (d.playing) {
     // The path advances at the rate of clip A's frames, one real second per second.
-    d.pathPosition += static_cast<double>(ImGui::GetIO().DeltaTime) * d.a.motion.fps * state.playback.speed;
+    d.pathPosition += static_cast<double>(ImGui::GetIO().DeltaTime) * d.a->motion.fps * state.playback.speed;
     if (d.pathPosition > static_cast<double>(last)) d.pathPosition = 0.0;
   }
   ImGui::Text("A frame %d  <->  B frame %d", d.path[k][0], d.path[k][1]);

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 #include "app/model_view.h"
 #include "app/weights.h"
@@ -18,10 +20,11 @@
 namespace mm::app {
 namespace {
 
-std::unique_ptr<GuiSession> headless(GuiOptions o) {
+std::unique_ptr<GuiSession> headless(GuiOptions o, bool syncJobs = true) {
   o.frames = 1;
   o.offscreen = true;
   o.persistSettings = false;
+  o.syncJobs = syncJobs;
   auto s = GuiSession::create(o);
   EXPECT_TRUE(s) << s.error().what();
   if (!s) return nullptr;
@@ -155,6 +158,51 @@ TEST(GuiApp, EveryTabDrawsWithoutErrors) {
   EXPECT_TRUE(s.dtw.computed) << s.dtw.error;
   EXPECT_FALSE(s.dtw.path.empty());
   for (const Message& m : s.messages) EXPECT_FALSE(m.error) << m.text;
+}
+
+// The DTW inspector computes on its worker: a frame never waits for it (here the worker is held busy by a job
+// that only ends when cancelled: a blocking frame would hang), results appear when ready, errors in the window.
+TEST(GuiApp, DtwInspectorNeverBlocksTheFrame) {
+  auto session = headless(builtinOptions(640, 360), /*syncJobs=*/false);
+  ASSERT_TRUE(session);
+  AppState& s = session->state();
+  s.requestedTab = AppState::Tab::kDtw;
+  ASSERT_TRUE(s.dtwJob.start("busy", [](const ProgressFn& p, const CancelToken& cancel) -> Result<DtwOutcome> {
+    p(0.1, "busy");
+    while (!cancel()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return makeError("cancelled");
+  }));
+  s.dtw.pending = true;
+  s.dtwGeneration = s.modelGeneration;
+  s.dtw.requested = true;  // the user picks other clips while the (busy) computation runs
+  session->frame(1.0 / 30.0);  // returns: pollDtwJob cancels the busy job instead of waiting for it
+  EXPECT_TRUE(s.dtw.requested);
+  auto waitFor = [&](auto done) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (!done() && std::chrono::steady_clock::now() < until) {
+      session->frame(1.0 / 30.0);
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return done();
+  };
+  ASSERT_TRUE(waitFor([&] { return s.dtw.computed; })) << s.dtw.error;
+  EXPECT_FALSE(s.dtw.path.empty());
+  EXPECT_TRUE(s.dtw.error.empty()) << s.dtw.error;
+  for (const Message& m : s.messages) EXPECT_FALSE(m.error) << m.text;  // the cancelled busy job is not an error
+  session->frame(1.0 / 30.0);
+  int drawnDtw = 0;
+  for (const DrawnFigure& d : s.drawn) drawnDtw += d.cell == s.dtw.a->cell || d.cell == s.dtw.b->cell;
+  EXPECT_EQ(drawnDtw, 2);  // both clips in the 3D view
+  // A bad feature set: the error shows in the panel and the message area.
+  s.dtw.features = "feet_acc,no_such_feature";
+  s.dtw.requested = true;
+  ASSERT_TRUE(waitFor([&] { return !s.dtw.requested && !s.dtw.pending; }));
+  EXPECT_NE(s.dtw.error.find("no_such_feature"), std::string::npos) << s.dtw.error;
+  ASSERT_FALSE(s.messages.empty());
+  EXPECT_TRUE(s.messages.back().error) << s.messages.back().text << " / " << s.messages.size();
+  EXPECT_NE(s.messages.back().text.find("DTW: "), std::string::npos);
+  session->frame(1.0 / 30.0);  // the panel draws the error without asking again
+  EXPECT_FALSE(s.dtw.requested);
 }
 
 }  // namespace

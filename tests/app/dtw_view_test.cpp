@@ -1,0 +1,151 @@
+// The DTW inspector off the UI thread: the generic background job (progress, cancel, one hand-over), the
+// computation itself on real clips, and pollDtwJob never blocking the frame while a computation runs.
+#include "app/dtw_view.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "app/app_state.h"
+#include "app/builtin_dataset.h"
+#include "app/manifest_toml.h"
+#include "core/data_root.h"
+#include "support/test_data.h"
+
+namespace mm::app {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Spins (politely) until `done` or 20 s pass.
+template <class F>
+bool eventually(F done) {
+  const auto until = std::chrono::steady_clock::now() + 20s;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(1ms);
+  }
+  return true;
+}
+
+TEST(BackgroundJob, ReportsProgressAndHandsTheResultOverOnce) {
+  BackgroundJob<int> job;
+  std::atomic<bool> release{false};
+  ASSERT_TRUE(job.start("test", [&release](const ProgressFn& progress, const CancelToken&) -> Result<int> {
+    progress(0.5, "half way");
+    while (!release) std::this_thread::sleep_for(1ms);
+    return 42;
+  }));
+  ASSERT_TRUE(eventually([&] { return job.stage() == "half way"; }));
+  EXPECT_TRUE(job.running());
+  EXPECT_DOUBLE_EQ(job.progress(), 0.5);
+  EXPECT_FALSE(job.take());  // nothing while running
+  release = true;
+  job.wait();
+  auto result = job.take();
+  ASSERT_TRUE(result);
+  ASSERT_TRUE(result->ok());
+  EXPECT_EQ(result->value(), 42);
+  EXPECT_FALSE(job.take());  // once
+}
+
+TEST(BackgroundJob, StartWhileRunningCancelsInsteadOfBlocking) {
+  BackgroundJob<int> job;
+  auto untilCancelled = [](const ProgressFn&, const CancelToken& cancel) -> Result<int> {
+    while (!cancel()) std::this_thread::sleep_for(1ms);
+    return 1;
+  };
+  ASSERT_TRUE(job.start("first", untilCancelled));
+  EXPECT_FALSE(job.start("second", untilCancelled));  // returns at once, the first is told to stop
+  job.wait();
+  auto result = job.take();
+  ASSERT_TRUE(result);
+  ASSERT_FALSE(result->ok());
+  EXPECT_NE(result->error().what().find("cancelled"), std::string::npos);
+  EXPECT_TRUE(job.start("third", [](const ProgressFn&, const CancelToken&) -> Result<int> { return 3; }));
+}
+
+TEST(BackgroundJob, AnExceptionBecomesAnError) {
+  BackgroundJob<int> job;
+  ASSERT_TRUE(job.start("thrower", [](const ProgressFn&, const CancelToken&) -> Result<int> {
+    throw std::runtime_error("boom");
+  }));
+  job.wait();
+  auto result = job.take();
+  ASSERT_TRUE(result && !result->ok());
+  EXPECT_NE(result->error().what().find("boom"), std::string::npos);
+}
+
+Manifest tinyReach() {
+  auto m = readManifest(test::fixture("app-tiny-reach.toml"), defaultDataRoot());
+  EXPECT_TRUE(m) << m.error().what();
+  return m ? *m : Manifest{};
+}
+
+TEST(DtwView, RealPairInTheBackgroundWithProgressAndReuse) {
+  MM_REQUIRE_DATA();
+  DtwRequest r;
+  r.manifest = tinyReach();
+  r.cellA = 0;
+  r.cellB = 3;
+  r.features = "feet_acc:2,hands_acc";
+  DtwJob job;
+  std::vector<std::string> stages;  // seen by the polling (UI) thread
+  ASSERT_TRUE(job.start("DTW", [r](const ProgressFn& p, const CancelToken& c) { return computeDtw(r, p, c); }));
+  while (job.running()) {
+    if (stages.empty() || stages.back() != job.stage()) stages.push_back(job.stage());
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_GE(stages.size(), 2u);
+  auto result = job.take();
+  ASSERT_TRUE(result && result->ok()) << result->error().what();
+  const DtwOutcome& out = result->value();
+  ASSERT_TRUE(out.a && out.b);
+  EXPECT_GT(out.a->motion.frameCount(), 200);
+  ASSERT_FALSE(out.path.empty());
+  EXPECT_EQ(out.path.front()[0], 0);
+  EXPECT_EQ(out.path.front()[1], 0);
+  EXPECT_GT(out.path.back()[0], 0);
+  EXPECT_GT(out.cost, 0.0);
+  EXPECT_GT(out.image.width, 0);
+  // Same clips, other features: the loaded clips are reused, not reloaded (also when A and B swap).
+  DtwRequest again = r;
+  again.cellA = 3;
+  again.cellB = 0;
+  again.features = "hands_acc";
+  again.loadedA = out.a;
+  again.loadedB = out.b;
+  auto swapped = computeDtw(again, nullptr, CancelToken{});
+  ASSERT_TRUE(swapped) << swapped.error().what();
+  EXPECT_EQ(swapped->a.get(), out.b.get());
+  EXPECT_EQ(swapped->b.get(), out.a.get());
+}
+
+TEST(DtwView, BadRequestsAreErrorsNotCrashes) {
+  auto manifest = writeBuiltinDataset(std::filesystem::temp_directory_path() / "modemorph_dtw_view_test");
+  ASSERT_TRUE(manifest) << manifest.error().what();
+  DtwRequest r;
+  r.manifest = *manifest;
+  r.features = "feet_acc,no_such_feature";
+  auto bad = computeDtw(r, nullptr, CancelToken{});
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().what().find("no_such_feature"), std::string::npos) << bad.error().what();
+  r.features = "feet_acc";
+  r.cellB = 99;
+  EXPECT_FALSE(computeDtw(r, nullptr, CancelToken{}));
+  r.cellB = 1;
+  CancelToken cancelled;
+  cancelled.cancelled = true;
+  auto stopped = computeDtw(r, nullptr, cancelled);
+  ASSERT_FALSE(stopped);
+  EXPECT_NE(stopped.error().what().find("cancelled"), std::string::npos);
+  auto good = computeDtw(r, nullptr, CancelToken{});
+  ASSERT_TRUE(good) << good.error().what();
+  EXPECT_EQ(good->path.back()[0], good->a->motion.frameCount() - 1);
+  EXPECT_EQ(good->path.back()[1], good->b->motion.frameCount() - 1);
+}
+
+}  // namespace
+}  // namespace mm::app
