@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/dtw_view.h"
+#include "app/input_events.h"
 #include "app/model_job.h"
 #include "app/playback.h"
 #include "app/weights.h"
@@ -70,6 +71,7 @@ struct ViewOptions {
   bool trails = true;        // root trail of the synthetic figure
   bool framed = false;       // camera framed on the data once
   int viewportX = 0, viewportY = 0, viewportW = 1, viewportH = 1;  // 3D view, GL pixels (origin bottom left)
+  float viewLeft = 0, viewTop = 0, viewWidth = 0, viewHeight = 0;   // the same in window coordinates (top left)
 };
 
 // What the renderer was given in the last frame: which figure, and its pose (tests compare these with FK).
@@ -114,7 +116,8 @@ struct AppState {
   std::vector<LoadedClip> clips;
   std::vector<Message> messages;
   std::vector<std::string> pendingScripts;       // --set values applied when the model arrives
-  std::vector<std::filesystem::path> dropQueue;  // filled by the GLFW drop callback, handled each frame
+  InputQueue input;                              // window or scripted events of this frame (gui_input.h)
+  std::vector<std::filesystem::path> dropQueue;  // files dropped (processInput), loaded by handleDrops
   render::Scene scene;                           // rebuilt each frame, storage reused
   std::vector<DrawnFigure> drawn;
   enum class Tab { kMorph, kTruncation, kDtw, kPlots, kFiles };

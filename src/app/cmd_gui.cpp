@@ -1,4 +1,5 @@
-// `modemorph gui [MANIFEST] [--frames N --screenshot out.png --size WxH --set mode=label:w,... --offscreen]`.
+// `modemorph gui [MANIFEST] [--frames N --screenshot out.png --size WxH --set mode=label:w,... --input script
+// --offscreen]`.
 #include <cstdio>
 
 #include "app/commands.h"
@@ -30,6 +31,8 @@ void addGuiCommand(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--size", *size, "Window or offscreen size, WxH");
   cmd->add_option("--set", options->sets, "Weights before the first frame: MODE=LABEL:W[,LABEL:W...] (repeatable)");
   cmd->add_option("--tab", options->tab, "Panel tab to open: morph, truncation, dtw, plots, files");
+  cmd->add_option("--input", options->inputScript,
+                  "Replay window events from a script (FRAME move|press|release|drag|scroll|key|drop ..., one a line)");
   cmd->add_flag("--offscreen", options->offscreen, "Render on OSMesa (no display needed)");
   cmd->callback([&ctx, options, size, manifest] {
     GuiOptions o = *options;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 
-#include "app/app_state.h"
 #include "app/clip_files.h"
 #include "core/dtw_image.h"
 #include "core/feature_distance.h"
@@ -133,43 +132,6 @@ void installDtw(DtwView& v, DtwOutcome outcome) {
   v.pathPosition = v.path.empty() ? 0.0 : std::min(v.pathPosition, static_cast<double>(v.path.size() - 1));
   v.computed = !v.path.empty();
   v.error.clear();
-}
-
-void pollDtwJob(AppState& state) {
-  DtwView& d = state.dtw;
-  if (auto result = state.dtwJob.take()) {
-    d.pending = false;
-    const bool superseded = d.requested || state.dtwGeneration != state.modelGeneration;
-    if (superseded) {
-      // a newer request follows, or the model changed: nothing to show
-    } else if (result->ok()) {
-      installDtw(d, std::move(result->value()));
-    } else {
-      d.computed = false;
-      d.error = result->error().what();
-      state.error("DTW: " + d.error);
-    }
-  }
-  if (!d.requested) return;
-  const MorphModel* model = state.view.model();
-  if (!model) {
-    d.requested = false;
-    return;
-  }
-  if (state.dtwJob.running()) {
-    state.dtwJob.cancel();  // its result is stale; start the new one once it stops
-    return;
-  }
-  DtwRequest request = makeDtwRequest(d, model->manifest(), state.modelGeneration);
-  if (!state.dtwJob.start("DTW", [request = std::move(request)](const ProgressFn& p, const CancelToken& c) {
-        return computeDtw(request, p, c);
-      })) {
-    return;
-  }
-  d.requested = false;
-  d.pending = true;
-  d.error.clear();
-  state.dtwGeneration = state.modelGeneration;
 }
 
 }  // namespace mm::app

@@ -1,10 +1,10 @@
 // The DTW inspector (paper Figure 2, interactive): two clips of the data set, the feature set and window, the
 // cost matrix picture with the warping path, and a position along the path that both clips follow.
 //
-// Data flow: the panel edits the settings in DtwView and sets `requested`; pollDtwJob (each frame, UI thread)
-// turns a request into a DtwRequest (values only: a copy of the manifest, the settings, the clips already
-// loaded) and starts computeDtw on AppState::dtwJob's worker thread. The finished DtwOutcome is installed into
-// DtwView on the UI thread; the loaded clips are shared read-only (shared_ptr<const DtwClip>) between the view
+// Data flow: the panel edits the settings in DtwView and sets `requested`; pollDtwJob (model_view.h, each frame
+// on the UI thread) turns a request into a DtwRequest (values only: a copy of the manifest, the settings, the
+// clips already loaded) and starts computeDtw on AppState::dtwJob's worker thread. The finished DtwOutcome is
+// installed into DtwView on the UI thread; the loaded clips are shared read-only (shared_ptr<const DtwClip>) between the view
 // and later requests, so a new feature set does not reload them. Errors go to view.error and the message area.
 #pragma once
 
@@ -88,11 +88,5 @@ Result<DtwOutcome> computeDtw(const DtwRequest& request, const ProgressFn& progr
 DtwRequest makeDtwRequest(const DtwView& view, const Manifest& manifest, long generation);
 // Puts a finished computation into the view (UI thread).
 void installDtw(DtwView& view, DtwOutcome outcome);
-
-struct AppState;
-// Once a frame on the UI thread: takes a finished computation (installs it, or reports its error in the window;
-// drops it when a newer request or another model superseded it), then starts the requested one when the worker
-// is free (else cancels the running one so that the request follows soon). Never blocks.
-void pollDtwJob(AppState& state);
 
 }  // namespace mm::app

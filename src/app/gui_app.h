@@ -1,6 +1,9 @@
 // The interactive app: a window (GLFW) or an offscreen OSMesa context, Dear ImGui panels (panels.h) over the
-// 3D view (render/renderer.h), a model built in the background (model_job.h). The same loop serves the user,
-// the headless tests (`--frames N --screenshot out.png`) and the benchmark, through GuiSession.
+// 3D view (render/renderer.h drawing into a render::Framebuffer shown as a texture), the model and the DTW
+// inspector computed in the background (model_job.h, dtw_view.h), input through one event layer (gui_input.h).
+// The same loop serves the user, the headless tests (`--frames N --screenshot out.png --input script`) and the
+// benchmark, through GuiSession. gui_session.cpp: set-up and shut-down; gui_frame.cpp: one frame; gui_run.cpp:
+// the run loops.
 #pragma once
 
 #include <filesystem>
@@ -9,12 +12,13 @@
 #include <vector>
 
 #include "app/app_state.h"
-#include "app/view_target.h"
+#include "app/input_events.h"
 #include "core/error.h"
 #include "core/image.h"
 
 namespace mm::render {
 class Context;
+class Framebuffer;
 class Renderer;
 }  // namespace mm::render
 
@@ -30,6 +34,7 @@ struct GuiOptions {
   bool offscreen = false;          // OSMesa even when a display exists
   std::string tab;                 // panel tab to open first: morph, truncation, dtw, plots, files
   bool persistSettings = true;     // ImGui ini in the user's config dir (headless runs never persist)
+  std::filesystem::path inputScript;  // --input: scripted window events (input_events.h), replayed by frame
   bool syncJobs = false;           // wait for background jobs (DTW) the frame after they start: deterministic
                                    // headless frames (runGui sets it for --frames N)
 };
@@ -39,6 +44,8 @@ struct GuiOptions {
 std::filesystem::path defaultManifest();
 // $XDG_CONFIG_HOME/modemorph/imgui.ini, else ~/.config/modemorph/imgui.ini ("" when neither is known).
 std::filesystem::path settingsFile();
+// DISPLAY or WAYLAND_DISPLAY is set.
+bool haveDisplay();
 
 class GuiSession {
  public:
@@ -55,7 +62,9 @@ class GuiSession {
   void startBuild();
   // Blocks until the build ends and installs it (headless runs: deterministic first frame).
   Status waitForModel();
-  // One frame of the app: events, drops, model, panels, playback, 3D view, ImGui; `dt` seconds of time.
+  // Scripted events, each pushed into the input queue at the start of its frame (counted from the next frame()).
+  void queueScript(std::vector<ScriptedEvent> events);
+  // One frame of the app: events, jobs, panels, input, drops, model, playback, 3D view, ImGui; `dt` seconds.
   void frame(double dt);
   // The whole frame last drawn (3D view + panels), top row first.
   Status lastFrame(Image& out);
@@ -64,14 +73,18 @@ class GuiSession {
  private:
   GuiSession() = default;
   Status init(const GuiOptions& options);
-  void cameraInput();
+  void layoutView();
+  void drawView();
   void saveScreenshot();
 
   GuiOptions options_;
   AppState state_;
   std::unique_ptr<render::Context> context_;
   std::unique_ptr<render::Renderer> renderer_;
-  std::unique_ptr<ViewTarget> view_;
+  std::unique_ptr<render::Framebuffer> view_;  // the 3D view's 4x multisampled target
+  std::vector<ScriptedEvent> script_;
+  size_t scriptNext_ = 0;
+  long frameIndex_ = 0;
   std::string iniPath_;
   bool imguiReady_ = false, platformReady_ = false, rendererReady_ = false;
   Image frameImage_;

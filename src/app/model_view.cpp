@@ -58,6 +58,43 @@ void pollModelJob(AppState& state) {
   }
 }
 
+void pollDtwJob(AppState& state) {
+  DtwView& d = state.dtw;
+  if (auto result = state.dtwJob.take()) {
+    d.pending = false;
+    const bool superseded = d.requested || state.dtwGeneration != state.modelGeneration;
+    if (superseded) {
+      // a newer request follows, or the model changed: nothing to show
+    } else if (result->ok()) {
+      installDtw(d, std::move(result->value()));
+    } else {
+      d.computed = false;
+      d.error = result->error().what();
+      state.error("DTW: " + d.error);
+    }
+  }
+  if (!d.requested) return;
+  const MorphModel* model = state.view.model();
+  if (!model) {
+    d.requested = false;
+    return;
+  }
+  if (state.dtwJob.running()) {
+    state.dtwJob.cancel();  // its result is stale; start the new one once it stops
+    return;
+  }
+  DtwRequest request = makeDtwRequest(d, model->manifest(), state.modelGeneration);
+  if (!state.dtwJob.start("DTW", [request = std::move(request)](const ProgressFn& p, const CancelToken& c) {
+        return computeDtw(request, p, c);
+      })) {
+    return;
+  }
+  d.requested = false;
+  d.pending = true;
+  d.error.clear();
+  state.dtwGeneration = state.modelGeneration;
+}
+
 bool updateModel(AppState& state) {
   ModelView& v = state.view;
   MorphModel* m = v.model();

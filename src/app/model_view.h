@@ -14,6 +14,10 @@ namespace mm::app {
 // Takes a finished build from state.job (if any) and installs it; errors go to the message area.
 void pollModelJob(AppState& state);
 void installModel(AppState& state, std::unique_ptr<BuiltModel> built);
+// The DTW inspector's worker (dtw_view.h), once a frame: takes a finished computation (installs it, or reports
+// its error in the window; drops it when a newer request or another model superseded it), then starts the
+// requested one when the worker is free (else cancels the running one so that the request follows). Never blocks.
+void pollDtwJob(AppState& state);
 // Applies pending rank and weight changes; returns true when the synthesised motion changed.
 bool updateModel(AppState& state);
 

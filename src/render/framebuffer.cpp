@@ -13,9 +13,10 @@ void Framebuffer::release() {
   if (drawFbo_ == 0) return;
   glDeleteFramebuffers(1, &drawFbo_);
   glDeleteFramebuffers(1, &resolveFbo_);
-  const GLuint rbs[3] = {colourRb_, depthRb_, resolveRb_};
-  glDeleteRenderbuffers(3, rbs);
-  drawFbo_ = colourRb_ = depthRb_ = resolveFbo_ = resolveRb_ = 0;
+  const GLuint rbs[2] = {colourRb_, depthRb_};
+  glDeleteRenderbuffers(2, rbs);
+  glDeleteTextures(1, &resolveTex_);
+  drawFbo_ = colourRb_ = depthRb_ = resolveFbo_ = resolveTex_ = 0;
   width_ = height_ = samples_ = 0;
 }
 
@@ -45,12 +46,17 @@ Status Framebuffer::resize(int width, int height, int samples) {
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     return makeError("the multisampled framebuffer is incomplete");
 
-  glGenRenderbuffers(1, &resolveRb_);
-  glBindRenderbuffer(GL_RENDERBUFFER, resolveRb_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glGenTextures(1, &resolveTex_);
+  glBindTexture(GL_TEXTURE_2D, resolveTex_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
   glGenFramebuffers(1, &resolveFbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveRb_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolveTex_, 0);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     return makeError("the resolve framebuffer is incomplete");
   glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
@@ -62,11 +68,17 @@ void Framebuffer::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
-Status Framebuffer::read(Image& out) {
-  if (drawFbo_ == 0) return makeError("reading a framebuffer that was never sized");
+void Framebuffer::resolve() {
+  if (drawFbo_ == 0) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+Status Framebuffer::read(Image& out) {
+  if (drawFbo_ == 0) return makeError("reading a framebuffer that was never sized");
+  resolve();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
   readBoundPixels(width_, height_, rows_, out);
   glBindFramebuffer(GL_FRAMEBUFFER, drawFbo_);

@@ -1,5 +1,7 @@
 // An offscreen render target: a multisampled colour + depth framebuffer object resolved into a single-sampled
-// one and read back into an mm::Image. Needs a current GL context; no allocation when the size is unchanged.
+// colour texture, which is read back into an mm::Image (offscreen renders) or sampled directly (the app shows
+// its 3D view as that texture behind the panels). Needs a current GL context; no allocation when the size is
+// unchanged.
 #pragma once
 
 #include <glad/gl.h>
@@ -24,8 +26,12 @@ class Framebuffer {
   Status resize(int width, int height, int samples);
   // Binds the (multisampled) draw target and sets the viewport.
   void bind() const;
+  // Resolves the samples into the colour texture (leaves the default framebuffer bound).
+  void resolve();
   // Resolves the samples and reads the colour into `out` (top row first, RGB); `out` keeps its storage.
   Status read(Image& out);
+  // The resolved colour (RGBA8, bottom row first as GL textures are), valid after resolve() or read().
+  GLuint texture() const { return resolveTex_; }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -36,7 +42,7 @@ class Framebuffer {
 
   int width_ = 0, height_ = 0, samples_ = 0;
   GLuint drawFbo_ = 0, colourRb_ = 0, depthRb_ = 0;  // multisampled when samples_ > 1
-  GLuint resolveFbo_ = 0, resolveRb_ = 0;            // single-sampled copy for glReadPixels
+  GLuint resolveFbo_ = 0, resolveTex_ = 0;           // single-sampled copy: glReadPixels, or sampled
   std::vector<std::uint8_t> rows_;                   // read-back buffer (bottom row first)
 };
 
