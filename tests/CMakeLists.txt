@@ -68,4 +68,16 @@ if(TARGET modemorph AND TARGET modemorph_render)
            COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:modemorph> "-DARGS=gui;--builtin" -DCODE=3 -DUNSET_DISPLAY=1
                    "-DREGEX=no display.*xvfb-run -a modemorph.*--offscreen" -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_headless.cmake)
   set_tests_properties(app.headless_binary_screenshot app.no_display_message PROPERTIES LABELS app)
+  # --- scripted window input (gui2): a script replayed headless; a bad drop is an error message, exit 0; a bad
+  # script is a usage error naming file:line:column.
+  add_test(NAME app.headless_input_script
+           COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:modemorph>
+                   "-DARGS=gui;--builtin;--frames;10;--size;960x540;--offscreen;--input;${CMAKE_CURRENT_SOURCE_DIR}/data/app-input-orbit.txt;--screenshot;${MM_APP_OUT}/input.png"
+                   -DCODE=0 -DOUT=${MM_APP_OUT}/input.png "-DREGEX=modemorph: .*no-such-clip.bvh"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_headless.cmake)
+  add_test(NAME app.headless_input_bad_script
+           COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:modemorph>
+                   "-DARGS=gui;--builtin;--frames;2;--offscreen;--input;${CMAKE_CURRENT_SOURCE_DIR}/data/app-input-bad.txt"
+                   -DCODE=2 "-DREGEX=app-input-bad.txt:2:3: expected an event" -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_headless.cmake)
+  set_tests_properties(app.headless_input_script app.headless_input_bad_script PROPERTIES LABELS app)
 endif()

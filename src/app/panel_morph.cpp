@@ -42,7 +42,9 @@ void modeWeights(AppState& state, size_t m) {
       v.weightsChanged = true;
     }
   }
-  // Presets: the mean, one label, halfway between two.
+  // Presets: the mean, one label, halfway between two. Their own ID scope: a preset button named like a label
+  // must not share the ID of that label's slider (ImGui asserts when a click on the slider reaches the button).
+  ImGui::PushID("presets");
   if (ImGui::SmallButton("mean")) {
     w = meanWeights(n);
     v.weightsChanged = true;
@@ -73,6 +75,7 @@ void modeWeights(AppState& state, size_t m) {
       ImGui::EndPopup();
     }
   }
+  ImGui::PopID();
   if (wm == WeightMode::kExtrapolate) ImGui::TextDisabled("sum of weights %.2f", w.sum());
   ImGui::PopID();
   ImGui::Spacing();

@@ -53,5 +53,8 @@ inline constexpr double kCrossFormatMedianCm = 0.3;     // per joint; measured a
 inline constexpr double kDrawnPoseCm = 1e-6;      // drawn synthetic pose vs FK of synthesize(), centimetres
 inline constexpr int kGoldenChannel = 24;         // app screenshot vs golden: per-channel difference counted
 inline constexpr double kGoldenShare = 0.01;      // ... and at most 1 % of the pixels may differ
+// --- app input events (gui2) ---
+inline constexpr double kCameraDegrees = 1e-3;    // scripted orbit vs the expected yaw and pitch (float camera)
+inline constexpr double kCameraMetres = 1e-4;     // scripted pan, zoom and follow vs the expected target/distance
 
 }  // namespace mm::test
