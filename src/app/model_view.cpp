@@ -31,7 +31,11 @@ void installModel(AppState& state, std::unique_ptr<BuiltModel> built) {
   v.ranksChanged = false;
   v.errorsStale = true;
   state.options.framed = false;
+  ++state.modelGeneration;
+  state.dtwJob.cancel();  // its result belongs to the old model (pollDtwJob drops it)
+  const unsigned dtwTexture = state.dtw.texture;
   state.dtw = DtwView{};
+  state.dtw.texture = dtwTexture;  // the GL texture is reused, not leaked
   state.dtw.cellB = std::min(1, std::max(0, m.cellCount() - 1));
   setClip(state.playback, m.frameCount(), m.fps());
   state.datasetName = man.name;
@@ -52,6 +56,43 @@ void pollModelJob(AppState& state) {
     if (Status st = applyScripts(state, state.pendingScripts); !st) state.error(st.error().what());
     state.pendingScripts.clear();
   }
+}
+
+void pollDtwJob(AppState& state) {
+  DtwView& d = state.dtw;
+  if (auto result = state.dtwJob.take()) {
+    d.pending = false;
+    const bool superseded = d.requested || state.dtwGeneration != state.modelGeneration;
+    if (superseded) {
+      // a newer request follows, or the model changed: nothing to show
+    } else if (result->ok()) {
+      installDtw(d, std::move(result->value()));
+    } else {
+      d.computed = false;
+      d.error = result->error().what();
+      state.error("DTW: " + d.error);
+    }
+  }
+  if (!d.requested) return;
+  const MorphModel* model = state.view.model();
+  if (!model) {
+    d.requested = false;
+    return;
+  }
+  if (state.dtwJob.running()) {
+    state.dtwJob.cancel();  // its result is stale; start the new one once it stops
+    return;
+  }
+  DtwRequest request = makeDtwRequest(d, model->manifest(), state.modelGeneration);
+  if (!state.dtwJob.start("DTW", [request = std::move(request)](const ProgressFn& p, const CancelToken& c) {
+        return computeDtw(request, p, c);
+      })) {
+    return;
+  }
+  d.requested = false;
+  d.pending = true;
+  d.error.clear();
+  state.dtwGeneration = state.modelGeneration;
 }
 
 bool updateModel(AppState& state) {
