@@ -2,6 +2,9 @@
 // does not expect (an error, a header after the first frame, a bone spelled two ways, ...) it gives up and the
 // two-step path parseAmc + buildMotion decides, so results and error messages are those of that path.
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
 #include <optional>
 
@@ -28,6 +31,7 @@ class OnePassAmc {
     if (dofs_ <= 0) return std::nullopt;
     const size_t joints = sk_.joints.size();
     spelling_.assign(joints, {});
+    keys_.assign(joints, {});
     successor_.assign(joints, -1);
     stamp_.assign(joints, -1);
     for (const Joint& j : sk_.joints) dofJoints_ += j.channels.empty() ? 0 : 1;
@@ -116,13 +120,62 @@ class OnePassAmc {
     for (size_t j = 0; j < spelling_.size(); ++j)
       if (spelling_[j] == name) return static_cast<int>(j);
     const int j = sk_.findJoint(name);
-    if (j >= 0 && spelling_[static_cast<size_t>(j)].empty()) spelling_[static_cast<size_t>(j)] = name;
+    if (j >= 0 && spelling_[static_cast<size_t>(j)].empty()) setSpelling(j, name);
     return j;
   }
 
+  // A joint's spelling as two masked 8-byte words, for names of 1 to 16 bytes (len 0: compare with memcmp).
+  struct NameKey {
+    std::uint64_t word[2] = {0, 0}, mask[2] = {0, 0};
+    size_t len = 0;
+  };
+  static std::uint64_t load8(const char* p) {
+    std::uint64_t v;
+    std::memcpy(&v, p, 8);
+    return v;
+  }
+  void setSpelling(int j, std::string_view name) {
+    spelling_[static_cast<size_t>(j)] = name;
+    NameKey& k = keys_[static_cast<size_t>(j)];
+    k = {};
+    if (name.size() > 16 || std::endian::native != std::endian::little) return;
+    char bytes[16] = {};
+    std::memcpy(bytes, name.data(), name.size());
+    for (size_t w = 0; w < 2; ++w) {
+      const size_t n = std::min<size_t>(8, name.size() > 8 * w ? name.size() - 8 * w : 0);
+      k.mask[w] = n == 8 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * n)) - 1;
+      k.word[w] = load8(bytes + 8 * w) & k.mask[w];
+    }
+    k.len = name.size();
+  }
+
+  // The joint that usually comes next, spelled as before and ending its token at p_: its index, else -1.
+  int predictedJoint(const char*& e) const {
+    const int predicted = previous_ < 0 ? frameStart_ : successor_[static_cast<size_t>(previous_)];
+    if (predicted < 0) return -1;
+    const NameKey& k = keys_[static_cast<size_t>(predicted)];
+    if (k.len > 0 && end_ - p_ >= 32) {  // 16 bytes of name and its end are readable
+      if ((((load8(p_) ^ k.word[0]) & k.mask[0]) | ((load8(p_ + 8) ^ k.word[1]) & k.mask[1])) != 0 ||
+          !endsToken(p_ + k.len, end_))
+        return -1;
+      e = p_ + k.len;
+      return predicted;
+    }
+    const std::string_view s = spelling_[static_cast<size_t>(predicted)];
+    if (s.empty() || static_cast<size_t>(end_ - p_) < s.size() || std::memcmp(p_, s.data(), s.size()) != 0 ||
+        !endsToken(p_ + s.size(), end_))
+      return -1;
+    e = p_ + s.size();
+    return predicted;
+  }
+
   bool boneLine() {
-    const char* e = tokenEnd(p_);
-    const int j = joint(std::string_view(p_, static_cast<size_t>(e - p_)));
+    const char* e = nullptr;
+    int j = predictedJoint(e);
+    if (j < 0) {
+      e = tokenEnd(p_);
+      j = joint(std::string_view(p_, static_cast<size_t>(e - p_)));
+    }
     p_ = e;
     if (j < 0 || stamp_[static_cast<size_t>(j)] == static_cast<long long>(frames_)) return false;
     stamp_[static_cast<size_t>(j)] = static_cast<long long>(frames_);
@@ -134,7 +187,15 @@ class OnePassAmc {
     if (count > 0) ++seen_;
     double* out = row_ + joint.firstDof;
     const double* scale = scale_.data() + joint.firstDof;
-    for (size_t k = 0; k < count; ++k) {
+    size_t k = 0;
+    // The usual case: one blank, then a short decimal (shortDecimal), with 32 readable bytes (no end checks).
+    for (double v; k < count && end_ - p_ >= 32; ++k) {
+      const char* s = detail::shortDecimal(p_ + (*p_ == ' '), v);
+      if (!s || !(*s == '\n' || isSep(*s))) break;
+      p_ = s;
+      out[k] = v * scale[k];
+    }
+    for (; k < count; ++k) {
       while (p_ != end_ && isSep(*p_)) ++p_;
       if (p_ == end_ || *p_ == '\n') return false;
       double v;
@@ -156,6 +217,7 @@ class OnePassAmc {
   std::string_view text_;
   std::optional<bool> degrees_;
   std::vector<std::string_view> spelling_;  // the file's spelling of each joint seen so far
+  std::vector<NameKey> keys_;               // the same, for the word compare
   std::vector<int> successor_;             // the joint that followed each joint last time
   std::vector<long long> stamp_;           // frame in which each joint was last seen
   std::vector<double> scale_;

@@ -96,4 +96,46 @@ inline const char* scanDecimal(const char* p, const char* end, double& out, bool
   return p;
 }
 
+// The common short decimal in one pass without end checks: [-]d{0,7}[.d{0,7}][(e|E)[+-]d{1,3}], at least one
+// digit, power of ten within 1e+-22. The caller guarantees 32 readable bytes from p (the scan reads at most 8
+// bytes past each digit run). Returns where the token stopped, or nullptr when it is not of that form (then
+// scanDecimal / from_chars decide). With at most 14 digits the mantissa is below 2^53, so Clinger's single
+// rounded operation gives exactly the double from_chars gives.
+inline const char* shortDecimal(const char* p, double& out) {
+  static constexpr std::uint64_t kScale[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
+  const bool negative = *p == '-';
+  p += negative;
+  std::uint64_t m = 0;
+  const int n1 = eightDigits(p, m);
+  if (n1 < 0 || n1 == 8) return nullptr;
+  p += n1;
+  int exp10 = 0;
+  if (*p == '.') {
+    std::uint64_t frac = 0;
+    const int n2 = eightDigits(p + 1, frac);
+    if (n2 < 0 || n2 == 8) return nullptr;
+    m = m * kScale[n2] + frac;
+    p += 1 + n2;
+    exp10 = -n2;
+    if (n1 + n2 == 0) return nullptr;
+  } else if (n1 == 0) {
+    return nullptr;
+  }
+  if ((*p | 0x20) == 'e') {
+    ++p;
+    const bool eNegative = *p == '-';
+    p += eNegative || *p == '+';
+    std::uint64_t e = 0;
+    const int ne = eightDigits(p, e);
+    if (ne <= 0 || ne > 3) return nullptr;
+    p += ne;
+    exp10 += eNegative ? -static_cast<int>(e) : static_cast<int>(e);
+    if (exp10 < -22 || exp10 > 22) return nullptr;
+  }
+  double v = static_cast<double>(m);
+  if (m != 0) v = exp10 < 0 ? v / kPow10[-exp10] : v * kPow10[exp10];
+  out = negative ? -v : v;
+  return p;
+}
+
 }  // namespace mm::detail

@@ -1,0 +1,115 @@
+// shortDecimal (the AMC reader's no-end-check decimal path) against std::from_chars: bit for bit, on fixed edge
+// cases, on random short decimals, and on every numeric token of every AMC file of the data root.
+#include "core/fast_decimal.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "core/clip_io.h"
+#include "core/file_io.h"
+#include "support/test_data.h"
+
+namespace mm {
+namespace {
+
+std::uint64_t bits(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, 8);
+  return b;
+}
+
+// Checks `token` (followed by padding, as in a file) and returns whether shortDecimal took it.
+bool sameAsFromChars(std::string_view token) {
+  std::string padded(token);
+  padded += ' ';
+  padded.resize(padded.size() + 40, '\0');
+  double got = 0.0;
+  const char* stop = detail::shortDecimal(padded.data(), got);
+  if (!stop || stop != padded.data() + token.size()) return false;  // not taken (or stopped inside the token)
+  double expected = 0.0;
+  auto [p, ec] = std::from_chars(token.data(), token.data() + token.size(), expected);
+  EXPECT_TRUE(ec == std::errc() && p == token.data() + token.size()) << token;
+  EXPECT_EQ(bits(got), bits(expected)) << token;
+  return true;
+}
+
+TEST(FastDecimal, EdgeCasesEqualFromChars) {
+  for (const char* t : {"0", "-0", "-0.0", "1.", ".5", "-.5", "1e22", "1e-22", "7.62852e-016", "-1.27222e-014",
+                        "1E+3", "9999999.9999999", "1234567.7654321", "0.0000001", "-36.306", "59.1761"})
+    EXPECT_TRUE(sameAsFromChars(t)) << t;
+  // Not taken: the general path decides.
+  for (const char* t : {"", "-", ".", "+1", "12345678.5", "1.12345678", "1e23", "1e-23", "1e1000", "nan", "inf",
+                        "1.5x", "0x10", "--1", "1e", "1e+"}) {
+    std::string padded = std::string(t) + " ";
+    padded.resize(padded.size() + 40, '\0');
+    double v = 0.0;
+    const char* stop = detail::shortDecimal(padded.data(), v);
+    EXPECT_TRUE(stop == nullptr || stop != padded.data() + std::strlen(t)) << t;
+  }
+}
+
+TEST(FastDecimal, RandomShortDecimalsEqualFromChars) {
+  std::mt19937_64 rng(11);
+  int taken = 0;
+  for (int i = 0; i < 200000; ++i) {
+    std::string t;
+    if (rng() & 1) t += '-';
+    const int n1 = static_cast<int>(rng() % 8), n2 = static_cast<int>(rng() % 8);
+    for (int k = 0; k < n1; ++k) t += static_cast<char>('0' + rng() % 10);
+    if (n2 > 0 || (rng() & 1)) t += '.';
+    for (int k = 0; k < n2; ++k) t += static_cast<char>('0' + rng() % 10);
+    if (rng() % 4 == 0) {
+      t += 'e';
+      t += std::to_string(static_cast<int>(rng() % 45) - 22);
+    }
+    taken += sameAsFromChars(t);
+  }
+  EXPECT_GT(taken, 150000);
+}
+
+// Every token of every AMC file that shortDecimal takes gives exactly from_chars' double.
+TEST(FastDecimal, EveryAmcValueEqualsFromChars) {
+  MM_REQUIRE_DATA();
+  size_t files = 0, taken = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(test::dataRoot())) {
+    if (!e.is_regular_file() || lowerExtension(e.path()) != ".amc") continue;
+    Result<std::string> text = readFile(e.path());
+    ASSERT_TRUE(text.ok()) << e.path();
+    ++files;
+    std::string& s = *text;
+    const size_t size = s.size();
+    s.resize(size + 64, '\0');
+    const char* p = s.data();
+    const char* end = p + size;
+    size_t failures = 0;
+    while (p < end) {
+      while (p < end && (*p == ' ' || *p == '\r' || *p == '\n' || *p == '\t')) ++p;
+      const char* q = p;
+      while (q < end && !(*q == ' ' || *q == '\r' || *q == '\n' || *q == '\t')) ++q;
+      if (q == p) break;
+      double got = 0.0;
+      const char* stop = detail::shortDecimal(p, got);
+      if (stop == q) {
+        ++taken;
+        double expected = 0.0;
+        auto [r, ec] = std::from_chars(p, q, expected);
+        if (ec != std::errc() || r != q || bits(got) != bits(expected)) {
+          if (++failures < 5) ADD_FAILURE() << e.path() << ": '" << std::string(p, q) << "'";
+        }
+      }
+      p = q;
+    }
+  }
+  EXPECT_GT(files, 300u);
+  EXPECT_GT(taken, 7000000u);
+}
+
+}  // namespace
+}  // namespace mm
