@@ -70,12 +70,21 @@ Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, bo
   Result<int> r = findAnyJoint(skeleton, right);
   if (!r) return r.error();
   if (motion.frameCount() == 0) return RowMatrix(0, 6);
-  const RowMatrix world = worldPositions(skeleton, motion, {*l, *r});
-  const std::vector<double> yaw = headingYaw(skeleton, motion);
-  if (order == 0) {
-    const RowMatrix root = worldPositions(skeleton, motion, {0});
-    return toHeadingFrame(world, yaw, &root);
+  // One forward-kinematics pass for the two joints, the root and the heading (worldPositions, headingYaw).
+  const int frames = motion.frameCount();
+  RowMatrix world(frames, 6), root(frames, 3);
+  std::vector<double> yaw(static_cast<std::size_t>(frames));
+  Pose pose;
+  double previous = 0.0;
+  for (int f = 0; f < frames; ++f) {
+    computePose(skeleton, motion.values.row(f).data(), pose);
+    world.block<1, 3>(f, 0) = pose.origin[static_cast<std::size_t>(*l)].transpose();
+    world.block<1, 3>(f, 3) = pose.origin[static_cast<std::size_t>(*r)].transpose();
+    root.row(f) = pose.origin[0].transpose();
+    previous = headingOf(pose.rotation[0], previous);
+    yaw[static_cast<std::size_t>(f)] = previous;
   }
+  if (order == 0) return toHeadingFrame(world, yaw, &root);
   return toHeadingFrame(RowMatrix(savitzkyGolay(world, motion.fps, order)), yaw, nullptr);
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/rotations.h"
+
 namespace mm {
 
 Eigen::Matrix3d axisRotation(int axis, double radians) {
@@ -19,8 +21,19 @@ Eigen::Matrix3d channelRotation(const Skeleton& skeleton, int joint, const doubl
   for (size_t k = 0; k < j.channels.size(); ++k) {
     const Channel c = j.channels[k];
     if (!isRotation(c)) continue;
-    const Eigen::Matrix3d r = axisRotation(channelAxis(c), v[k]);
-    m = firstInnermost ? Eigen::Matrix3d(r * m) : Eigen::Matrix3d(m * r);
+    // m <- R m (rows p, q change) or m R (columns p, q change), R the rotation about `axis` (see axisRotation).
+    const int axis = channelAxis(c), p = (axis + 1) % 3, q = (axis + 2) % 3;
+    double sn, cs;
+    sinCos(v[k], sn, cs);
+    if (firstInnermost) {
+      const Eigen::RowVector3d rp = m.row(p), rq = m.row(q);
+      m.row(p) = cs * rp - sn * rq;
+      m.row(q) = sn * rp + cs * rq;
+    } else {
+      const Eigen::Vector3d cp = m.col(p), cq = m.col(q);
+      m.col(p) = cs * cp + sn * cq;
+      m.col(q) = cs * cq - sn * cp;
+    }
   }
   return m;
 }

@@ -15,6 +15,7 @@ enum class PhysicsQuantity { kPosition, kVelocity, kAcceleration, kSegmentMoment
 Result<RowMatrix> physicsFeature(const Skeleton& skeleton, const Motion& motion, PhysicsQuantity what) {
   PhysicsOptions opt;
   opt.segmentMomenta = what == PhysicsQuantity::kSegmentMomentum;
+  opt.angularMomentum = what == PhysicsQuantity::kSegmentMomentum;
   Result<PhysicsFeatures> f = computePhysicsFeatures(skeleton, motion, opt);
   if (!f) return f.error();
   switch (what) {

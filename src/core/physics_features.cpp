@@ -32,10 +32,12 @@ Result<PhysicsFeatures> computePhysicsFeatures(const BodyModel& body, const Skel
   out.heading = t.heading;
   out.localComVelocity = toHeadingFrame(out.comVelocity, t.heading);
   out.localComAcceleration = toHeadingFrame(out.comAcceleration, t.heading);
-  const AngularMomentum l = angularMomentum(body, t, options.filter);
-  out.angularMomentum = l.body;
-  out.localAngularMomentum = toHeadingFrame(l.body, t.heading);
-  if (options.segmentMomenta) out.segmentAngularMomentum = toHeadingFrame(l.segments, t.heading);
+  if (options.angularMomentum) {
+    const AngularMomentum l = angularMomentum(body, t, options.filter);
+    out.angularMomentum = l.body;
+    out.localAngularMomentum = toHeadingFrame(l.body, t.heading);
+    if (options.segmentMomenta) out.segmentAngularMomentum = toHeadingFrame(l.segments, t.heading);
+  }
   out.flight = detectFlight(out.comAcceleration, motion.fps, options.flight);
   return out;
 }
@@ -51,6 +53,7 @@ Result<Eigen::MatrixXd> comAccelerationFeature(const Skeleton& skeleton, const M
                                                const PhysicsOptions& options) {
   PhysicsOptions o = options;
   o.segmentMomenta = false;
+  o.angularMomentum = false;
   Result<PhysicsFeatures> f = computePhysicsFeatures(skeleton, motion, o);
   if (!f) return f.error();
   return std::move(f->localComAcceleration);

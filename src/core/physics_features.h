@@ -29,6 +29,8 @@ struct PhysicsOptions {
   SavitzkyGolayOptions filter;   // cubic over 0.1 s
   FlightOptions flight;
   bool segmentMomenta = true;    // fill segmentAngularMomentum (frames x 48)
+  bool angularMomentum = true;   // false: leave angularMomentum, localAngularMomentum, segmentAngularMomentum empty
+                                 // (the CoM features alone cost far less)
 };
 
 struct PhysicsFeatures {
