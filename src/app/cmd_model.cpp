@@ -5,6 +5,7 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/manifest_toml.h"
+#include "app/model_open.h"
 #include "app/terminal_progress.h"
 #include "app/weights_spec.h"
 #include "core/clip_export.h"
@@ -19,18 +20,6 @@ namespace {
 int fail(const char* cmd, const Error& e, int code = kExitBadInput) {
   std::fprintf(stderr, "modemorph %s: %s\n", cmd, e.what().c_str());
   return code;
-}
-
-std::filesystem::path dataRootOr(const std::string& s) { return s.empty() ? defaultDataRoot() : std::filesystem::path(s); }
-
-// A model from a .mmm file, or built from a .toml manifest.
-Result<MorphModel> openModel(const std::string& path, const std::string& dataRoot, bool quiet) {
-  if (lowerExtension(path) == ".toml") {
-    auto m = readManifest(path, dataRootOr(dataRoot));
-    if (!m) return m.error();
-    return buildMorphModel(*m, quiet ? ProgressFn{} : terminalProgress("building"));
-  }
-  return MorphModel::load(path);
 }
 
 void printSummary(const MorphModel& model) {
@@ -72,24 +61,13 @@ struct SynthArgs {
 int runSynth(SynthArgs a) {
   auto model = openModel(a.model, a.dataRoot, false);
   if (!model) return fail("synth", model.error());
-  for (const std::string& e : a.extra) {
-    const size_t eq = e.find('=');
-    if (eq == std::string::npos) return fail("synth", makeError("--weights '" + e + "': expected mode=label:weight,..."), kExitUsage);
-    a.weights[e.substr(0, eq)] = e.substr(eq + 1);
-  }
-  const auto& modes = model->manifest().modes;
-  for (const auto& [mode, spec] : a.weights) {
-    bool found = false;
-    for (const NaturalMode& nm : modes) found = found || nm.name == mode;
-    if (!found && !spec.empty()) return fail("synth", makeError("the model has no mode '" + mode + "'"));
-  }
-  std::vector<Eigen::VectorXd> w;
-  for (const NaturalMode& nm : modes) {
-    auto it = a.weights.find(nm.name);
-    auto v = parseWeights(it == a.weights.end() ? "mean" : it->second, nm.name, nm.labels);
-    if (!v) return fail("synth", v.error());
-    w.push_back(*v);
-  }
+  std::map<std::string, std::string> specs;
+  for (const auto& [mode, spec] : a.weights)
+    if (!spec.empty()) specs[mode] = spec;
+  if (Status st = splitWeightAssignments(a.extra, specs); !st) return fail("synth", st.error(), kExitUsage);
+  auto weights = modeWeights(model->manifest().modes, specs);
+  if (!weights) return fail("synth", weights.error());
+  const std::vector<Eigen::VectorXd>& w = *weights;
   if (!a.ranks.empty()) {
     std::vector<int> r;
     size_t s = 0;

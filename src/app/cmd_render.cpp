@@ -1,13 +1,18 @@
-// `modemorph render`: PNG screenshots of a clip, offscreen (OSMesa), no display needed.
+// `modemorph render`: PNG screenshots of a clip, or of a model blend (synthesized skeleton and the originals it
+// blends, the paper's Figures 7-9), offscreen (OSMesa), no display needed.
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "app/blend_scene.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/model_open.h"
+#include "app/render_args.h"
+#include "app/weights_spec.h"
 #include "core/clip_io.h"
 #include "render/clip_scene.h"
 #include "render/offscreen.h"
@@ -30,51 +35,57 @@ struct RenderArgs {
   bool contacts = false;
   int samples = 4;
   bool force = false;
+  // A model (.mmm or .toml) instead of a clip:
+  std::vector<std::string> weights;  // mode=spec[;mode=spec] (weights_spec.h), repeatable
+  bool withOriginals = false;
+  float spacing = 1.0f;
+  std::string dataRoot;
 };
-
-bool parseInts(const std::string& text, char sep, std::vector<double>& out) {
-  std::stringstream ss(text);
-  std::string part;
-  out.clear();
-  while (std::getline(ss, part, sep)) {
-    try {
-      size_t used = 0;
-      out.push_back(std::stod(part, &used));
-      if (used != part.size()) return false;
-    } catch (...) {
-      return false;
-    }
-  }
-  return !out.empty();
-}
-
-// "shot.png" -> "shot_0001.png"; a pattern with %d/%04d is used as given.
-std::filesystem::path numbered(const std::string& output, int index, bool many) {
-  if (output.find('%') != std::string::npos) {
-    char buf[4096];
-    std::snprintf(buf, sizeof buf, output.c_str(), index);
-    return buf;
-  }
-  if (!many) return output;
-  std::filesystem::path p(output);
-  char suffix[32];
-  std::snprintf(suffix, sizeof suffix, "_%04d", index);
-  return p.parent_path() / (p.stem().string() + suffix + p.extension().string());
-}
 
 int fail(int code, const std::string& message) {
   std::fprintf(stderr, "modemorph render: %s\n", message.c_str());
   return code;
 }
 
+int runModelRender(const RenderArgs& a, int width, int height, const std::vector<double>& cam) {
+  if (a.inputs.size() != 1) return fail(kExitUsage, "give one model (.mmm or .toml), not a clip pair");
+  if (a.onion != 0 || !a.trails.empty() || a.contacts || a.follow)
+    return fail(kExitUsage, "--onion, --trail, --contacts and --follow are for clips, not for a model blend");
+  std::map<std::string, std::string> specs;
+  if (Status s = splitWeightAssignments(a.weights, specs); !s) return fail(kExitUsage, s.error().what());
+  FrameRange range;
+  if (Status s = parseFrameRange(a.frames, a.frame, range); !s) return fail(kExitUsage, s.error().what());
+  auto model = openModel(a.inputs[0], a.dataRoot, false);
+  if (!model) return fail(kExitBadInput, model.error().what());
+  auto weights = modeWeights(model->manifest().modes, specs);
+  if (!weights) return fail(kExitBadInput, weights.error().what());
+  BlendShotOptions o;
+  o.width = width;
+  o.height = height;
+  o.samples = a.samples;
+  o.camera = cam;
+  o.scene.withOriginals = a.withOriginals;
+  o.scene.spacing = a.spacing;
+  WriteOptions w;
+  w.force = a.force;
+  w.inputs = {a.inputs[0]};
+  const BlendShotResult r = renderBlendShots(*model, *weights, range, a.output, o, w);
+  if (!r.ok()) return fail(r.exitCode, r.message);
+  const size_t originals = blendLayout(*model, *weights, o.scene).size() - 1;
+  for (const auto& path : r.files) std::printf("wrote %s\n", path.string().c_str());
+  std::printf("%zu image(s), %dx%d: synthesized (yellow)%s\n", r.files.size(), width, height,
+              originals ? (" and " + std::to_string(originals) + " original(s)").c_str() : "");
+  return kExitOk;
+}
+
 int runRender(const RenderArgs& a) {
-  std::vector<double> size, cam;
-  if (!parseInts(a.size, 'x', size) || size.size() != 2 || size[0] < 16 || size[1] < 16 || size[0] > 8192 ||
-      size[1] > 8192)
-    return fail(kExitUsage, "--size must be WIDTHxHEIGHT between 16 and 8192, got '" + a.size + "'");
-  if (!a.camera.empty() && (!parseInts(a.camera, ',', cam) || cam.size() < 2 || cam.size() > 3))
-    return fail(kExitUsage, "--camera must be yaw,pitch[,distance] (degrees, metres), got '" + a.camera + "'");
+  int width = 0, height = 0;
+  std::vector<double> cam;
+  if (Status s = parseImageSize(a.size, width, height); !s) return fail(kExitUsage, s.error().what());
+  if (Status s = parseCameraSpec(a.camera, cam); !s) return fail(kExitUsage, s.error().what());
   if (a.inputs.empty() || a.inputs.size() > 2) return fail(kExitUsage, "give SKELETON.asf MOTION.amc");
+  if (isModelPath(a.inputs[0])) return runModelRender(a, width, height, cam);
+  if (!a.weights.empty() || a.withOriginals) return fail(kExitUsage, "--weights and --with-originals need a model (.mmm or .toml)");
 
   const std::filesystem::path first = a.inputs[0];
   std::optional<std::filesystem::path> second;
@@ -85,18 +96,10 @@ int runRender(const RenderArgs& a) {
   const Motion& motion = clip->motion;
   if (motion.frameCount() == 0) return fail(kExitBadInput, "the clip has no frames (give the AMC too)");
 
-  int f0 = a.frame, f1 = a.frame, step = 1;
-  if (!a.frames.empty()) {
-    std::vector<double> r;
-    if (!parseInts(a.frames, ':', r) || r.size() < 2 || r.size() > 3 || (r.size() == 3 && r[2] < 1))
-      return fail(kExitUsage, "--frames must be first:last[:step], got '" + a.frames + "'");
-    f0 = static_cast<int>(r[0]);
-    f1 = static_cast<int>(r[1]);
-    step = r.size() == 3 ? static_cast<int>(r[2]) : 1;
-  }
-  if (f0 < 0 || f1 < f0 || f1 >= motion.frameCount())
-    return fail(kExitBadInput, "frames " + std::to_string(f0) + ".." + std::to_string(f1) + " are outside the clip (" +
-                                   std::to_string(motion.frameCount()) + " frames, 0-based)");
+  FrameRange range;
+  if (Status s = parseFrameRange(a.frames, a.frame, range); !s) return fail(kExitUsage, s.error().what());
+  if (Status s = checkFrameRange(range, motion.frameCount()); !s) return fail(kExitBadInput, s.error().what());
+  const int f0 = range.first, f1 = range.last, step = range.step;
   render::ClipSceneOptions options;
   options.onion = a.onion;
   options.onionStep = a.onionStep;
@@ -107,7 +110,6 @@ int runRender(const RenderArgs& a) {
     options.trailJoints.push_back(j);
   }
 
-  const int width = static_cast<int>(size[0]), height = static_cast<int>(size[1]);
   auto offscreen = render::Offscreen::create(width, height, a.samples);
   if (!offscreen) return fail(kExitInternal, "cannot render offscreen: " + offscreen.error().what());
   render::Offscreen& out = **offscreen;
@@ -145,7 +147,7 @@ int runRender(const RenderArgs& a) {
       scene.camera.target += glm::vec3(d.x, 0.0f, d.z);
     }
     if (auto s = out.render(scene); !s) return fail(kExitInternal, s.error().what());
-    const std::filesystem::path path = numbered(a.output, index, many);
+    const std::filesystem::path path = numberedPath(a.output, index, many);
     if (auto s = render::writePng(path, out.image(), w); !s) return fail(kExitWriteFailed, s.error().what());
     if (many && (index == 1 || f + step > f1)) std::printf("frame %d -> %s\n", f, path.string().c_str());
     if (!many) std::printf("wrote %s (frame %d, %dx%d)\n", path.string().c_str(), f, width, height);
@@ -158,8 +160,9 @@ int runRender(const RenderArgs& a) {
 
 void addRenderCommand(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* c = app.add_subcommand("render", "Render frames of a clip to PNG offscreen (no display needed)");
-  c->add_option("inputs", args->inputs, "SKELETON.asf MOTION.amc (or MOTION.amc alone, its ASF found beside it)")
+  CLI::App* c = app.add_subcommand("render", "Render frames of a clip, or of a model blend (Figures 7-9), to PNG offscreen");
+  c->add_option("inputs", args->inputs,
+                "SKELETON.asf MOTION.amc (or MOTION.amc alone, its ASF found beside it), or a model MODEL.mmm|MANIFEST.toml")
       ->required();
   c->add_option("--frame", args->frame, "Frame to render (0-based)")->capture_default_str();
   c->add_option("--frames", args->frames, "A range first:last[:step] (inclusive); files get _0001, _0002, ...");
@@ -173,6 +176,14 @@ void addRenderCommand(CLI::App& app, CommandContext& ctx) {
   c->add_flag("--contacts", args->contacts, "Mark foot contacts with green discs");
   c->add_option("--samples", args->samples, "MSAA samples (0 = none)")->capture_default_str();
   c->add_flag("--force", args->force, "Allow overwriting an input file");
+  c->add_option("--weights", args->weights,
+                "Model blend: mode=label:w,...[;mode=...] (repeatable; modes not named: mean), e.g. "
+                "\"style=grabHighR:0.5,depositFloorR:0.5;actor=bd\"");
+  c->add_flag("--with-originals", args->withOriginals,
+              "Model blend: also draw the originals it blends (red, orange, ...; needs a manifest)");
+  c->add_option("--spacing", args->spacing, "Model blend: metres between side-by-side figures (0 overlays them)")
+      ->capture_default_str();
+  c->add_option("--data", args->dataRoot, "Data root for a manifest (default: $MODEMORPH_DATA or ../shared/mocap)");
   c->callback([args, &ctx]() { ctx.exitCode = runRender(*args); });
 }
 

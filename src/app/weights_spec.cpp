@@ -45,4 +45,40 @@ Result<Eigen::VectorXd> parseWeights(const std::string& spec, const std::string&
   return w;
 }
 
+Status splitWeightAssignments(const std::vector<std::string>& assignments, std::map<std::string, std::string>& byMode) {
+  for (const std::string& text : assignments) {
+    size_t start = 0;
+    while (start <= text.size()) {
+      size_t end = text.find(';', start);
+      if (end == std::string::npos) end = text.size();
+      const std::string item = text.substr(start, end - start);
+      start = end + 1;
+      if (!item.empty()) {
+        const size_t eq = item.find('=');
+        if (eq == std::string::npos) return makeError("--weights '" + item + "': expected mode=label:weight,...");
+        byMode[item.substr(0, eq)] = item.substr(eq + 1);
+      }
+      if (end == text.size()) break;
+    }
+  }
+  return okStatus();
+}
+
+Result<std::vector<Eigen::VectorXd>> modeWeights(const std::vector<NaturalMode>& modes,
+                                                 const std::map<std::string, std::string>& byMode) {
+  for (const auto& [mode, spec] : byMode) {
+    bool found = false;
+    for (const NaturalMode& nm : modes) found = found || nm.name == mode;
+    if (!found && !spec.empty()) return makeError("the model has no mode '" + mode + "'");
+  }
+  std::vector<Eigen::VectorXd> w;
+  for (const NaturalMode& nm : modes) {
+    auto it = byMode.find(nm.name);
+    auto v = parseWeights(it == byMode.end() ? "mean" : it->second, nm.name, nm.labels);
+    if (!v) return v.error();
+    w.push_back(*v);
+  }
+  return w;
+}
+
 }  // namespace mm::app

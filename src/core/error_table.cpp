@@ -155,6 +155,13 @@ std::string fixed(double v, int digits) {
 }
 }  // namespace
 
+const ErrorRow* bestAtSize(const ErrorTable& table, long long storedNumbers) {
+  const ErrorRow* best = nullptr;
+  for (const ErrorRow* g : table.section("frame+dof"))
+    if (g->storedNumbers <= storedNumbers && (!best || g->errors.meanDegrees < best->errors.meanDegrees)) best = g;
+  return best;
+}
+
 std::string errorTableMarkdown(const ErrorTable& t) {
   std::ostringstream o;
   o << "Data set `" << t.dataSet << "`: " << t.cells << " clips, " << t.frames << " frames, " << t.dofs
@@ -196,9 +203,7 @@ std::string errorTableMarkdown(const ErrorTable& t) {
       << "| PCA k | PCA stored | PCA E (degrees) | model core | model stored | model E (degrees) |\n"
       << "|---:|---:|---:|---|---:|---:|\n";
     for (const ErrorRow* p : pca) {
-      const ErrorRow* best = nullptr;
-      for (const ErrorRow* g : grid)
-        if (g->storedNumbers <= p->storedNumbers && (!best || g->errors.meanDegrees < best->errors.meanDegrees)) best = g;
+      const ErrorRow* best = bestAtSize(t, p->storedNumbers);
       o << "| " << p->ranks[0] << " | " << p->storedNumbers << " | " << fixed(p->errors.meanDegrees, 2) << " | "
         << (best ? dimsText(best->ranks) : "-") << " | " << (best ? std::to_string(best->storedNumbers) : "-") << " | "
         << (best ? fixed(best->errors.meanDegrees, 2) : "-") << " |\n";

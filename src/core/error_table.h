@@ -37,6 +37,10 @@ std::vector<int> rankSchedule(int full);
 // and PCA with k components beside the DOF mode truncated to k. `progress` gets a fraction and a label.
 Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& progress = {});
 
+// The frame x DOF truncation (section "frame+dof") with the smallest error that stores at most `storedNumbers`
+// (core + all factors), or nullptr: the model at PCA's size.
+const ErrorRow* bestAtSize(const ErrorTable& table, long long storedNumbers);
+
 // Markdown (one table per section, like the paper's) and CSV (one line per row).
 std::string errorTableMarkdown(const ErrorTable& table);
 std::string errorTableCsv(const ErrorTable& table);
