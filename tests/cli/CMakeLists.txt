@@ -224,3 +224,11 @@ if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
                 dtw ${MM_CLI_DATA}/cmu/amc/35_01.amc ${MM_CLI_DATA}/cmu/amc/35_02.amc --features com_acc,feet_acc:2
                 --algorithm exact)
 endif()
+
+# report: `report --quick` into a temporary folder (files, Markdown, links), a failed section, a read-only folder.
+if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  add_test(NAME cli.report_quick
+           COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:modemorph> -DDATA=${MM_DATA} -DWORK=${MM_WORK}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/report_check.cmake)
+  set_tests_properties(cli.report_quick PROPERTIES LABELS cli TIMEOUT 300)
+endif()
