@@ -21,7 +21,15 @@ std::vector<BlendFigure> blendLayout(const MorphModel& model, const std::vector<
   if (static_cast<int>(cells.size()) > options.maxOriginals) cells.resize(static_cast<size_t>(options.maxOriginals));
   std::vector<BlendFigure> originals;
   for (size_t k = 0; k < cells.size(); ++k) originals.push_back({cells[k], originalColour(static_cast<int>(k)), {}});
-  std::sort(originals.begin(), originals.end(), [](const BlendFigure& a, const BlendFigure& b) { return a.cell < b.cell; });
+  // Left to right in label order, the first natural mode most significant (Figure 9: one actor on each side).
+  const Manifest& man = model.manifest();
+  auto labelsOf = [&man](int cell) {
+    for (const ManifestCell& mc : man.cells)
+      if (man.linearIndex(mc.at) == cell) return mc.at;
+    return std::vector<int>{};
+  };
+  std::stable_sort(originals.begin(), originals.end(),
+                   [&](const BlendFigure& a, const BlendFigure& b) { return labelsOf(a.cell) < labelsOf(b.cell); });
   const int n = static_cast<int>(originals.size());
   const int left = (n + 1) / 2;
   for (int k = 0; k < n; ++k) {
@@ -47,6 +55,19 @@ void addBlendFrame(render::Scene& scene, const MorphModel& model, const Motion& 
     render::figureFromPose(skeleton, pose, fig);
     scene.figures.push_back(std::move(fig));
     if (drawn) drawn->push_back(std::move(pose));
+  }
+}
+
+void addBlendTrails(render::Scene& scene, const MorphModel& model, const Motion& synthesized,
+                    const std::vector<BlendFigure>& layout) {
+  for (const BlendFigure& b : layout) {
+    const Skeleton& skeleton = b.cell < 0 ? model.skeleton() : model.cellSkeleton(b.cell);
+    const Motion& motion = b.cell < 0 ? synthesized : model.alignedClip(b.cell);
+    if (motion.frameCount() == 0) continue;
+    render::Trail t = render::jointTrail(skeleton, motion, 0, 0, motion.frameCount() - 1, 1, b.colour);
+    for (glm::vec3& p : t.points) p += b.offset;
+    t.radius = 0.012f;
+    scene.trails.push_back(std::move(t));
   }
 }
 
@@ -79,6 +100,7 @@ BlendShotResult renderBlendShots(const MorphModel& model, const std::vector<Eige
     scene.camera.yawDegrees = static_cast<float>(options.camera[0]);
     scene.camera.pitchDegrees = static_cast<float>(options.camera[1]);
   }
+  if (options.scene.rootTrails) addBlendTrails(scene, model, *synthesized, layout);
   const int probeStep = std::max(1, (range.last - range.first) / 12);
   for (int f = range.first; f <= range.last; f += probeStep) addBlendFrame(scene, model, *synthesized, layout, f);
   addBlendFrame(scene, model, *synthesized, layout, range.last);

@@ -2,7 +2,8 @@
 // originals it blends (red, orange, ...: the cells whose weight product is not zero, largest weight first),
 // offscreen through render/offscreen.h. Used by `modemorph render MODEL --weights ...` and by the report.
 //
-// Layout: the synthesized figure at the origin; the originals, in manifest cell order, first half on its left
+// Layout: the synthesized figure at the origin; the originals, in label order (first mode most significant:
+// with two actors, one actor's clips on each side), first half on its left
 // and second half on its right, `spacing` metres apart along X (0 overlays them all). The camera is a
 // front view of the synthesized figure (three-quarter when overlaid), framed on every figure over the range.
 #pragma once
@@ -24,6 +25,7 @@ struct BlendSceneOptions {
   bool withOriginals = false;
   int maxOriginals = 5;
   float spacing = 1.0f;
+  bool rootTrails = false;  // the path of every figure's root over the whole clip, in its colour
 };
 
 // One figure of the shot: cell -1 is the synthesized motion.
@@ -40,6 +42,10 @@ std::vector<BlendFigure> blendLayout(const MorphModel& model, const std::vector<
 // Appends the figures at `frame`; `drawn` (optional) receives each figure's pose, in layout order.
 void addBlendFrame(render::Scene& scene, const MorphModel& model, const Motion& synthesized,
                    const std::vector<BlendFigure>& layout, int frame, std::vector<Pose>* drawn = nullptr);
+
+// The root paths of the figures over the whole clip (with their offsets), as trails in their colours.
+void addBlendTrails(render::Scene& scene, const MorphModel& model, const Motion& synthesized,
+                    const std::vector<BlendFigure>& layout);
 
 struct BlendShotOptions {
   int width = 1280, height = 720, samples = 4;

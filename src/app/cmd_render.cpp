@@ -38,6 +38,7 @@ struct RenderArgs {
   // A model (.mmm or .toml) instead of a clip:
   std::vector<std::string> weights;  // mode=spec[;mode=spec] (weights_spec.h), repeatable
   bool withOriginals = false;
+  bool rootTrails = false;
   float spacing = 1.0f;
   std::string dataRoot;
 };
@@ -66,6 +67,7 @@ int runModelRender(const RenderArgs& a, int width, int height, const std::vector
   o.camera = cam;
   o.scene.withOriginals = a.withOriginals;
   o.scene.spacing = a.spacing;
+  o.scene.rootTrails = a.rootTrails;
   WriteOptions w;
   w.force = a.force;
   w.inputs = {a.inputs[0]};
@@ -181,6 +183,7 @@ void addRenderCommand(CLI::App& app, CommandContext& ctx) {
                 "\"style=grabHighR:0.5,depositFloorR:0.5;actor=bd\"");
   c->add_flag("--with-originals", args->withOriginals,
               "Model blend: also draw the originals it blends (red, orange, ...; needs a manifest)");
+  c->add_flag("--root-trails", args->rootTrails, "Model blend: draw each figure's root path over the whole clip");
   c->add_option("--spacing", args->spacing, "Model blend: metres between side-by-side figures (0 overlays them)")
       ->capture_default_str();
   c->add_option("--data", args->dataRoot, "Data root for a manifest (default: $MODEMORPH_DATA or ../shared/mocap)");

@@ -98,13 +98,16 @@ bool updateModel(AppState& state) {
 }
 
 std::vector<int> blendedCells(const MorphModel& model, const std::vector<Eigen::VectorXd>& weights) {
+  // Cells are the model's linear indices (mode 0 fastest), as alignedClip and cellSkeleton take them; the
+  // manifest may list its cells in any order.
   const Manifest& man = model.manifest();
   std::vector<std::pair<double, int>> found;
-  for (int c = 0; c < model.cellCount(); ++c) {
-    const auto& at = man.cells[static_cast<size_t>(c)].at;
+  for (const ManifestCell& mc : man.cells) {
+    const long c = man.linearIndex(mc.at);
+    if (c < 0 || c >= model.cellCount()) continue;
     double w = 1.0;
-    for (size_t m = 0; m < weights.size() && m < at.size(); ++m) w *= weights[m][at[m]];
-    if (std::abs(w) > 1e-9) found.emplace_back(-std::abs(w), c);
+    for (size_t m = 0; m < weights.size() && m < mc.at.size(); ++m) w *= weights[m][mc.at[m]];
+    if (std::abs(w) > 1e-9) found.emplace_back(-std::abs(w), static_cast<int>(c));
   }
   std::stable_sort(found.begin(), found.end());
   std::vector<int> out;
@@ -114,14 +117,16 @@ std::vector<int> blendedCells(const MorphModel& model, const std::vector<Eigen::
 
 std::string cellName(const MorphModel& model, int cell) {
   const Manifest& man = model.manifest();
-  if (cell < 0 || cell >= static_cast<int>(man.cells.size())) return "?";
-  std::string out;
-  const auto& at = man.cells[static_cast<size_t>(cell)].at;
-  for (size_t m = 0; m < at.size() && m < man.modes.size(); ++m) {
-    if (!out.empty()) out += " ";
-    out += man.modes[m].labels[static_cast<size_t>(at[m])];
+  for (const ManifestCell& mc : man.cells) {
+    if (man.linearIndex(mc.at) != cell) continue;
+    std::string out;
+    for (size_t m = 0; m < mc.at.size() && m < man.modes.size(); ++m) {
+      if (!out.empty()) out += " ";
+      out += man.modes[m].labels[static_cast<size_t>(mc.at[m])];
+    }
+    return out;
   }
-  return out;
+  return "?";
 }
 
 std::vector<float> frameErrorsCm(const MorphModel& model, int cell) {

@@ -21,6 +21,7 @@ struct BlendFigureSpec {
   const char* manifest;  // full run
   const char* weights;
   float spacing;
+  bool rootTrails;
   const char* quickWeights;  // on the tiny test set
 };
 
@@ -29,19 +30,19 @@ constexpr const char* kQuickManifest = "tests/data/app-tiny-reach.toml";
 constexpr BlendFigureSpec kFigures[] = {
     {"fig7_blend_walk_styles.png",
      "Figure 7: halfway between the styles start-walk-stop (red) and walk-left (orange) of CMU subject 131, "
-     "take 1; the synthesized walk (yellow) overlaid on both",
-     "assets/datasets/cmu-131-walks.toml", "style=mj_start_walk_stop:0.5,mj_start_walk_left:0.5;repetition=1", 0.0f,
+     "take 1; the synthesized walk (yellow) overlaid on both, each root's path drawn over the whole clip",
+     "assets/datasets/cmu-131-walks.toml", "style=mj_start_walk_stop:0.5,mj_start_walk_left:0.5;repetition=1", 0.0f, true,
      "style=grabHighR:0.5,depositFloorR:0.5;actor=bd"},
     {"fig8_blend_reach_styles.png",
      "Figure 8: halfway between grabbing high (red) and depositing on the floor (orange), actor bd, take 1 "
      "(quaternion model); the synthesized reach (yellow) in the middle",
-     "assets/datasets/hdm05-reach-quat.toml", "style=grabHighR:0.5,depositFloorR:0.5;actor=bd;repetition=1", 0.9f,
+     "assets/datasets/hdm05-reach-quat.toml", "style=grabHighR:0.5,depositFloorR:0.5;actor=bd;repetition=1", 0.9f, false,
      "style=grabHighR:0.5,depositFloorR:0.5;actor=bd"},
     {"fig9_blend_actors_styles.png",
      "Figure 9: two modes at once, halfway between actors bd and bk and between the two styles: the four "
      "originals (first actor on the left, second on the right) and the synthesized motion (yellow) in the middle",
      "assets/datasets/hdm05-reach-quat.toml",
-     "actor=bd:0.5,bk:0.5;style=grabHighR:0.5,depositFloorR:0.5;repetition=1", 0.8f,
+     "actor=bd:0.5,bk:0.5;style=grabHighR:0.5,depositFloorR:0.5;repetition=1", 0.8f, false,
      "actor=bd:0.5,bk:0.5;style=grabHighR:0.5,depositFloorR:0.5"},
 };
 
@@ -96,7 +97,7 @@ Result<SectionOutput> runBlends(ReportContext& ctx) {
   md << "Screenshots rendered offscreen (OSMesa) at the frame where the blended originals differ most: the "
         "synthesized skeleton yellow, the originals it blends red and orange (then blue, green), as in the "
         "paper.\n";
-  const std::string size = ctx.quick() ? "320x180" : "640x360";
+  const std::string size = ctx.quick() ? "320x180" : "400x225";
   for (const BlendFigureSpec& spec : kFigures) {
     const std::string manifest = ctx.quick() ? kQuickManifest : spec.manifest;
     const std::string weightsText = ctx.quick() ? spec.quickWeights : spec.weights;
@@ -110,6 +111,7 @@ Result<SectionOutput> runBlends(ReportContext& ctx) {
     o.samples = ctx.quick() ? 0 : 4;
     o.scene.withOriginals = true;
     o.scene.spacing = spec.spacing;
+    o.scene.rootTrails = spec.rootTrails;
     const int frame = telling(m, blendedCells(m, *w));
     const FrameRange range{frame, frame, 1};
     const BlendShotResult r =
@@ -122,7 +124,8 @@ Result<SectionOutput> runBlends(ReportContext& ctx) {
        << m.frameCount() << ", weights `" << weightsText << "`).*\n";
     out.commands.push_back(ctx.cli() + " render " + manifest + " --weights " + quoted(weightsText) + " --frame " +
                            std::to_string(frame) + " --size " + size + " --samples " + std::to_string(o.samples) +
-                           " --with-originals --spacing " + fixedNumber(spec.spacing, 1) + " -o " + ctx.outArg() +
+                           " --with-originals --spacing " + fixedNumber(spec.spacing, 1) +
+                           (spec.rootTrails ? " --root-trails" : "") + " -o " + ctx.outArg() +
                            "/" + spec.file);
     if (std::find(out.data.begin(), out.data.end(), manifest) == out.data.end()) out.data.push_back(manifest);
   }

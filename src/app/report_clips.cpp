@@ -127,7 +127,7 @@ Result<SectionOutput> runDtw(ReportContext& ctx) {
     Result<DtwResult> r = exactDtw(f->a, f->b);
     if (!r) return r.error();
     DtwImageOptions io;
-    io.maxSize = ctx.quick() ? 160 : 360;
+    io.maxSize = ctx.quick() ? 160 : 200;
     const Tube tube = fullTube(static_cast<int>(f->a.rows()), static_cast<int>(f->b.rows()));
     if (Status s = ctx.writeImage(png, drawDtwImage(f->a, f->b, tube, r->path, io), out); !s) return s.error();
     const DiagonalCount d = countDiagonals(*f);

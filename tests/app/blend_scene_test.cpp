@@ -58,7 +58,10 @@ TEST(BlendScene, TheYellowFigureIsTheSynthesisAndTheOriginalsAreTheBlendedCells)
   EXPECT_EQ(layout[0].colour, render::kYellow);
   EXPECT_FLOAT_EQ(layout[1].offset.x, -0.8f);  // one original on each side
   EXPECT_FLOAT_EQ(layout[2].offset.x, 0.8f);
-  for (size_t k = 1; k < layout.size(); ++k) EXPECT_EQ(m.manifest().cells[static_cast<size_t>(layout[k].cell)].at[0], 0);
+  // The originals are bd's grab and deposit (take 1), by the model's linear cell index (what alignedClip takes).
+  const Manifest& man = m.manifest();
+  EXPECT_EQ(layout[1].cell, man.linearIndex({0, 0, 0}));
+  EXPECT_EQ(layout[2].cell, man.linearIndex({0, 1, 0}));
   EXPECT_TRUE((layout[1].colour == render::kRed && layout[2].colour == render::kOrange) ||
               (layout[1].colour == render::kOrange && layout[2].colour == render::kRed));
 
@@ -78,9 +81,21 @@ TEST(BlendScene, TheYellowFigureIsTheSynthesisAndTheOriginalsAreTheBlendedCells)
     EXPECT_NEAR(p.y, expected.origin[j].y(), 1e-5);
     EXPECT_NEAR(p.z, expected.origin[j].z(), 1e-5);
   }
-  // The originals are the aligned clips of their cells, not the synthesis.
+  // The originals are the aligned clips of their cells, not the synthesis; with one-hot weights the synthesis
+  // is that original (full rank), so the yellow figure lands on it.
   const Pose orig = computePose(m.cellSkeleton(layout[1].cell), m.alignedClip(layout[1].cell).values.row(frame).data());
   EXPECT_LT((drawn[1].origin[0] - orig.origin[0]).norm(), 1e-9);
+  for (int k = 1; k <= 2; ++k) {
+    std::vector<Eigen::VectorXd> one = weights(m, k == 1 ? "style=grabHighR;actor=bd" : "style=depositFloorR;actor=bd");
+    auto s = m.synthesize(one);
+    ASSERT_TRUE(s.ok());
+    const Pose p = computePose(m.skeleton(), s->values.row(frame).data());
+    const Pose o = computePose(m.cellSkeleton(layout[static_cast<size_t>(k)].cell),
+                               m.alignedClip(layout[static_cast<size_t>(k)].cell).values.row(frame).data());
+    double worst = 0.0;
+    for (size_t j = 0; j < p.origin.size(); ++j) worst = std::max(worst, (p.origin[j] - o.origin[j]).norm());
+    EXPECT_LT(worst * 100.0, 0.01) << "one-hot synthesis against the drawn original " << k;
+  }
 }
 
 TEST(BlendScene, TheImageChangesWithTheWeightsAndNotOtherwise) {
