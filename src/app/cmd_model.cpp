@@ -10,6 +10,7 @@
 #include "core/clip_export.h"
 #include "core/clip_io.h"
 #include "core/data_root.h"
+#include "core/morph_decomposition.h"
 #include "core/morph_model.h"
 
 namespace mm::app {
@@ -42,11 +43,26 @@ void printSummary(const MorphModel& model) {
 }
 
 struct BuildArgs {
-  std::string manifest, output, dataRoot;
+  std::string manifest, output, dataRoot, method = "st-hosvd", ranks;
+  int hooiIterations = 50;
+  double hooiTolerance = 1e-10;
+  bool hooiOptionGiven = false;
   bool force = false;
 };
 
 int runBuild(const BuildArgs& a) {
+  auto method = parseDecompositionMethod(a.method);
+  if (!method) return fail("build", makeError("--method: " + method.error().message), kExitUsage);
+  if (*method == DecompositionMethod::kHooi && a.ranks.empty())
+    return fail("build", makeError("--method hooi refines a truncated model: give --ranks"), kExitUsage);
+  if (a.hooiOptionGiven && *method != DecompositionMethod::kHooi)
+    return fail("build", makeError("--hooi-iterations and --hooi-tolerance need --method hooi"), kExitUsage);
+  std::vector<int> ranks;
+  if (!a.ranks.empty()) {
+    auto r = parseRankList(a.ranks);
+    if (!r) return fail("build", makeError("--" + r.error().message), kExitUsage);
+    ranks = std::move(*r);
+  }
   auto m = readManifest(a.manifest, dataRootOr(a.dataRoot));
   if (!m) return fail("build", m.error());
   auto model = buildMorphModel(*m, terminalProgress("building"));
@@ -54,6 +70,22 @@ int runBuild(const BuildArgs& a) {
   printSummary(*model);
   const ModelErrors e = model->errors();
   std::printf("full-rank reconstruction: E = %.3g degrees, mean %.3g cm, max %.3g cm\n", e.meanDegrees, e.meanCm, e.maxCm);
+  if (!ranks.empty()) {
+    DecompositionOptions o;
+    o.method = *method;
+    o.hooi.maxIterations = a.hooiIterations;
+    o.hooi.fitChangeTolerance = a.hooiTolerance;
+    HooiReport rep;
+    if (Status s = applyDecomposition(*model, ranks, o, &rep); !s) return fail("build", s.error());
+    const ModelErrors t = model->errors();
+    std::printf("truncated by %s to", toString(*method));
+    for (int r : model->fullRanks()) std::printf(" %d", r);
+    std::printf(": %zu stored numbers, E = %.3g degrees, mean %.3g cm, max %.3g cm\n", model->storedNumbers(),
+                t.meanDegrees, t.meanCm, t.maxCm);
+    if (*method == DecompositionMethod::kHooi)
+      std::printf("HOOI: %d sweeps, %s, fit %.6f -> %.6f\n", rep.iterations,
+                  rep.converged ? "converged" : "stopped at --hooi-iterations", rep.fit.front(), rep.fit.back());
+  }
   WriteOptions w;
   w.force = a.force;
   w.inputs = {a.manifest};
@@ -123,7 +155,19 @@ void addModelCommands(CLI::App& app, CommandContext& ctx) {
   build->add_option("-o,--output", b->output, "Model file to write (.mmm)")->required();
   build->add_option("--data", b->dataRoot, "Data root (default: $MODEMORPH_DATA or ../shared/mocap)");
   build->add_flag("--force", b->force, "Allow replacing an input file");
-  build->callback([b, &ctx] { ctx.exitCode = runBuild(*b); });
+  build->add_option("--method", b->method,
+                    "With --ranks: st-hosvd (default, computed at the ranks), hosvd (lossless HOSVD truncated) or "
+                    "hooi (st-hosvd refined by Tucker ALS); the truncated model is what the file stores");
+  build->add_option("--ranks", b->ranks, "Store a truncated model, one rank per mode (technical first), e.g. 20,40,5,2,4");
+  auto* hi = build->add_option("--hooi-iterations", b->hooiIterations, "HOOI: at most this many sweeps (default 50)")
+                 ->check(CLI::Range(1, 100000));
+  auto* ht = build->add_option("--hooi-tolerance", b->hooiTolerance,
+                               "HOOI: stop when the relative fit change is below this (default 1e-10)")
+                 ->check(CLI::NonNegativeNumber);
+  build->callback([b, hi, ht, &ctx] {
+    b->hooiOptionGiven = hi->count() > 0 || ht->count() > 0;
+    ctx.exitCode = runBuild(*b);
+  });
 
   auto s = std::make_shared<SynthArgs>();
   CLI::App* synth = app.add_subcommand("synth", "Synthesise a clip from weights over the natural modes' labels");

@@ -17,7 +17,9 @@ namespace mm::app {
 namespace {
 
 struct TableArgs {
-  std::string manifest, markdown, csv, plotDir, dataRoot;
+  std::string manifest, markdown, csv, plotDir, dataRoot, method = "hosvd";
+  int hooiIterations = 50;
+  double hooiTolerance = 1e-10;
   bool force = false;
 };
 
@@ -62,6 +64,15 @@ Status writePlots(const ErrorTable& t, const std::filesystem::path& dir, const W
 }
 
 int runTable(const TableArgs& a) {
+  auto method = parseDecompositionMethod(a.method);
+  if (!method) {
+    std::fprintf(stderr, "modemorph table: --method: %s\n", method.error().message.c_str());
+    return kExitUsage;
+  }
+  ErrorTableOptions options;
+  options.decomposition.method = *method;
+  options.decomposition.hooi.maxIterations = a.hooiIterations;
+  options.decomposition.hooi.fitChangeTolerance = a.hooiTolerance;
   auto m = readManifest(a.manifest, a.dataRoot.empty() ? defaultDataRoot() : std::filesystem::path(a.dataRoot));
   if (!m) {
     std::fprintf(stderr, "modemorph table: %s\n", m.error().what().c_str());
@@ -72,7 +83,7 @@ int runTable(const TableArgs& a) {
     std::fprintf(stderr, "modemorph table: %s\n", model.error().what().c_str());
     return kExitBadInput;
   }
-  auto table = computeErrorTable(*model, terminalProgress("tables  "));
+  auto table = computeErrorTable(*model, terminalProgress("tables  "), options);
   if (!table) {
     std::fprintf(stderr, "modemorph table: %s\n", table.error().what().c_str());
     return kExitInternal;
@@ -110,6 +121,13 @@ void addTableCommand(CLI::App& app, CommandContext& ctx) {
   c->add_option("--plot", a->plotDir, "Folder for the PNG plots (Figures 3-6)");
   c->add_option("--data", a->dataRoot, "Data root (default: $MODEMORPH_DATA or ../shared/mocap)");
   c->add_flag("--force", a->force, "Allow replacing an input file");
+  c->add_option("--method", a->method,
+                "How each row's model is computed: hosvd (default: the lossless HOSVD truncated, the paper's), "
+                "st-hosvd (computed at the row's ranks) or hooi (st-hosvd refined by Tucker ALS)");
+  c->add_option("--hooi-iterations", a->hooiIterations, "HOOI: at most this many sweeps per row (default 50)")
+      ->check(CLI::Range(1, 100000));
+  c->add_option("--hooi-tolerance", a->hooiTolerance, "HOOI: relative fit change to stop at (default 1e-10)")
+      ->check(CLI::NonNegativeNumber);
   c->callback([a, &ctx] { ctx.exitCode = runTable(*a); });
 }
 

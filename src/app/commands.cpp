@@ -12,6 +12,7 @@ void addCommands(CLI::App& app, CommandContext& ctx) {
   addRenderCommand(app, ctx);
   addConvertCommand(app, ctx);
   addPreprocessCommand(app, ctx);
+  addCompareCommand(app, ctx);  // decomp
 #ifdef MODEMORPH_HAS_GUI
   addGuiCommand(app, ctx);
 #endif

@@ -44,11 +44,13 @@ Result<TuckerModel> losslessModel(const MorphModelData& d, Arrangement a) {
 
 }  // namespace
 
-Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& progress) {
+Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& progress,
+                                     const ErrorTableOptions& options) {
   const MorphModelData& d = model.data();
   if (d.aligned.empty()) return makeError("error tables need the aligned clips: build the model from its manifest");
   ErrorTable t;
   t.dataSet = d.manifest.name;
+  t.method = toString(options.decomposition.method);
   t.frames = d.frames;
   t.dofs = d.codec->width();
   t.cells = static_cast<int>(d.aligned.size());
@@ -59,6 +61,7 @@ Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& 
     view.manifest.arrangement = arr;
     auto full = losslessModel(view, arr);
     if (!full) return full.error();
+    const Tensor tensor = view.arranged(arr);
     const std::vector<int> fullRanks = toInts(full->ranks());
     const int technical = arr == Arrangement::kData ? 1 : 2;
     std::vector<std::string> names = arr == Arrangement::kData ? std::vector<std::string>{"data"}
@@ -72,7 +75,7 @@ Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& 
       for (int r : rankSchedule(fullRanks[mode])) {
         TensorDims ranks(full->ranks());
         ranks[mode] = r;
-        auto tr = truncateModel(*full, ranks);
+        auto tr = decomposeAt(tensor, *full, ranks, options.decomposition);
         if (!tr) return tr.error();
         ErrorRow row;
         row.mode = names[mode];
@@ -118,12 +121,13 @@ Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& 
     view.manifest.arrangement = Arrangement::kFrameDof;
     auto full = losslessModel(view, Arrangement::kFrameDof);
     if (!full) return full.error();
+    const Tensor tensor = view.arranged(Arrangement::kFrameDof);
     for (int fr : rankSchedule(static_cast<int>(full->ranks()[0])))
       for (int dr : rankSchedule(static_cast<int>(full->ranks()[1]))) {
         TensorDims ranks(full->ranks());
         ranks[0] = fr;
         ranks[1] = dr;
-        auto tr = truncateModel(*full, ranks);
+        auto tr = decomposeAt(tensor, *full, ranks, options.decomposition);
         if (!tr) return tr.error();
         ErrorRow row;
         row.mode = "frame+dof";
@@ -159,6 +163,7 @@ std::string errorTableMarkdown(const ErrorTable& t) {
   std::ostringstream o;
   o << "Data set `" << t.dataSet << "`: " << t.cells << " clips, " << t.frames << " frames, " << t.dofs
     << " DOFs per frame.\n";
+  if (t.method != "hosvd") o << "Every row's model computed by " << t.method << " at its ranks.\n";
   const std::vector<std::pair<std::string, std::string>> sections = {{"data", "data"}, {"dof", "frame-dof"},
                                                                      {"frame", "frame-dof"}};
   std::vector<std::pair<std::string, std::string>> all = sections;

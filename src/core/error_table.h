@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/decomposition.h"
 #include "core/morph_model.h"
 
 namespace mm {
@@ -24,6 +25,7 @@ struct ErrorRow {
 
 struct ErrorTable {
   std::string dataSet;
+  std::string method = "hosvd";  // how each row's model was computed (ErrorTableOptions)
   int frames = 0, dofs = 0, cells = 0;
   std::vector<ErrorRow> rows;
   // Rows of one mode (in the order computed: falling rank).
@@ -33,9 +35,16 @@ struct ErrorTable {
 // Ranks tried for a mode of full rank `full` (descending, distinct, ending at 1).
 std::vector<int> rankSchedule(int full);
 
+// How each row's model is computed at its ranks (decomposition.h). The default, hosvd, truncates one lossless
+// model per arrangement (the paper's procedure); st-hosvd and hooi decompose the tensor again for every row.
+struct ErrorTableOptions {
+  DecompositionOptions decomposition{DecompositionMethod::kHosvd, {}};
+};
+
 // Every section: the data mode (data arrangement), frame and DOF modes and each natural mode (frame-dof),
 // and PCA with k components beside the DOF mode truncated to k. `progress` gets a fraction and a label.
-Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& progress = {});
+Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& progress = {},
+                                     const ErrorTableOptions& options = {});
 
 // Markdown (one table per section, like the paper's) and CSV (one line per row).
 std::string errorTableMarkdown(const ErrorTable& table);

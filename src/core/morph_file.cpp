@@ -1,5 +1,6 @@
 // MorphModel::save / load: the model file of model_file.h with a metadata text that holds what synthesis needs:
 //   modemorph-morph 1 | name= | representation= | arrangement= | fps= | frames= | reference= | seed= |
+//   [decomposition=hosvd|st-hosvd|hooi: the stored Tucker model is truncated, not lossless] |
 //   asf-bytes=N followed by the reference skeleton as ASF text.
 #include <charconv>
 #include <cstdio>
@@ -69,6 +70,7 @@ Status MorphModel::save(const std::filesystem::path& path, const WriteOptions& o
        << "\narrangement=" << toString(d.manifest.arrangement) << "\nfps=" << formatDoubles(Eigen::VectorXd::Constant(1, d.fps))
        << "\nframes=" << d.frames << "\nreference=";
   for (size_t k = 0; k < d.manifest.reference.size(); ++k) meta << (k ? " " : "") << d.manifest.reference[k];
+  if (!d.decomposition.empty()) meta << "\ndecomposition=" << d.decomposition;
   meta << "\nseed=" << formatDoubles(d.seed) << "\nasf-bytes=" << asf->size() << "\n" << *asf;
   s.metadata = meta.str();
   return saveModelFile(path, s, options);
@@ -100,6 +102,7 @@ Result<MorphModel> MorphModel::load(const std::filesystem::path& path) {
     std::vector<double> nums;
     if (key == "name") d.manifest.name = value;
     else if (key == "representation") d.manifest.representation = value == "quaternion" ? Representation::kQuaternion : Representation::kEuler;
+    else if (key == "decomposition") d.decomposition = value;
     else if (key == "arrangement") d.manifest.arrangement = value == "data" ? Arrangement::kData : Arrangement::kFrameDof;
     else if (key == "fps" || key == "frames" || key == "reference" || key == "seed") {
       if (!parseDoubles(value, nums)) return bad(line, key + ": expected numbers");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/dof_codec.h"
@@ -24,7 +25,9 @@ struct MorphModelData {
   double fps = 30.0;
   std::optional<DofCodec> codec;         // built on the reference skeleton
   Tensor data;                           // frame-dof: frames x dofs x natural modes (data arrangement: reshaped)
-  TuckerModel full;                      // lossless N-mode SVD of the tensor in the manifest's arrangement
+  TuckerModel full;                      // lossless N-mode SVD of the tensor in the manifest's arrangement, or
+                                         // the truncated model of decomposition (morph_decomposition.h)
+  std::string decomposition;             // empty: `full` is lossless; else how it was truncated ("hooi", ...)
   TuckerModel truncated;                 // the current truncation
   std::vector<int> ranks;
   std::optional<Synthesizer> synthesizer;

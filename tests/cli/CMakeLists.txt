@@ -224,3 +224,39 @@ if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
                 dtw ${MM_CLI_DATA}/cmu/amc/35_01.amc ${MM_CLI_DATA}/cmu/amc/35_02.amc --features com_acc,feet_acc:2
                 --algorithm exact)
 endif()
+
+# --- decomp: build/table --method, and compare (exit codes, messages, outputs) ---
+mm_cli_exit(compare_missing_manifest CODE 2 ARGS compare ${MM_WORK}/no_such.toml PASS "no_such.toml")
+mm_cli_exit(build_unknown_method CODE 2 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml -o ${MM_WORK}/x.mmm --method tucker
+            --ranks 2,2,1,1,1 PASS "--method: unknown decomposition method 'tucker'; expected one of: st-hosvd, hosvd, hooi")
+mm_cli_exit(build_hooi_needs_ranks CODE 2 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml -o ${MM_WORK}/x.mmm --method hooi
+            PASS "--method hooi refines a truncated model: give --ranks")
+mm_cli_exit(build_hooi_options_need_hooi CODE 2 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml -o ${MM_WORK}/x.mmm
+            --ranks 2,2,1,1,1 --hooi-iterations 3 PASS "need --method hooi")
+mm_cli_exit(build_bad_rank_list CODE 2 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml -o ${MM_WORK}/x.mmm --ranks 2,,1
+            PASS "--ranks '2,,1': expected positive integers")
+mm_cli_exit(table_unknown_method CODE 2 ARGS table ${MM_CLI_FIXTURES}/rotate_arms.toml --method svd
+            PASS "unknown decomposition method 'svd'")
+mm_cli_exit(compare_bad_sizes CODE 2 ARGS compare ${MM_CLI_FIXTURES}/rotate_arms.toml --sizes 0.1,1.5 PASS "--sizes '0.1,1.5'")
+if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_cli_exit(build_hooi CODE 0 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -o ${MM_WORK}/hooi.mmm
+              --method hooi --ranks 5,8,2,1,2 --hooi-iterations 20
+              PASS "truncated by hooi to 5 8 2 1 2: [0-9]+ stored numbers, E = [0-9.e+-]+ degrees.*HOOI: [0-9]+ sweeps.*wrote"
+              SETUP cli_hooi)
+  mm_cli_exit(synth_from_hooi CODE 0 ARGS synth ${MM_WORK}/hooi.mmm --actor bd:0.5,bk:0.5 -o ${MM_WORK}/hooi_blend.bvh
+              PASS "wrote .*hooi_blend.bvh: [0-9]+ frames" FIXTURES cli_hooi)
+  mm_cli_exit(build_rank_out_of_range CODE 1 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA}
+              -o ${MM_WORK}/x.mmm --method st-hosvd --ranks 5,8,2,3,2 PASS "rank 3 for mode 'style' is outside 1..1")
+  mm_cli_exit(table_hooi CODE 0 ARGS table ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} --method hooi
+              --hooi-iterations 5 PASS "computed by hooi at its ranks")
+  mm_cli_exit(compare_small CODE 0 ARGS compare ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -q --sizes 0.1
+              --targets 2 --md ${MM_WORK}/compare.md --csv ${MM_WORK}/compare.csv --skating-md ${MM_WORK}/skating.md
+              --skating-csv ${MM_WORK}/skating.csv --force
+              PASS "wrote .*compare.md.*wrote .*compare.csv.*wrote .*skating.md.*wrote .*skating.csv")
+  mm_cli_exit(compare_stdout CODE 0 ARGS compare ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -q --sizes 0.1
+              --targets 2 PASS "Equal stored size.*\\| 10 % = [0-9]+ \\|.*Equal error")
+  mm_cli_exit(compare_write_under_a_file CODE 4 ARGS compare ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -q
+              --sizes 0.1 --targets 2 --md /etc/passwd/x.md PASS "/etc/passwd/x.md")
+  mm_cli_exit(compare_refuses_input CODE 4 ARGS compare ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -q
+              --sizes 0.1 --targets 2 --md ${MM_CLI_FIXTURES}/rotate_arms.toml PASS "refusing to overwrite an input file")
+endif()

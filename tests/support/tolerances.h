@@ -53,5 +53,11 @@ inline constexpr double kCrossFormatMedianCm = 0.3;     // per joint; measured a
 inline constexpr double kDrawnPoseCm = 1e-6;      // drawn synthetic pose vs FK of synthesize(), centimetres
 inline constexpr int kGoldenChannel = 24;         // app screenshot vs golden: per-channel difference counted
 inline constexpr double kGoldenShare = 0.01;      // ... and at most 1 % of the pixels may differ
+// --- decompositions and foot skating (decomp) ---
+inline constexpr double kSavedModelCm = 1e-6;          // synthesis of a truncated model before and after save/load
+inline constexpr double kPlantedFootCmPerS = 1e-6;     // a synthetic planted foot slides at 0 cm/s
+inline constexpr double kKnownSlideCmPerS = 1e-6;      // a synthetic foot sliding at a known constant speed
+inline constexpr double kRealPlantedMeanCmPerS = 15.0; // real standing/walking clips: mean contact slide below this
+inline constexpr double kRealPlantedP95CmPerS = 40.0;  // ... and its 95th percentile below this
 
 }  // namespace mm::test
