@@ -58,5 +58,11 @@ inline constexpr double kGoldenShare = 0.01;      // ... and at most 1 % of the 
 // --- app input events (gui2) ---
 inline constexpr double kCameraDegrees = 1e-3;    // scripted orbit vs the expected yaw and pitch (float camera)
 inline constexpr double kCameraMetres = 1e-4;     // scripted pan, zoom and follow vs the expected target/distance
+// --- decompositions and foot skating (decomp) ---
+inline constexpr double kSavedModelCm = 1e-6;          // synthesis of a truncated model before and after save/load
+inline constexpr double kPlantedFootCmPerS = 1e-6;     // a synthetic planted foot slides at 0 cm/s
+inline constexpr double kKnownSlideCmPerS = 1e-6;      // a synthetic foot sliding at a known constant speed
+inline constexpr double kRealPlantedMeanCmPerS = 15.0; // real standing/walking clips: mean contact slide below this
+inline constexpr double kRealPlantedP95CmPerS = 40.0;  // ... and its 95th percentile below this
 
 }  // namespace mm::test
