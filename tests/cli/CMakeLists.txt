@@ -231,6 +231,8 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
            COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:modemorph> -DDATA=${MM_DATA} -DWORK=${MM_WORK}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/report_check.cmake)
   set_tests_properties(cli.report_quick PROPERTIES LABELS cli TIMEOUT 300)
+endif()
+
 # --- decomp: build/table --method, and compare (exit codes, messages, outputs) ---
 mm_cli_exit(compare_missing_manifest CODE 2 ARGS compare ${MM_WORK}/no_such.toml PASS "no_such.toml")
 mm_cli_exit(build_unknown_method CODE 2 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml -o ${MM_WORK}/x.mmm --method tucker
