@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/com_plot.h"
 #include "app/dtw_view.h"
 #include "app/input_events.h"
 #include "app/model_job.h"
@@ -79,17 +80,6 @@ struct DrawnFigure {
   int cell = -1;  // -1: the synthesized motion; -2 - i: dropped clip i; else a model cell
   int frame = 0;
   Pose pose;
-};
-
-// The Figure 1 plot of the selected cell's original clip (made once per cell).
-struct PlotsView {
-  int cell = -1;
-  Image comPlot;
-  unsigned texture = 0;
-  bool textureStale = false;
-  double duration = 0.0;  // seconds of the original clip
-  int flightPhases = 0;
-  std::string error;
 };
 
 struct ExportState {

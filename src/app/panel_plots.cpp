@@ -6,44 +6,11 @@
 #include <cmath>
 #include <limits>
 
-#include "app/clip_files.h"
+#include "app/com_plot.h"
 #include "app/model_view.h"
 #include "app/panels.h"
-#include "core/feature_plot.h"
-#include "core/physics_features.h"
 
 namespace mm::app {
-namespace {
-
-void makeComPlot(AppState& state, const MorphModel& model, int cell) {
-  PlotsView& p = state.plots;
-  p.cell = cell;
-  p.error.clear();
-  auto clip = loadCellClip(model.manifest(), cell);
-  if (!clip) {
-    p.error = clip.error().what();
-    return;
-  }
-  PhysicsOptions options;
-  options.body.massKg = model.manifest().bodyMass;
-  options.segmentMomenta = false;
-  auto f = computePhysicsFeatures(clip->skeleton, clip->motion, options);
-  if (!f) {
-    p.error = f.error().what();
-    return;
-  }
-  PlotOptions plot;
-  plot.width = 800;
-  plot.height = 360;
-  plot.title = cellName(model, cell);
-  p.comPlot = plotComAcceleration(f->comAcceleration, f->fps, f->flight, plot);
-  p.textureStale = true;
-  p.duration = clip->motion.duration();
-  p.flightPhases = static_cast<int>(f->flight.size());
-}
-
-}  // namespace
-
 void drawPlotsPanel(AppState& state) {
   ModelView& v = state.view;
   const MorphModel* model = v.model();
@@ -59,7 +26,7 @@ void drawPlotsPanel(AppState& state) {
     }
     ImGui::EndCombo();
   }
-  if (state.plots.cell != v.selectedCell) makeComPlot(state, *model, v.selectedCell);
+  if (state.plots.cell != v.selectedCell) makeComPlot(state.plots, model->manifest(), v.selectedCell, cellName(*model, v.selectedCell));
   PlotsView& p = state.plots;
   ImGui::Text("Centre-of-mass acceleration (m/s^2), flight phases shaded");
   if (!p.error.empty()) {
