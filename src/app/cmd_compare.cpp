@@ -113,12 +113,37 @@ int runCompare(const CompareArgs& a) {
   WriteOptions w;
   w.force = a.force;
   w.inputs = {a.manifests.begin(), a.manifests.end()};
-  const std::string md = decompositionStudyMarkdown(studies);
+  // The exact command, for the files' headers.
+  std::string cmd = "modemorph compare";
+  for (const std::string& f : a.manifests) {
+    cmd += ' ';
+    cmd += f;
+  }
+  for (const auto& [flag, value] : {std::pair<const char*, std::string>{"--sizes", a.sizes}, {"--targets", a.targets}})
+    if (!value.empty()) {
+      cmd += ' ';
+      cmd += flag;
+      cmd += ' ';
+      cmd += value;
+    }
+  char opts[256];
+  std::snprintf(opts, sizeof opts, " --hooi-iterations %d --hooi-tolerance %g --blend-size %g --flip-degrees %g "
+                "--contact-height %g --contact-speed %g", a.hooiIterations, a.hooiTolerance, a.blendSize, a.flipDegrees,
+                a.contactHeightCm, a.contactSpeedCm);
+  cmd += opts;
+  std::string header = "Made from the real clips by\n\n```sh\n";
+  header += cmd;
+  header += "\n```\n\n";
+  const std::string md = "# Truncated HOSVD, ST-HOSVD and HOOI; the model against PCA; Euler against quaternion\n\n" +
+                         header + decompositionStudyMarkdown(studies);
   if (a.markdown.empty()) std::fputs(md.c_str(), stdout);
   const std::pair<const std::string*, std::string> outputs[] = {
       {&a.markdown, a.markdown.empty() ? std::string() : md},
       {&a.csv, a.csv.empty() ? std::string() : decompositionStudyCsv(studies)},
-      {&a.skatingMarkdown, a.skatingMarkdown.empty() ? std::string() : blendStudyMarkdown(blends)},
+      {&a.skatingMarkdown,
+       a.skatingMarkdown.empty() ? std::string()
+                                 : "# Joint flips and foot skating of originals and blends\n\n" + header +
+                                       blendStudyMarkdown(blends)},
       {&a.skatingCsv, a.skatingCsv.empty() ? std::string() : blendStudyCsv(blends)}};
   for (const auto& [path, text] : outputs) {
     if (Status s = writeOut(*path, text, w); !s) return fail(s.error(), kExitWriteFailed);

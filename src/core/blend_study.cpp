@@ -57,18 +57,30 @@ struct SlidePool {
   std::vector<std::vector<double>> speeds;  // per point, m/s
   std::vector<std::string> names;
 
-  Status add(const Skeleton& sk, const Motion& clip, const FootSkatingOptions& o, BlendRow& row) {
+  // `given`: contact frames to use (inherited), else the detector's (`detected` receives them when not null).
+  Status add(const Skeleton& sk, const Motion& clip, const FootSkatingOptions& o, BlendRow& row,
+             const ContactMask* given = nullptr, ContactMask* detected = nullptr) {
     std::vector<std::vector<double>> one;
-    auto fs = measureFootSkating(sk, clip, o, &one);
+    auto fs = given ? measureFootSlideAt(sk, clip, *given, &one) : measureFootSkating(sk, clip, o, &one, detected);
     if (!fs) return fs.error();
-    row.frames += fs->frames;
-    row.contactFrames += fs->contactFrames;
+    if (given) {
+      row.inheritedContactFrames += fs->contactFrames;
+    } else {
+      row.frames += fs->frames;
+      row.contactFrames += fs->contactFrames;
+    }
     if (speeds.empty()) {
       speeds.resize(one.size());
       for (const FootPointSkating& p : fs->points) names.push_back(p.point);
     }
     for (size_t p = 0; p < one.size() && p < speeds.size(); ++p) speeds[p].insert(speeds[p].end(), one[p].begin(), one[p].end());
     return okStatus();
+  }
+
+  void finishInherited(BlendRow& row) const {
+    std::vector<double> all;
+    for (const auto& p : speeds) all.insert(all.end(), p.begin(), p.end());
+    row.inheritedSlide = slideStats(std::move(all));
   }
 
   void finish(BlendRow& row) const {
@@ -137,6 +149,31 @@ std::vector<BlendSpec> standardBlends(const MorphModel& model) {
   return out;
 }
 
+namespace {
+// The inherited contact frames of a blend (see blend_study.h).
+ContactMask inheritedContacts(const BlendStudy& st, const MorphModel& model, const std::vector<Eigen::VectorXd>& w) {
+  const auto& cellAt = model.data().cellAt;
+  ContactMask out;
+  if (st.cellContacts.empty() || cellAt.size() != st.cellContacts.size()) return out;
+  const ContactMask& first = st.cellContacts[0];
+  std::vector<std::vector<double>> weight(first.size(), std::vector<double>(first.empty() ? 0 : first[0].size(), 0.0));
+  double total = 0.0;
+  for (size_t c = 0; c < cellAt.size(); ++c) {
+    double wc = 1.0;
+    for (size_t k = 0; k < w.size() && k < cellAt[c].size(); ++k) wc *= w[k][cellAt[c][k]];
+    wc = std::abs(wc);
+    total += wc;
+    for (size_t p = 0; p < weight.size() && p < st.cellContacts[c].size(); ++p)
+      for (size_t f = 0; f < weight[p].size() && f < st.cellContacts[c][p].size(); ++f)
+        weight[p][f] += wc * st.cellContacts[c][p][f];
+  }
+  out.assign(weight.size(), std::vector<unsigned char>(weight.empty() ? 0 : weight[0].size(), 0));
+  for (size_t p = 0; p < weight.size(); ++p)
+    for (size_t f = 0; f < weight[p].size(); ++f) out[p][f] = total > 0.0 && weight[p][f] >= 0.5 * total ? 1 : 0;
+  return out;
+}
+}  // namespace
+
 Status addBlendRows(BlendStudy& st, const MorphModel& model, const std::string& modelLabel) {
   FootSkatingOptions skating = st.skating;
   for (const BlendSpec& b : standardBlends(model)) {
@@ -153,6 +190,12 @@ Status addBlendRows(BlendStudy& st, const MorphModel& model, const std::string& 
     SlidePool pool;
     if (Status s = pool.add(model.skeleton(), *clip, skating, row); !s) return s;
     pool.finish(row);
+    const ContactMask mask = inheritedContacts(st, model, b.vectors);
+    if (!mask.empty()) {
+      SlidePool inherited;
+      if (Status s = inherited.add(model.skeleton(), *clip, skating, row, &mask); !s) return s;
+      inherited.finishInherited(row);
+    }
     st.rows.push_back(std::move(row));
   }
   return okStatus();
@@ -183,10 +226,14 @@ Result<BlendStudy> studyBlends(const MorphModel& model, const std::string& model
       orig.maxJumpDegrees = j.maxJumpDegrees;
       orig.maxJumpJoint = j.maxJoint;
     }
-    if (Status s = origPool.add(model.cellSkeleton(c), model.alignedClip(c), options.skating, orig); !s)
+    ContactMask mask;
+    if (Status s = origPool.add(model.cellSkeleton(c), model.alignedClip(c), options.skating, orig, nullptr, &mask); !s)
       return s.error();
+    st.cellContacts.push_back(std::move(mask));
   }
   origPool.finish(orig);
+  orig.inheritedContactFrames = orig.contactFrames;
+  orig.inheritedSlide = orig.slide;
   st.rows.push_back(orig);
 
   st.allowedJump = std::move(allowed);
@@ -217,14 +264,17 @@ std::string blendStudyMarkdown(const std::vector<BlendStudy>& studies) {
       << " degrees in one frame and by more than that joint ever does in the originals (originals: the threshold "
          "alone). Foot contact: a foot point within "
       << fixed1(100.0 * s.skating.contactHeightMetres) << " cm of its floor level, moving up or down by at most "
-      << fixed1(100.0 * s.skating.contactVerticalSpeed) << " cm/s; slide = its horizontal speed then.\n\n"
-      << "| model | blend | frames | flip frames | largest jump (degrees, joint) | contact frames | slide samples | slide mean (cm/s) "
-         "| slide p95 (cm/s) | worst point: mean (cm/s) |\n"
-      << "|---|---|---:|---:|---|---:|---:|---:|---:|---|\n";
+      << fixed1(100.0 * s.skating.contactVerticalSpeed)
+      << " cm/s (own contacts); inherited contacts: where the blended source clips (weighted) stand. Slide: the "
+         "horizontal speed (cm/s) between two consecutive contact frames.\n\n"
+      << "| model | blend | frames | flip frames | largest jump (degrees, joint) | own contact frames | slide mean "
+         "| slide p95 | inherited contact frames | slide mean | slide p95 | worst point (own): mean |\n"
+      << "|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
     for (const BlendRow& r : s.rows)
       o << "| " << r.model << " | " << r.blend << " | " << r.frames << " | " << r.flipFrames << " | "
-        << fixed1(r.maxJumpDegrees) << " (" << r.maxJumpJoint << ") | " << r.contactFrames << " | " << r.slide.samples
-        << " | " << fixed1(r.slide.meanCmPerS) << " | " << fixed1(r.slide.p95CmPerS) << " | "
+        << fixed1(r.maxJumpDegrees) << " (" << r.maxJumpJoint << ") | " << r.contactFrames << " | "
+        << fixed1(r.slide.meanCmPerS) << " | " << fixed1(r.slide.p95CmPerS) << " | " << r.inheritedContactFrames
+        << " | " << fixed1(r.inheritedSlide.meanCmPerS) << " | " << fixed1(r.inheritedSlide.p95CmPerS) << " | "
         << worstText(r) << " |\n";
     o << "\nWeights of the blends:\n\n";
     for (const BlendRow& r : s.rows)
@@ -236,7 +286,8 @@ std::string blendStudyMarkdown(const std::vector<BlendStudy>& studies) {
 std::string blendStudyCsv(const std::vector<BlendStudy>& studies) {
   std::ostringstream o;
   o << "data_set,representation,model,blend,weights,clips,frames,flip_frames,max_jump_degrees,max_jump_joint,"
-       "contact_frames,slide_samples,slide_mean_cm_s,slide_p95_cm_s,slide_max_cm_s,worst_point,worst_point_mean_cm_s\n";
+       "contact_frames,slide_samples,slide_mean_cm_s,slide_p95_cm_s,slide_max_cm_s,worst_point,worst_point_mean_cm_s,"
+       "inherited_contact_frames,inherited_slide_samples,inherited_slide_mean_cm_s,inherited_slide_p95_cm_s\n";
   char buf[256];
   for (const BlendStudy& s : studies)
     for (const BlendRow& r : s.rows) {
@@ -246,7 +297,8 @@ std::string blendStudyCsv(const std::vector<BlendStudy>& studies) {
       std::snprintf(buf, sizeof buf, ",%d,%d,%.3f,%.3f,%.3f,", r.contactFrames, r.slide.samples, r.slide.meanCmPerS,
                     r.slide.p95CmPerS, r.slide.maxCmPerS);
       o << buf << r.worstPointName;
-      std::snprintf(buf, sizeof buf, ",%.3f\n", r.worstPoint.meanCmPerS);
+      std::snprintf(buf, sizeof buf, ",%.3f,%d,%d,%.3f,%.3f\n", r.worstPoint.meanCmPerS, r.inheritedContactFrames,
+                    r.inheritedSlide.samples, r.inheritedSlide.meanCmPerS, r.inheritedSlide.p95CmPerS);
       o << buf;
     }
   return o.str();

@@ -1,8 +1,12 @@
 // Synthesis quality of one data set: joint flips (joint_jumps.h) and foot skating (foot_skating.h) of the original
 // clips beside synthesised blends, from the model as built (lossless) and, optionally, from a truncated model.
 //
-// Foot skating is only as good as the contact detection: a blend whose feet wobble above the floor has few contact
-// frames (reported beside the slide) and so few slide samples.
+// Foot skating is measured twice. Own contacts: the detector (foot_skating.h) on the clip itself; but a blend whose
+// feet bob up and down by a few cm (blended angles do not keep a foot on the floor) has few such frames, and so few
+// slide samples. Inherited contacts: all clips share the reference's timeline, so a blend's foot point should stand
+// in frame f when the cells it blends stand there: weighting each cell by |product of its labels' weights|, the
+// point is in contact when cells holding at least half of that weight are; the blend's slide is measured at those
+// frames (its own vertical motion ignored). For the originals both are the same.
 // The originals are the model's aligned clips (preprocessed, time-warped onto the reference: what the model
 // reproduces). The blends, from the mode names and labels of any manifest (the other modes held at the reference
 // cell's labels unless said otherwise):
@@ -39,7 +43,9 @@ struct BlendRow {
   int contactFrames = 0;  // foot-point frames in contact, summed over points (and clips)
   double maxJumpDegrees = 0.0;
   std::string maxJumpJoint;
-  SlideStats slide;     // pooled over every foot point (and clip)
+  SlideStats slide;     // own contacts (the detector on this clip), pooled over every foot point (and clip)
+  int inheritedContactFrames = 0;  // contacts of the source clips (see below), summed over points
+  SlideStats inheritedSlide;       // the slide at those frames
   SlideStats worstPoint;  // the foot point with the largest mean slide
   std::string worstPointName;
 };
@@ -49,6 +55,7 @@ struct BlendStudy {
   double flipDegrees = kFlipDegreesPerFrame;
   FootSkatingOptions skating;
   std::vector<double> allowedJump;  // per joint: its largest jump in the originals, degrees
+  std::vector<ContactMask> cellContacts;  // per cell: the detector's contact frames of its original
   std::vector<BlendRow> rows;       // originals first, then the blends of every model
 };
 

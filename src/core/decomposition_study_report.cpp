@@ -38,6 +38,14 @@ const char* kMethodNames[3] = {"hosvd", "st-hosvd", "hooi"};
 
 std::string decompositionStudyMarkdown(const std::vector<DataSetStudy>& studies) {
   std::ostringstream o;
+  o << "How to read: a budget is a share of the raw clip numbers (frames x skeleton channels x clips, the same for "
+       "the Euler and the quaternion version of a set). The core dimensions for a budget are the largest on the rank "
+       "path (from the lossless ranks, drop the component with the least squared singular value per stored number "
+       "saved) that fit it, and all three methods (truncated plain HOSVD, ST-HOSVD at those ranks, HOOI refining the "
+       "ST-HOSVD) use them, so they store exactly the same numbers (core + factors). PCA stores axes + scores + mean. "
+       "E is the paper's error (mean absolute rotation-DOF difference, degrees); cm are joint-position errors (mean / "
+       "max) over every frame of every clip. Equal error: the smallest model on the rank path (bisection) and the "
+       "fewest principal components reaching E <= target.\n";
   for (const DataSetStudy& s : studies) {
     o << "\n### `" << s.name << "` (" << s.representation << ")\n\n"
       << s.cells << " clips x " << s.frames << " frames x " << s.channels << " channels = " << s.rawNumbers

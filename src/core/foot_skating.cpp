@@ -34,9 +34,12 @@ SlideStats slideStats(std::vector<double> speeds) {
   return s;
 }
 
-Result<FootSkating> measureFootSkating(const Skeleton& skeleton, const Motion& motion,
-                                       const FootSkatingOptions& options,
-                                       std::vector<std::vector<double>>* contactSpeeds) {
+namespace {
+
+// `given`: contact frames to use instead of the detector's.
+Result<FootSkating> measure(const Skeleton& skeleton, const Motion& motion, const FootSkatingOptions& options,
+                            const ContactMask* given, std::vector<std::vector<double>>* contactSpeeds,
+                            ContactMask* contactsOut) {
   if (motion.frameCount() < 2) return makeError("foot skating needs at least 2 frames");
   if (!(motion.fps > 0.0) || !std::isfinite(motion.fps)) return makeError("foot skating needs a positive frame rate");
   if (!(options.contactHeightMetres >= 0.0) || !(options.contactVerticalSpeed >= 0.0))
@@ -60,12 +63,21 @@ Result<FootSkating> measureFootSkating(const Skeleton& skeleton, const Motion& m
                      "' has no foot joints (lfoot, ltoes, rfoot, rtoes or LeftFoot, LeftToeBase, ...)");
 
   const int n = motion.frameCount();
+  if (given && (given->size() != points.size()))
+    return makeError("foot skating: contact frames given for " + std::to_string(given->size()) + " foot points, the "
+                     "skeleton has " + std::to_string(points.size()));
+  for (size_t p = 0; given && p < given->size(); ++p)
+    if (static_cast<int>((*given)[p].size()) != n)
+      return makeError("foot skating: contact frames given for " + std::to_string((*given)[p].size()) +
+                       " frames, the clip has " + std::to_string(n));
+  if (contactsOut) contactsOut->assign(points.size(), std::vector<unsigned char>(static_cast<size_t>(n), 0));
   const Eigen::MatrixXd origins = jointOrigins(skeleton, motion);  // frames x 3 joints
   FootSkating out;
   out.frames = n;
   if (contactSpeeds) contactSpeeds->clear();
   std::vector<double> pooled, speeds;
-  for (const Point& p : points) {
+  for (size_t pi = 0; pi < points.size(); ++pi) {
+    const Point& p = points[pi];
     const int c = 3 * p.joint;
     FootPointSkating r;
     r.point = p.name;
@@ -79,8 +91,10 @@ Result<FootSkating> measureFootSkating(const Skeleton& skeleton, const Motion& m
       const int a = std::max(f - 1, 0), b = std::min(f + 1, n - 1);
       const double vy = (origins(b, c + 1) - origins(a, c + 1)) * motion.fps / (b - a);
       const double height = origins(f, c + 1) - r.floorMetres;
-      const bool contact = height <= options.contactHeightMetres && std::abs(vy) <= options.contactVerticalSpeed;
+      const bool contact = given ? (*given)[pi][static_cast<size_t>(f)] != 0
+                                 : height <= options.contactHeightMetres && std::abs(vy) <= options.contactVerticalSpeed;
       if (contact) ++r.contactFrames;
+      if (contactsOut) (*contactsOut)[pi][static_cast<size_t>(f)] = contact ? 1 : 0;
       if (contact && previous) {
         const double dx = origins(f, c) - origins(f - 1, c), dz = origins(f, c + 2) - origins(f - 1, c + 2);
         speeds.push_back(std::sqrt(dx * dx + dz * dz) * motion.fps);
@@ -95,6 +109,19 @@ Result<FootSkating> measureFootSkating(const Skeleton& skeleton, const Motion& m
   }
   out.pooled = slideStats(std::move(pooled));
   return out;
+}
+
+}  // namespace
+
+Result<FootSkating> measureFootSkating(const Skeleton& skeleton, const Motion& motion,
+                                       const FootSkatingOptions& options,
+                                       std::vector<std::vector<double>>* contactSpeeds, ContactMask* contacts) {
+  return measure(skeleton, motion, options, nullptr, contactSpeeds, contacts);
+}
+
+Result<FootSkating> measureFootSlideAt(const Skeleton& skeleton, const Motion& motion, const ContactMask& contacts,
+                                       std::vector<std::vector<double>>* contactSpeeds) {
+  return measure(skeleton, motion, {}, &contacts, contactSpeeds, nullptr);
 }
 
 }  // namespace mm

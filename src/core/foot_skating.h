@@ -59,11 +59,21 @@ struct FootSkating {
   SlideStats pooled;                     // every point's samples together
 };
 
+// Per foot point (in FootSkating::points order) and frame: 1 in contact, 0 not.
+using ContactMask = std::vector<std::vector<unsigned char>>;
+
 // Errors: no foot joint found, fewer than 2 frames, a non-positive fps, negative thresholds.
-// `contactSpeeds` (optional) receives per point the horizontal speeds of its contact frames (m/s), so that several
-// clips can be pooled exactly (slideStats of the concatenation).
+// `contactSpeeds` (optional) receives per point the horizontal speeds of its slide samples (m/s), so that several
+// clips can be pooled exactly (slideStats of the concatenation); `contacts` (optional) the detected contact frames.
 Result<FootSkating> measureFootSkating(const Skeleton& skeleton, const Motion& motion,
                                        const FootSkatingOptions& options = {},
+                                       std::vector<std::vector<double>>* contactSpeeds = nullptr,
+                                       ContactMask* contacts = nullptr);
+
+// The same statistics at contact frames given from elsewhere (e.g. where the clips a blend comes from have their
+// feet planted: a blended foot that should stand but floats or slides is then caught). Errors also when the mask
+// does not have one row per foot point and one entry per frame.
+Result<FootSkating> measureFootSlideAt(const Skeleton& skeleton, const Motion& motion, const ContactMask& contacts,
                                        std::vector<std::vector<double>>* contactSpeeds = nullptr);
 
 // Slide statistics of a list of speeds in m/s (reported in cm/s): mean, nearest-rank p95, max.

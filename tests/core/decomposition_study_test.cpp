@@ -89,9 +89,12 @@ TEST_F(DecompositionStudyTest, BlendsBesideOriginals) {
   EXPECT_EQ(st->rows[5].blend, "halfway actors bd / bk");
   EXPECT_EQ(st->rows[5].weights, "actor=bd:0.5,bk:0.5 style=rotateArms repetition=1");
   for (const BlendRow& r : st->rows) {
-    EXPECT_LT(r.slide.meanCmPerS, test::kRealPlantedMeanCmPerS) << r.blend;
     EXPECT_GT(r.slide.samples, 0) << r.blend;
+    EXPECT_GT(r.inheritedContactFrames, 0) << r.blend;
   }
+  EXPECT_LT(st->rows[0].slide.meanCmPerS, test::kRealPlantedMeanCmPerS);
+  EXPECT_EQ(st->rows[0].inheritedContactFrames, st->rows[0].contactFrames);
+  ASSERT_EQ(st->cellContacts.size(), 4u);
   // A quaternion model's interpolations do not flip.
   for (size_t i = 1; i < 6; ++i)
     if (st->rows[i].blend.rfind("extrapolated", 0) != 0) {

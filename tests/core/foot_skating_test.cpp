@@ -66,6 +66,29 @@ TEST(FootSkating, LiftedFootIsNoContact) {
   EXPECT_NEAR(r->pooled.meanCmPerS, 50.0, test::kKnownSlideCmPerS);
 }
 
+TEST(FootSkating, GivenContactsGiveTheSameSlideAsDetected) {
+  const Skeleton s = test::asfLikeSkeleton();
+  Motion m = standing(s, 30, 30.0, 0.5);
+  for (int f = 10; f < 20; ++f) m.values(f, 1) += 0.02 * (f - 9);
+  ContactMask mask;
+  auto a = measureFootSkating(s, m, {}, nullptr, &mask);
+  ASSERT_TRUE(a.ok());
+  ASSERT_EQ(mask.size(), 4u);
+  auto b = measureFootSlideAt(s, m, mask);
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(b->contactFrames, a->contactFrames);
+  EXPECT_EQ(b->pooled.samples, a->pooled.samples);
+  EXPECT_DOUBLE_EQ(b->pooled.meanCmPerS, a->pooled.meanCmPerS);
+  // Every frame declared planted: the lifted frames slide at 50 cm/s too (the lift is vertical only).
+  for (auto& row : mask) std::fill(row.begin(), row.end(), 1);
+  auto c = measureFootSlideAt(s, m, mask);
+  ASSERT_TRUE(c.ok());
+  EXPECT_EQ(c->pooled.samples, 4 * 29);
+  EXPECT_NEAR(c->pooled.meanCmPerS, 50.0, test::kKnownSlideCmPerS);
+  mask.pop_back();
+  EXPECT_FALSE(measureFootSlideAt(s, m, mask).ok());
+}
+
 TEST(FootSkating, BadInputIsAnError) {
   const Skeleton s = test::asfLikeSkeleton();
   EXPECT_FALSE(measureFootSkating(s, standing(s, 1, 30.0, 0.0)).ok());
