@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/dtw_view.h"
+#include "app/input_events.h"
 #include "app/model_job.h"
 #include "app/playback.h"
 #include "app/weights.h"
@@ -18,6 +19,7 @@
 #include "core/morph_model.h"
 #include "core/motion.h"
 #include "core/skeleton.h"
+#include "render/clip_scene.h"
 #include "render/scene.h"
 
 namespace mm::app {
@@ -54,6 +56,8 @@ struct ModelView {
   bool showBlended = true;                     // originals with a non-zero weight product
   int selectedCell = 0;                        // plots, reconstruction error
   render::Trail trail;                         // root path of the synthesized motion
+  render::FlightTrack flight;                  // flight frames of the synthesized motion (when markFlight)
+  long flightFor = -1;                         // the synthesisCount `flight` was computed for
   std::vector<float> frameErrorCm;             // per-frame reconstruction error of selectedCell
   int frameErrorCell = -1;                     // which cell frameErrorCm belongs to
 
@@ -68,8 +72,10 @@ struct ViewOptions {
   float spacing = 0.8f;      // metres between figures side by side
   bool onionSkin = false;
   bool trails = true;        // root trail of the synthetic figure
+  bool markFlight = false;   // violet ring under the synthetic figure's CoM on its flight frames (scene_view.cpp)
   bool framed = false;       // camera framed on the data once
   int viewportX = 0, viewportY = 0, viewportW = 1, viewportH = 1;  // 3D view, GL pixels (origin bottom left)
+  float viewLeft = 0, viewTop = 0, viewWidth = 0, viewHeight = 0;   // the same in window coordinates (top left)
 };
 
 // What the renderer was given in the last frame: which figure, and its pose (tests compare these with FK).
@@ -102,6 +108,9 @@ struct AppState {
   std::string datasetName;
   std::filesystem::path manifestPath;  // "" for the built-in set
   ModelJob job;
+  DtwJob dtwJob;              // the DTW inspector's worker (dtw_view.h)
+  long modelGeneration = 0;   // counts installed models; background results of older ones are dropped
+  long dtwGeneration = 0;     // the model generation the running DTW job was started for
   ModelView view;
   ViewOptions options;
   Playback playback;
@@ -111,7 +120,8 @@ struct AppState {
   std::vector<LoadedClip> clips;
   std::vector<Message> messages;
   std::vector<std::string> pendingScripts;       // --set values applied when the model arrives
-  std::vector<std::filesystem::path> dropQueue;  // filled by the GLFW drop callback, handled each frame
+  InputQueue input;                              // window or scripted events of this frame (gui_input.h)
+  std::vector<std::filesystem::path> dropQueue;  // files dropped (processInput), loaded by handleDrops
   render::Scene scene;                           // rebuilt each frame, storage reused
   std::vector<DrawnFigure> drawn;
   enum class Tab { kMorph, kTruncation, kDtw, kPlots, kFiles };

@@ -31,7 +31,11 @@ void installModel(AppState& state, std::unique_ptr<BuiltModel> built) {
   v.ranksChanged = false;
   v.errorsStale = true;
   state.options.framed = false;
+  ++state.modelGeneration;
+  state.dtwJob.cancel();  // its result belongs to the old model (pollDtwJob drops it)
+  const unsigned dtwTexture = state.dtw.texture;
   state.dtw = DtwView{};
+  state.dtw.texture = dtwTexture;  // the GL texture is reused, not leaked
   state.dtw.cellB = std::min(1, std::max(0, m.cellCount() - 1));
   setClip(state.playback, m.frameCount(), m.fps());
   state.datasetName = man.name;
@@ -52,6 +56,43 @@ void pollModelJob(AppState& state) {
     if (Status st = applyScripts(state, state.pendingScripts); !st) state.error(st.error().what());
     state.pendingScripts.clear();
   }
+}
+
+void pollDtwJob(AppState& state) {
+  DtwView& d = state.dtw;
+  if (auto result = state.dtwJob.take()) {
+    d.pending = false;
+    const bool superseded = d.requested || state.dtwGeneration != state.modelGeneration;
+    if (superseded) {
+      // a newer request follows, or the model changed: nothing to show
+    } else if (result->ok()) {
+      installDtw(d, std::move(result->value()));
+    } else {
+      d.computed = false;
+      d.error = result->error().what();
+      state.error("DTW: " + d.error);
+    }
+  }
+  if (!d.requested) return;
+  const MorphModel* model = state.view.model();
+  if (!model) {
+    d.requested = false;
+    return;
+  }
+  if (state.dtwJob.running()) {
+    state.dtwJob.cancel();  // its result is stale; start the new one once it stops
+    return;
+  }
+  DtwRequest request = makeDtwRequest(d, model->manifest(), state.modelGeneration);
+  if (!state.dtwJob.start("DTW", [request = std::move(request)](const ProgressFn& p, const CancelToken& c) {
+        return computeDtw(request, p, c);
+      })) {
+    return;
+  }
+  d.requested = false;
+  d.pending = true;
+  d.error.clear();
+  state.dtwGeneration = state.modelGeneration;
 }
 
 bool updateModel(AppState& state) {
@@ -98,13 +139,16 @@ bool updateModel(AppState& state) {
 }
 
 std::vector<int> blendedCells(const MorphModel& model, const std::vector<Eigen::VectorXd>& weights) {
+  // Cells are the model's linear indices (mode 0 fastest), as alignedClip and cellSkeleton take them; the
+  // manifest may list its cells in any order.
   const Manifest& man = model.manifest();
   std::vector<std::pair<double, int>> found;
-  for (int c = 0; c < model.cellCount(); ++c) {
-    const auto& at = man.cells[static_cast<size_t>(c)].at;
+  for (const ManifestCell& mc : man.cells) {
+    const long c = man.linearIndex(mc.at);
+    if (c < 0 || c >= model.cellCount()) continue;
     double w = 1.0;
-    for (size_t m = 0; m < weights.size() && m < at.size(); ++m) w *= weights[m][at[m]];
-    if (std::abs(w) > 1e-9) found.emplace_back(-std::abs(w), c);
+    for (size_t m = 0; m < weights.size() && m < mc.at.size(); ++m) w *= weights[m][mc.at[m]];
+    if (std::abs(w) > 1e-9) found.emplace_back(-std::abs(w), static_cast<int>(c));
   }
   std::stable_sort(found.begin(), found.end());
   std::vector<int> out;
@@ -114,14 +158,16 @@ std::vector<int> blendedCells(const MorphModel& model, const std::vector<Eigen::
 
 std::string cellName(const MorphModel& model, int cell) {
   const Manifest& man = model.manifest();
-  if (cell < 0 || cell >= static_cast<int>(man.cells.size())) return "?";
-  std::string out;
-  const auto& at = man.cells[static_cast<size_t>(cell)].at;
-  for (size_t m = 0; m < at.size() && m < man.modes.size(); ++m) {
-    if (!out.empty()) out += " ";
-    out += man.modes[m].labels[static_cast<size_t>(at[m])];
+  for (const ManifestCell& mc : man.cells) {
+    if (man.linearIndex(mc.at) != cell) continue;
+    std::string out;
+    for (size_t m = 0; m < mc.at.size() && m < man.modes.size(); ++m) {
+      if (!out.empty()) out += " ";
+      out += man.modes[m].labels[static_cast<size_t>(mc.at[m])];
+    }
+    return out;
   }
-  return out;
+  return "?";
 }
 
 std::vector<float> frameErrorsCm(const MorphModel& model, int cell) {

@@ -87,11 +87,11 @@ void buildScene(AppState& state, float aspect) {
   const float gap = opt.sideBySide ? opt.spacing : 0.0f;
   DtwView& dtw = state.dtw;
 
-  if (state.activeTab == AppState::Tab::kDtw && dtw.computed && dtw.showInScene && !dtw.path.empty()) {
+  if (state.activeTab == AppState::Tab::kDtw && dtw.computed && dtw.showInScene && !dtw.path.empty() && dtw.a && dtw.b) {
     const size_t k = std::min(dtw.path.size() - 1, static_cast<size_t>(std::max(0.0, dtw.pathPosition)));
-    addFigure(state, used, dtw.a.cell, dtw.a.skeleton, dtw.a.motion, dtw.path[k][0], render::kRed,
+    addFigure(state, used, dtw.a->cell, dtw.a->skeleton, dtw.a->motion, dtw.path[k][0], render::kRed,
               glm::vec3(-0.5f * opt.spacing, 0, 0));
-    addFigure(state, used, dtw.b.cell, dtw.b.skeleton, dtw.b.motion, dtw.path[k][1], render::kBlue,
+    addFigure(state, used, dtw.b->cell, dtw.b->skeleton, dtw.b->motion, dtw.path[k][1], render::kBlue,
               glm::vec3(0.5f * opt.spacing, 0, 0));
   } else if (model && state.view.synthesizedOk) {
     const int frame = state.playback.frame();
@@ -99,6 +99,15 @@ void buildScene(AppState& state, float aspect) {
     if (state.view.showSynthesized) {
       addFigure(state, used, -1, model->skeleton(), state.view.synthesized, frame, render::kYellow, glm::vec3(0.0f));
       ++slot;
+      if (opt.markFlight) {  // flight phases of the synthesized motion, found once per synthesis
+        ModelView& v = state.view;
+        if (v.flightFor != v.synthesisCount) {
+          auto track = render::flightTrack(model->skeleton(), v.synthesized);
+          v.flight = track ? std::move(*track) : render::FlightTrack{};
+          v.flightFor = v.synthesisCount;
+        }
+        render::addFlightMarker(state.scene, v.flight, frame, glm::vec3(0.0f));
+      }
       if (opt.trails && !state.view.trail.points.empty()) state.scene.trails.push_back(state.view.trail);
     }
     if (state.view.showBlended) {

@@ -46,6 +46,10 @@ struct ErrorTableOptions {
 Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& progress = {},
                                      const ErrorTableOptions& options = {});
 
+// The frame x DOF truncation (section "frame+dof") with the smallest error that stores at most `storedNumbers`
+// (core + all factors), or nullptr: the model at PCA's size.
+const ErrorRow* bestAtSize(const ErrorTable& table, long long storedNumbers);
+
 // Markdown (one table per section, like the paper's) and CSV (one line per row).
 std::string errorTableMarkdown(const ErrorTable& table);
 std::string errorTableCsv(const ErrorTable& table);

@@ -42,6 +42,8 @@ inline constexpr double kAsfRoundTripRotation = 1e-12;   // axis matrices (entri
 // absorbs a few anti-aliased edge pixels across Mesa builds).
 inline constexpr int kGoldenChannelThreshold = 24;    // of 255
 inline constexpr double kGoldenDifferingShare = 0.002;  // 0.2 % of the pixels
+inline constexpr double kFlightFootClearanceMetres = 0.05;  // lowest foot tip mid-flight of a hop vs standing
+inline constexpr int kBlendOrderChannel = 2;              // translucent scenes in either order: per-channel match
 
 // BVH (bvh_cross_format_test.cpp): cmu 16_15 AMC vs its MotionBuilder BVH conversion, which filtered the rotation
 // curves (see the test's comment for what was measured). Centimetres, over 29 joints x 471 frames.
@@ -53,6 +55,9 @@ inline constexpr double kCrossFormatMedianCm = 0.3;     // per joint; measured a
 inline constexpr double kDrawnPoseCm = 1e-6;      // drawn synthetic pose vs FK of synthesize(), centimetres
 inline constexpr int kGoldenChannel = 24;         // app screenshot vs golden: per-channel difference counted
 inline constexpr double kGoldenShare = 0.01;      // ... and at most 1 % of the pixels may differ
+// --- app input events (gui2) ---
+inline constexpr double kCameraDegrees = 1e-3;    // scripted orbit vs the expected yaw and pitch (float camera)
+inline constexpr double kCameraMetres = 1e-4;     // scripted pan, zoom and follow vs the expected target/distance
 // --- decompositions and foot skating (decomp) ---
 inline constexpr double kSavedModelCm = 1e-6;          // synthesis of a truncated model before and after save/load
 inline constexpr double kPlantedFootCmPerS = 1e-6;     // a synthetic planted foot slides at 0 cm/s
