@@ -49,6 +49,12 @@ std::vector<double> displacementWeights(const std::vector<double>& mask);
 // Filters every joint's quaternion sequence and every non-rotation channel in place.
 Status filterLeeShin(QuatMotion& clip, const LeeShinOptions& options);
 
+// resample(filterLeeShin(clip), fps) computed without filtering the frames the resampling skips: every
+// displacement is still taken (the mask needs them all), but the filtered pose (exp map, product, renormalisation)
+// only at the source frames the output reads. Gives the same values (for an integer rate ratio such as 120 -> 30,
+// bit for bit: every output frame is a copied source frame). With iterations > 1 it filters everything first.
+Result<QuatMotion> filterLeeShinResampled(QuatMotion clip, const LeeShinOptions& options, double fps);
+
 // Motion -> QuatMotion -> filter -> Motion (angles continued from the input's first frame).
 Result<Motion> filterLeeShin(const Skeleton& skeleton, const Motion& motion, const LeeShinOptions& options);
 

@@ -3,6 +3,15 @@
 namespace mm {
 
 Result<QuatMotion> preprocess(const Skeleton& skeleton, QuatMotion clip, const PreprocessOptions& options) {
+  if (options.filter && options.resample) {
+    // Filter only the frames the resampling keeps, then normalise the (fewer) output frames: the same clip, since
+    // the normalisation is one rigid motion of every frame, decided at frame 0 (copied by the resampling).
+    Result<QuatMotion> r = filterLeeShinResampled(std::move(clip), options.filterOptions, options.fps);
+    if (!r) return r.error();
+    if (options.normalize)
+      if (Status s = normalizeRootAndFacing(skeleton, *r, options.normalizeOptions); !s) return s.error();
+    return r;
+  }
   if (options.filter)
     if (Status s = filterLeeShin(clip, options.filterOptions); !s) return s.error();
   if (options.normalize)

@@ -1,5 +1,7 @@
 // The paper's preprocessing chain (section 4: a) Lee-Shin filter, [b) time alignment: dtw, not here],
-// c) normalisation of root position and heading, d) resampling to 30 Hz), run on one clip in that order.
+// c) normalisation of root position and heading, d) resampling to 30 Hz), run on one clip in that order (with
+// filter and resampling both on, the filter runs only at the kept frames and the normalisation after resampling:
+// the same result, see filterLeeShinResampled).
 // The clip is turned into quaternions once, every chosen step works on that QuatMotion, and the result is
 // turned back into the skeleton's channels once, with angles continued from the input's first frame.
 #pragma once

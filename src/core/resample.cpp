@@ -16,10 +16,25 @@ int resampledFrameCount(int frames, double fpsIn, double fpsOut) {
   return static_cast<int>(std::floor((frames - 1) * fpsOut / fpsIn + kSnap)) + 1;
 }
 
-Result<QuatMotion> resample(const QuatMotion& clip, double fps) {
+ResampleSource resampleSource(int k, int n, double fpsIn, double fpsOut) {
+  const double s = k * fpsIn / fpsOut;
+  int i = static_cast<int>(std::floor(s));
+  double u = s - i;
+  if (u > 1.0 - kSnap) ++i, u = 0.0;
+  if (u < kSnap) u = 0.0;
+  if (i >= n - 1) i = n - 1, u = 0.0;
+  return {i, u};
+}
+
+Status checkResampleRates(const QuatMotion& clip, double fps) {
   if (!(fps > 0.0) || fps > 10000.0)
     return makeError("frame rate must be in (0, 10000] Hz, got " + std::to_string(fps));
   if (!(clip.fps > 0.0)) return makeError("clip '" + clip.name + "' has no positive frame rate");
+  return okStatus();
+}
+
+Result<QuatMotion> resample(const QuatMotion& clip, double fps) {
+  if (Status st = checkResampleRates(clip, fps); !st) return st.error();
   QuatMotion out;
   out.layout = clip.layout;
   out.name = clip.name;
@@ -29,12 +44,7 @@ Result<QuatMotion> resample(const QuatMotion& clip, double fps) {
   out.values.resize(m, clip.values.cols());
   const int nc = clip.layout.channelCount();
   for (int k = 0; k < m; ++k) {
-    const double s = k * clip.fps / fps;
-    int i = static_cast<int>(std::floor(s));
-    double u = s - i;
-    if (u > 1.0 - kSnap) ++i, u = 0.0;
-    if (u < kSnap) u = 0.0;
-    if (i >= n - 1) i = n - 1, u = 0.0;
+    const auto [i, u] = resampleSource(k, n, clip.fps, fps);
     if (u == 0.0) {
       out.values.row(k) = clip.values.row(i);
       continue;

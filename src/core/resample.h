@@ -19,6 +19,17 @@ inline constexpr double kDefaultFps = 30.0;
 // Frames of a clip of `frames` frames at `fpsIn` resampled to `fpsOut`.
 int resampledFrameCount(int frames, double fpsIn, double fpsOut);
 
+// Where output frame k of a clip of `frames` frames at `fpsIn` resampled to `fpsOut` reads: between source frames
+// i and i + 1 at fraction u (u == 0: frame i exactly). Snapped as described above.
+struct ResampleSource {
+  int i = 0;
+  double u = 0.0;
+};
+ResampleSource resampleSource(int k, int frames, double fpsIn, double fpsOut);
+
+// The checks of resample: an empty Status or the error resample gives.
+Status checkResampleRates(const QuatMotion& clip, double fps);
+
 // Fails for fps <= 0 or above 10000, or a non-positive source rate.
 Result<QuatMotion> resample(const QuatMotion& clip, double fps);
 

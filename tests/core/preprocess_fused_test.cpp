@@ -1,0 +1,86 @@
+// The fused filter + resampling (filterLeeShinResampled, used by preprocess) against the steps one by one.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/clip_io.h"
+#include "core/kinematics.h"
+#include "core/lee_shin_filter.h"
+#include "core/normalize.h"
+#include "core/preprocess.h"
+#include "core/quat_motion.h"
+#include "core/resample.h"
+#include "support/test_data.h"
+
+namespace mm {
+namespace {
+
+Clip load(const std::string& amc) {
+  const std::filesystem::path path = test::dataRoot() / amc;
+  auto asf = pairedAsf(path);
+  EXPECT_TRUE(asf.ok()) << amc;
+  auto clip = loadAsfAmc(*asf, path);
+  EXPECT_TRUE(clip.ok()) << (clip.ok() ? "" : clip.error().what());
+  return std::move(*clip);
+}
+
+double maxAbsDifference(const RowMatrix& a, const RowMatrix& b) {
+  EXPECT_EQ(a.rows(), b.rows());
+  EXPECT_EQ(a.cols(), b.cols());
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return 1e300;
+  return (a - b).cwiseAbs().maxCoeff();
+}
+
+const char* const kClips[] = {"hdm05/amc/hopBothLegs1hops/HDM_bd_hopBothLegs1hops_001_120.amc",
+                              "hdm05/amc/grabHighR/HDM_bd_grabHighR_001_120.amc", "cmu/amc/05_01.amc"};
+
+TEST(PreprocessFused, FilterThenResampleBitForBitAt30Hz) {
+  MM_REQUIRE_DATA();
+  for (const char* rel : kClips) {
+    const Clip c = load(rel);
+    auto q = toQuatMotion(c.skeleton, c.motion);
+    ASSERT_TRUE(q.ok());
+    for (int width : {5, 9}) {
+      LeeShinOptions o;
+      o.width = width;
+      QuatMotion steps = *q;
+      ASSERT_TRUE(filterLeeShin(steps, o).ok());
+      auto expected = resample(steps, 30.0);
+      auto fused = filterLeeShinResampled(*q, o, 30.0);
+      ASSERT_TRUE(expected.ok() && fused.ok());
+      EXPECT_EQ(maxAbsDifference(expected->values, fused->values), 0.0) << rel << " width " << width;
+    }
+    // A rate that is not a divisor: slerped frames, equal to rounding.
+    QuatMotion filtered = *q;
+    ASSERT_TRUE(filterLeeShin(filtered, {}).ok());
+    auto expected = resample(filtered, 25.0);
+    auto fused = filterLeeShinResampled(*q, {}, 25.0);
+    ASSERT_TRUE(expected.ok() && fused.ok());
+    EXPECT_LT(maxAbsDifference(expected->values, fused->values), 1e-12) << rel;
+  }
+}
+
+// preprocess (fused, normalising after resampling) gives the clip of filter -> normalise -> resample.
+TEST(PreprocessFused, SameClipAsTheStepsInThePapersOrder) {
+  MM_REQUIRE_DATA();
+  for (const char* rel : kClips) {
+    const Clip c = load(rel);
+    auto q = toQuatMotion(c.skeleton, c.motion);
+    ASSERT_TRUE(q.ok());
+    QuatMotion steps = *q;
+    ASSERT_TRUE(filterLeeShin(steps, {}).ok());
+    ASSERT_TRUE(normalizeRootAndFacing(c.skeleton, steps, {}).ok());
+    auto expected = resample(steps, 30.0);
+    ASSERT_TRUE(expected.ok());
+    auto fused = preprocess(c.skeleton, *q, PreprocessOptions{});
+    ASSERT_TRUE(fused.ok());
+    EXPECT_LT(maxAbsDifference(expected->values, fused->values), 1e-12) << rel;
+    const Motion a = toMotion(*expected), b = toMotion(*fused);
+    EXPECT_LT((jointOrigins(c.skeleton, a) - jointOrigins(c.skeleton, b)).cwiseAbs().maxCoeff(), 1e-10) << rel;
+  }
+}
+
+}  // namespace
+}  // namespace mm
