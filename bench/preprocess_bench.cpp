@@ -1,13 +1,15 @@
 // The preprocessing chain (Lee-Shin filter binomial 5, normalise, resample 120 -> 30 Hz, channels -> quaternions ->
 // channels) over every HDM05 clip, beside parsing the same clips from in-memory AMC text (parseAmc + buildMotion
 // with the already built skeleton), measured in the same run. Counter `frames_per_second` counts input frames.
-// BM_ChainVsParse times both in each iteration and reports chain_over_parse = chain time / parse time (goal < 1);
+// BM_ChainVsParse times both in each iteration and reports chain_over_parse = chain time / parse time (goal < 1),
+// wall-clock and (chain_over_parse_cpu) in CPU time of the thread;
 // with Arg(1) the chain also computes the physics features (physics_features.h, defaults) on the filtered,
 // normalised 120 Hz clip (one extra quaternion -> channel conversion at 120 Hz) before resampling.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -73,6 +75,12 @@ const Corpus& corpus() {
   return c;
 }
 
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double parseAll(const Corpus& c) {
   double sum = 0.0;
   for (size_t i = 0; i < c.amcText.size(); ++i) {
@@ -95,6 +103,19 @@ double chainWithFeatures(const Corpus& c, const mm::PreprocessOptions& o) {
     auto r = mm::resample(*q, o.fps);
     const mm::Motion m30 = mm::toMotion(*r, m120.values.row(0).data());
     sum += m30.values(0, 0) + features->com(0, 1);
+  }
+  return sum;
+}
+
+// The chain as preprocess runs it (filter at the kept frames, resample, normalise), then the physics features of
+// the 30 Hz clip (where the paper's DTW uses them).
+double chainWithFeatures30(const Corpus& c, const mm::PreprocessOptions& o) {
+  double sum = 0.0;
+  for (size_t i = 0; i < c.motions.size(); ++i) {
+    const mm::Skeleton& s = c.skeletons[static_cast<size_t>(c.skeletonOf[i])];
+    auto m30 = mm::preprocess(s, c.motions[i], o);
+    auto features = mm::computePhysicsFeatures(s, *m30);
+    sum += m30->values(0, 0) + features->com(0, 1);
   }
   return sum;
 }
@@ -139,23 +160,32 @@ void BM_ChainVsParse(benchmark::State& state) {
   const Corpus& c = corpus();
   if (c.motions.empty()) return state.SkipWithError("no HDM05 clips found (set MODEMORPH_DATA)");
   const mm::PreprocessOptions o;
-  double parse = 0.0, chain = 0.0;
+  double parse = 0.0, chain = 0.0, parseCpu = 0.0, chainCpu = 0.0;
   using Clock = std::chrono::steady_clock;
   for (auto _ : state) {
     const auto t0 = Clock::now();
+    const double c0 = threadCpuSeconds();
     benchmark::DoNotOptimize(parseAll(c));
     const auto t1 = Clock::now();
-    benchmark::DoNotOptimize(state.range(0) ? chainWithFeatures(c, o) : chainAll(c, o));
+    const double c1 = threadCpuSeconds();
+    benchmark::DoNotOptimize(state.range(0) == 1 ? chainWithFeatures(c, o)
+                             : state.range(0) == 2 ? chainWithFeatures30(c, o)
+                                                   : chainAll(c, o));
     const auto t2 = Clock::now();
+    const double c2 = threadCpuSeconds();
     parse += std::chrono::duration<double>(t1 - t0).count();
     chain += std::chrono::duration<double>(t2 - t1).count();
+    parseCpu += c1 - c0;
+    chainCpu += c2 - c1;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["parse_frames_per_second"] = static_cast<double>(c.frames) * n / parse;
   state.counters["chain_frames_per_second"] = static_cast<double>(c.frames) * n / chain;
-  state.counters["chain_over_parse"] = chain / parse;
+  state.counters["chain_over_parse"] = chain / parse;               // wall-clock
+  state.counters["chain_over_parse_cpu"] = chainCpu / parseCpu;     // CPU time of this thread (the figure to quote)
 }
-BENCHMARK(BM_ChainVsParse)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+// Arg 0: preprocess only; 1: features on the filtered, normalised 120 Hz clip; 2: features on the 30 Hz result.
+BENCHMARK(BM_ChainVsParse)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 

@@ -147,7 +147,11 @@ Result<QuatMotion> filterLeeShinResampled(QuatMotion clip, const LeeShinOptions&
     for (size_t row = 0; row < frames.size(); ++row) {
       const int f = frames[row];
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (int j = -k; j < k; ++j) sum += b[static_cast<size_t>(j + k)] * omega[static_cast<size_t>(reflect(f + j, count))];
+      if (f >= k && f + k <= count) {  // interior: no reflection
+        for (int j = -k; j < k; ++j) sum += b[static_cast<size_t>(j + k)] * omega[static_cast<size_t>(f + j)];
+      } else {
+        for (int j = -k; j < k; ++j) sum += b[static_cast<size_t>(j + k)] * omega[static_cast<size_t>(reflect(f + j, count))];
+      }
       filtered.setQuat(static_cast<int>(row), r, (clip.quat(f, r) * expMap(sum)).normalized());
     }
   }

@@ -54,7 +54,7 @@ void threeDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double
   const int i = l.axis[0], j = l.axis[1], k = l.axis[2];
   const Eigen::Vector3d v = m.col(k);
   const double y = -v[j], x = crossSign(i, j) * v[3 - i - j];
-  const double h = std::hypot(x, y);
+  const double h = std::sqrt(x * x + y * y);  // components of a unit vector: no overflow, hypot's care not needed
   double a, ca, sa;
   if (h < kGimbalLock) {
     a = previous ? previous[l.column[0]] : 0.0;
@@ -65,7 +65,7 @@ void threeDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double
   Eigen::Vector3d w = v;
   rotateBack(i, ca, sa, w);
   const double bs = crossSign(j, k) * w[3 - j - k], bc = w[k];
-  const double b = std::atan2(bs, bc), bn = std::hypot(bs, bc);
+  const double b = std::atan2(bs, bc), bn = std::sqrt(bs * bs + bc * bc);
   const int p = (k + 1) % 3, pq = (k + 2) % 3;
   Eigen::Vector3d e = m.col(p);
   rotateBack(i, ca, sa, e);
@@ -146,9 +146,19 @@ Result<RotationLayout> rotationLayout(const Skeleton& skeleton, int joint) {
 }
 
 Eigen::Quaterniond eulerToQuaternion(const RotationLayout& l, const double* frame) {
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-  for (int s = 0; s < l.count; ++s)
-    q = q * axisQuaternion(l.axis[static_cast<size_t>(s)], frame[l.column[static_cast<size_t>(s)]]);
+  if (l.count == 0) return Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond q = axisQuaternion(l.axis[0], frame[l.column[0]]);
+  for (int s = 1; s < l.count; ++s) {
+    // q <- q * (c, sn e_k): the product with an axis quaternion, its zero terms left out.
+    const int k = l.axis[static_cast<size_t>(s)], p = (k + 1) % 3, r = (k + 2) % 3;
+    double sn, c;
+    sinCos(0.5 * frame[l.column[static_cast<size_t>(s)]], sn, c);
+    const double w = q.w(), vk = q.vec()[k], vp = q.vec()[p], vr = q.vec()[r];
+    q.w() = w * c - sn * vk;
+    q.vec()[k] = vk * c + sn * w;
+    q.vec()[p] = vp * c + sn * vr;
+    q.vec()[r] = vr * c - sn * vp;
+  }
   return q;
 }
 
@@ -185,8 +195,11 @@ Eigen::Quaterniond expMap(const Eigen::Vector3d& v) {
   const double t2 = v.squaredNorm();
   if (t2 < 0.01) {
     // |v| < 0.1: Taylor series of cos t and sin(t)/t to t^12 (remainder < 1e-21).
-    const double c = 1 - t2 / 2 * (1 - t2 / 12 * (1 - t2 / 30 * (1 - t2 / 56 * (1 - t2 / 90 * (1 - t2 / 132)))));
-    const double sc = 1 - t2 / 6 * (1 - t2 / 20 * (1 - t2 / 42 * (1 - t2 / 72 * (1 - t2 / 110 * (1 - t2 / 156)))));
+    // (Products with the reciprocals rather than divisions: the same series to rounding, several times cheaper.)
+    const double c = 1 - t2 * (1.0 / 2) * (1 - t2 * (1.0 / 12) * (1 - t2 * (1.0 / 30) * (1 - t2 * (1.0 / 56) *
+                     (1 - t2 * (1.0 / 90) * (1 - t2 * (1.0 / 132))))));
+    const double sc = 1 - t2 * (1.0 / 6) * (1 - t2 * (1.0 / 20) * (1 - t2 * (1.0 / 42) * (1 - t2 * (1.0 / 72) *
+                      (1 - t2 * (1.0 / 110) * (1 - t2 * (1.0 / 156))))));
     return Eigen::Quaterniond(c, sc * v.x(), sc * v.y(), sc * v.z());
   }
   const double t = std::sqrt(t2);
@@ -206,6 +219,9 @@ double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return 2.0 * logMap(a.conjugate() * b).norm();
 }
 
-double unwrapNear(double x, double reference) { return x + kTwoPi * std::round((reference - x) / kTwoPi); }
+double unwrapNear(double x, double reference) {
+  constexpr double kInvTwoPi = 1.0 / kTwoPi;  // a product, not a division: it only picks the multiple of 2 pi
+  return x + kTwoPi * std::round((reference - x) * kInvTwoPi);
+}
 
 }  // namespace mm
