@@ -87,7 +87,7 @@ void computePose(const Skeleton& skeleton, const double* frame, Pose& pose) {
       pose.origin[i] = pose.origin[p] + pose.rotation[p] * local;
     }
     const double l = channelLength(skeleton, ji, frame);
-    pose.tip[i] = pose.origin[i] + pose.rotation[i] * (j.tip + unitOrZero(j.tip) * l);
+    pose.tip[i] = pose.origin[i] + pose.rotation[i] * (l != 0.0 ? Eigen::Vector3d(j.tip + unitOrZero(j.tip) * l) : j.tip);
   }
 }
 
