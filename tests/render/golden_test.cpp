@@ -6,6 +6,7 @@
 // README screenshots (960x540):       MODEMORPH_DOCS_DIR=docs/images build/tests/render_tests --gtest_filter=GoldenDocs*
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
@@ -153,6 +154,18 @@ TEST(GoldenDocs, WriteReadmeScreenshots) {
   ASSERT_TRUE(writePng(fs::path(dir) / "render_overlaid.png", (*big)->image()).ok());
   ASSERT_TRUE((*big)->render(golden::onionScene(walk(), frames[0], aspect)).ok());
   ASSERT_TRUE(writePng(fs::path(dir) / "render_onion.png", (*big)->image()).ok());
+  // A hop mid-flight with its flight ring (render --mark flight).
+  auto hop = loadAsfAmc(test::dataRoot() / "hdm05/asf/HDM_bd.asf",
+                        test::dataRoot() / "hdm05/amc/hopBothLegs1hops/HDM_bd_hopBothLegs1hops_001_120.amc");
+  ASSERT_TRUE(hop.ok()) << hop.error().what();
+  auto track = flightTrack(hop->skeleton, hop->motion);
+  ASSERT_TRUE(track.ok()) << track.error().what();
+  const int flying = static_cast<int>(std::find(track->flags.begin(), track->flags.end(), 1) - track->flags.begin()) + 15;
+  ClipSceneOptions o;
+  o.flight = &*track;
+  Scene flight = golden::singleScene(*hop, flying, aspect, o);
+  ASSERT_TRUE((*big)->render(flight).ok());
+  ASSERT_TRUE(writePng(fs::path(dir) / "render_flight.png", (*big)->image()).ok());
 }
 
 }  // namespace
