@@ -24,6 +24,7 @@ struct ManifestArgs {
   std::string dataRoot;
   std::string output;
   bool force = false;
+  bool allowMissing = false;
 };
 
 int runManifest(const ManifestArgs& a) {
@@ -45,6 +46,7 @@ int runManifest(const ManifestArgs& a) {
   req.alignment = a.alignment == "linear" ? AlignmentMethod::kLinear
                   : a.alignment == "none" ? AlignmentMethod::kNone
                                           : AlignmentMethod::kDtw;
+  req.allowMissing = a.allowMissing;
   auto m = manifestFromIndex(*index, req);
   if (!m) {
     std::fprintf(stderr, "modemorph manifest: %s\n", m.error().what().c_str());
@@ -62,8 +64,10 @@ int runManifest(const ManifestArgs& a) {
     std::fprintf(stderr, "modemorph manifest: %s\n", s.error().what().c_str());
     return kExitWriteFailed;
   }
-  std::printf("wrote %s: %zu cells (%zu actors x %zu styles x %zu repetitions)\n", a.output.c_str(), m->cells.size(),
+  std::printf("wrote %s: %zu cells (%zu actors x %zu styles x %zu repetitions)", a.output.c_str(), m->cells.size(),
               m->modes[0].labels.size(), m->modes[1].labels.size(), m->modes[2].labels.size());
+  if (m->missingCellCount() > 0) std::printf(", %zu of them empty (estimated by the model)", m->missingCellCount());
+  std::printf("\n");
   return kExitOk;
 }
 
@@ -92,6 +96,9 @@ void addManifestCommand(CLI::App& app, CommandContext& ctx) {
   c->add_option("--data", args->dataRoot, "Data root (default: $MODEMORPH_DATA or ../shared/mocap)");
   c->add_option("-o,--output", args->output, "Output .toml (default: standard output)");
   c->add_flag("--force", args->force, "Allow replacing an input file");
+  c->add_flag("--allow-missing", args->allowMissing,
+              "Actors with fewer takes than asked get empty cells (estimated by tensor completion) instead of an "
+              "error; with --repetitions 0, as many repetitions as the actor with the most takes has");
   c->callback([args, &ctx] { ctx.exitCode = runManifest(*args); });
 }
 

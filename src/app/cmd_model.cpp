@@ -52,8 +52,14 @@ int runBuild(const BuildArgs& a) {
   auto model = buildMorphModel(*m, terminalProgress("building"));
   if (!model) return fail("build", model.error());
   printSummary(*model);
+  if (const CompletionReport& c = model->completion(); c.missingCells > 0) {
+    std::printf("%d missing cells estimated by low-rank completion (ranks", c.missingCells);
+    for (int r : c.ranks) std::printf(" %d", r);
+    std::printf("): %d iterations%s, last change %.2g, residual on observed entries %.3g\n", c.iterations,
+                c.converged ? "" : " (iteration cap reached)", c.lastChange, c.residual);
+  }
   const ModelErrors e = model->errors();
-  std::printf("full-rank reconstruction: E = %.3g degrees, mean %.3g cm, max %.3g cm\n", e.meanDegrees, e.meanCm, e.maxCm);
+  std::printf("full-rank reconstruction (observed cells): E = %.3g degrees, mean %.3g cm, max %.3g cm\n", e.meanDegrees, e.meanCm, e.maxCm);
   WriteOptions w;
   w.force = a.force;
   w.inputs = {a.manifest};

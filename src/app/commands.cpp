@@ -12,6 +12,8 @@ void addCommands(CLI::App& app, CommandContext& ctx) {
   addRenderCommand(app, ctx);
   addConvertCommand(app, ctx);
   addPreprocessCommand(app, ctx);
+  // --- sparse data sets ---
+  addHoldoutCommand(app, ctx);
 #ifdef MODEMORPH_HAS_GUI
   addGuiCommand(app, ctx);
 #endif

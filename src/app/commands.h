@@ -23,6 +23,8 @@ void addInfoCommand(CLI::App& app, CommandContext& ctx);  // modemorph info
 void addRenderCommand(CLI::App& app, CommandContext& ctx);
 void addConvertCommand(CLI::App& app, CommandContext& ctx);  // cmd_convert.cpp
 void addPreprocessCommand(CLI::App& app, CommandContext& ctx);
+// --- sparse data sets ---
+void addHoldoutCommand(CLI::App& app, CommandContext& ctx);  // cmd_holdout.cpp
 #ifdef MODEMORPH_HAS_GUI
 void addGuiCommand(CLI::App& app, CommandContext& ctx);
 // The app on the default data set (`modemorph` without a command).

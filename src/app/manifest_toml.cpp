@@ -157,6 +157,22 @@ Result<Manifest> parseManifest(std::string_view text, const std::string& fileNam
   } else {
     m.reference.assign(m.modes.size(), 0);
   }
+  if (const toml::node* cn = doc.get("completion")) {
+    const toml::table* c = cn->as_table();
+    if (!c) return r.at(*cn, "completion: expected a table ([completion] ranks = [...], tolerance, max_iterations)");
+    if (const toml::node* rn = c->get("ranks")) {
+      const toml::array* a = rn->as_array();
+      if (!a) return r.at(*rn, "completion.ranks: expected an array of integers");
+      for (const toml::node& e : *a) {
+        if (!e.is_integer() || e.as_integer()->get() < 1 || e.as_integer()->get() > 1000000)
+          return r.at(e, "completion.ranks: expected integers of at least 1");
+        m.completion.ranks.push_back(static_cast<int>(e.as_integer()->get()));
+      }
+    }
+    MM_TRY(r.get(*c, "tolerance", m.completion.tolerance, "a number"));
+    MM_TRY(r.get(*c, "max_iterations", m.completion.maxIterations, "an integer"));
+    MM_TRY(r.get(*c, "center", m.completion.center, "true or false"));
+  }
   const toml::node* cells = doc.get("cell");
   if (!cells || !cells->is_array_of_tables()) return r.top("expected [[cell]] tables (at = [...], motion = \"...\")");
   for (const toml::node& cn : *cells->as_array()) {
@@ -171,7 +187,11 @@ Result<Manifest> parseManifest(std::string_view text, const std::string& fileNam
     std::string motion, skeleton;
     MM_TRY(r.get(t, "motion", motion, "a path"));
     MM_TRY(r.get(t, "skeleton", skeleton, "a path"));
-    if (motion.empty()) return r.at(cn, "cell: expected motion = \"path/to/clip.amc\"");
+    MM_TRY(r.get(t, "missing", c.missing, "true or false"));
+    if (c.missing && !motion.empty())
+      return r.at(cn, "cell: a cell with missing = true names no motion (the model estimates it)");
+    if (!c.missing && motion.empty())
+      return r.at(cn, "cell: expected motion = \"path/to/clip.amc\" (or missing = true for an empty cell)");
     c.motion = motion;
     c.skeleton = skeleton;
     m.cells.push_back(std::move(c));
@@ -222,8 +242,20 @@ std::string writeManifest(const Manifest& m) {
                   {"filter_width", m.preprocess.filterWidth},
                   {"normalize", m.preprocess.normalize}};
   out << "\n[preprocess]\n" << pre << "\n";
+  const CompletionSettings defaults;
+  if (!m.completion.ranks.empty() || m.completion.tolerance != defaults.tolerance ||
+      m.completion.maxIterations != defaults.maxIterations || m.completion.center != defaults.center) {
+    toml::array ranks;
+    for (int x : m.completion.ranks) ranks.push_back(x);
+    toml::table c{{"tolerance", m.completion.tolerance}, {"max_iterations", m.completion.maxIterations}};
+    if (!ranks.empty()) c.insert("ranks", ranks);
+    if (m.completion.center) c.insert("center", true);
+    out << "\n[completion]\n" << c << "\n";
+  }
   for (const ManifestCell& c : m.cells) {
-    toml::table t{{"at", labelArray(m, c.at)}, {"motion", c.motion.generic_string()}};
+    toml::table t{{"at", labelArray(m, c.at)}};
+    if (c.missing) t.insert("missing", true);
+    else t.insert("motion", c.motion.generic_string());
     if (!c.skeleton.empty()) t.insert("skeleton", c.skeleton.generic_string());
     out << "\n[[cell]]\n" << t << "\n";
   }

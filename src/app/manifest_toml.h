@@ -12,6 +12,10 @@
 //   [alignment]  method = "dtw"  features = "com_acc,feet_acc:2,hands_acc"  algorithm = "imdtw"  radius = 8  window = 4
 //   [preprocess] filter = true  filter_width = 5  normalize = true
 //   [[cell]]  at = ["bd", "grabHighR", "1"]  motion = "hdm05/amc/..."  skeleton = "hdm05/asf/HDM_bd.asf"
+// Sparse data sets: a combination of labels with no [[cell]], or [[cell]] at = [...] missing = true, is an empty
+// cell that the model estimates by low-rank completion, tuned by (all optional)
+//   [completion] ranks = [4, 2, 3]  tolerance = 1e-5  max_iterations = 500  center = false
+// (ranks: one per natural mode, or frames, dofs and then one per natural mode; default: core/morph_completion.h).
 #pragma once
 
 #include <filesystem>

@@ -51,7 +51,8 @@ Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& 
   t.dataSet = d.manifest.name;
   t.frames = d.frames;
   t.dofs = d.codec->width();
-  t.cells = static_cast<int>(d.aligned.size());
+  t.cells = 0;  // observed cells: estimated ones have no original to compare with
+  for (int c = 0; c < static_cast<int>(d.aligned.size()); ++c) t.cells += isEstimated(d, c) ? 0 : 1;
   auto report = [&](double f, const std::string& s) { if (progress) progress(f, s); };
 
   for (Arrangement arr : {Arrangement::kData, Arrangement::kFrameDof}) {
@@ -96,7 +97,8 @@ Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& 
     if (!p) return p.error();
     const Eigen::MatrixXd rec = reconstructPca(*p);  // rows: frame + frames * cell
     ModelErrors total;
-    for (int c = 0; c < t.cells; ++c) {
+    for (int c = 0; c < static_cast<int>(d.aligned.size()); ++c) {
+      if (isEstimated(d, c)) continue;
       const ModelErrors e = clipErrors(d, c, rec.middleRows(static_cast<Eigen::Index>(c) * d.frames, d.frames));
       total.meanDegrees += e.meanDegrees / t.cells;
       total.meanCm += e.meanCm / t.cells;

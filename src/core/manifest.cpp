@@ -1,5 +1,6 @@
 #include "core/manifest.h"
 
+#include <algorithm>
 #include <set>
 
 namespace mm {
@@ -37,6 +38,30 @@ std::filesystem::path Manifest::resolve(const std::filesystem::path& p) const {
   return dataRoot / p;
 }
 
+std::vector<int> Manifest::cellLabels(size_t linear) const {
+  std::vector<int> at(modes.size());
+  for (size_t k = 0; k < modes.size(); ++k) {
+    const size_t n = std::max<size_t>(1, modes[k].labels.size());
+    at[k] = static_cast<int>(linear % n);
+    linear /= n;
+  }
+  return at;
+}
+
+std::vector<bool> Manifest::observedCells() const {
+  std::vector<bool> observed(cellCount(), false);
+  for (const ManifestCell& c : cells) {
+    const long i = linearIndex(c.at);
+    if (i >= 0 && !c.missing) observed[static_cast<size_t>(i)] = true;
+  }
+  return observed;
+}
+
+size_t Manifest::missingCellCount() const {
+  const std::vector<bool> o = observedCells();
+  return static_cast<size_t>(std::count(o.begin(), o.end(), false));
+}
+
 Status Manifest::validate() const {
   const std::string f = file.string();
   if (modes.empty()) return makeError(f, 0, 0, "no natural modes: expected [[mode]] tables with a name and labels");
@@ -59,19 +84,36 @@ Status Manifest::validate() const {
     if (i < 0) return makeError(f, c.line, 0, "cell labels do not match the modes");
     if (filled[static_cast<size_t>(i)]++)
       return makeError(f, c.line, 0, "cell (" + describe(c.at) + ") is filled twice");
-    if (c.motion.empty()) return makeError(f, c.line, 0, "cell (" + describe(c.at) + ") has no motion file");
-  }
-  for (size_t i = 0; i < n; ++i) {
-    if (filled[i]) continue;
-    std::vector<int> at(modes.size());
-    size_t r = i;
-    for (size_t k = 0; k < modes.size(); ++k) {
-      at[k] = static_cast<int>(r % modes[k].labels.size());
-      r /= modes[k].labels.size();
-    }
-    return makeError(f, 0, 0, "cell (" + describe(at) + ") is empty: every combination of labels needs a clip");
+    if (c.missing && !c.motion.empty())
+      return makeError(f, c.line, 0, "cell (" + describe(c.at) + ") is marked missing but names a motion file");
+    if (!c.missing && c.motion.empty()) return makeError(f, c.line, 0, "cell (" + describe(c.at) + ") has no motion file");
   }
   if (linearIndex(reference) < 0) return makeError(f, 0, 0, "the reference cell does not name a label of every mode");
+  const std::vector<bool> observed = observedCells();
+  if (!observed[static_cast<size_t>(linearIndex(reference))])
+    return makeError(f, 0, 0, "the reference cell (" + describe(reference) + ") is missing: the reference needs a clip");
+  for (size_t k = 0; k < modes.size(); ++k) {
+    std::vector<int> seen(modes[k].labels.size(), 0);
+    for (size_t i = 0; i < n; ++i)
+      if (observed[i]) seen[static_cast<size_t>(cellLabels(i)[k])] = 1;
+    for (size_t l = 0; l < seen.size(); ++l)
+      if (!seen[l])
+        return makeError(f, 0, 0, "label '" + modes[k].labels[l] + "' of mode '" + modes[k].name +
+                                      "' has no observed cell: every label needs at least one clip");
+  }
+  if (!completion.ranks.empty()) {
+    const size_t want = completion.ranks.size();
+    if (want != modes.size() && want != modes.size() + 2)
+      return makeError(f, 0, 0, "completion.ranks: expected " + std::to_string(modes.size()) +
+                                    " ranks (one per natural mode) or " + std::to_string(modes.size() + 2) +
+                                    " (frames, dofs, then the natural modes)");
+    for (int r : completion.ranks)
+      if (r < 1) return makeError(f, 0, 0, "completion.ranks: every rank must be at least 1");
+  }
+  if (!(completion.tolerance > 0.0 && completion.tolerance < 1.0))
+    return makeError(f, 0, 0, "completion.tolerance must be in (0, 1)");
+  if (completion.maxIterations < 1 || completion.maxIterations > 100000)
+    return makeError(f, 0, 0, "completion.max_iterations must be in 1..100000");
   if (!(fps > 0.0 && fps <= 1000.0)) return makeError(f, 0, 0, "fps must be in (0, 1000]");
   if (!(sourceFps > 0.0 && sourceFps <= 10000.0)) return makeError(f, 0, 0, "source_fps must be in (0, 10000]");
   if (!(bodyMass > 0.0 && bodyMass < 1000.0)) return makeError(f, 0, 0, "body_mass must be in (0, 1000) kg");

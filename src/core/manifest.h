@@ -25,6 +25,17 @@ struct ManifestCell {
   std::filesystem::path motion;      // AMC or BVH, relative to the data root unless absolute
   std::filesystem::path skeleton;    // ASF (empty for BVH)
   int line = 0;                      // where the cell was declared (for messages)
+  bool missing = false;              // declared empty (`missing = true`): no clip, estimated by completion
+};
+
+// Low-rank completion of missing cells (core/tensor_completion.h, core/morph_completion.h).
+struct CompletionSettings {
+  // Ranks of the completion's Tucker model: one per natural mode (the technical frame and DOF modes keep full
+  // rank), or frames, dofs and then one per natural mode. Empty: defaultCompletionRanks().
+  std::vector<int> ranks;
+  double tolerance = 1e-5;   // stop when the relative change of the imputed entries falls below this
+  int maxIterations = 500;   // ... or after this many fill-decompose-refill rounds
+  bool center = false;       // decompose the deviations from the mean visible cell (the mean is kept exactly)
 };
 
 struct AlignmentOptions {
@@ -56,6 +67,7 @@ struct Manifest {
   double bodyMass = 75.0;
   AlignmentOptions alignment;
   PreprocessSettings preprocess;
+  CompletionSettings completion;   // used only when some cells are missing
 
   // Number of cells the natural modes span (product of label counts).
   size_t cellCount() const;
@@ -64,7 +76,13 @@ struct Manifest {
   // "actor=bd, style=grabHighR, repetition=1".
   std::string describe(const std::vector<int>& at) const;
   std::filesystem::path resolve(const std::filesystem::path& p) const;
-  // Checks labels, cell coverage (every cell filled once), the reference, option ranges.
+  // Per linear cell: true when a clip fills it (cells not listed, or listed with `missing = true`, are missing).
+  std::vector<bool> observedCells() const;
+  size_t missingCellCount() const;
+  // Label indices of a linear cell index (inverse of linearIndex).
+  std::vector<int> cellLabels(size_t linear) const;
+  // Checks labels, cells (none filled twice, every clip named), the reference (must be observed), that every label
+  // of every mode has at least one observed cell, option ranges.
   Status validate() const;
 };
 

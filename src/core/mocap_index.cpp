@@ -116,10 +116,12 @@ Result<Manifest> manifestFromIndex(const MocapIndex& index, const ManifestReques
       const size_t have = it == bySubject.end() || it->second.size() <= s ? 0 : it->second[s].size();
       if (have == 0)
         return makeError("subject " + subj + " has no clip of style " + req.styles[s] + " in " + req.database);
-      if (req.repetitions > 0 && have < static_cast<size_t>(req.repetitions))
+      if (req.repetitions > 0 && have < static_cast<size_t>(req.repetitions) && !req.allowMissing)
         return makeError("subject " + subj + " has only " + std::to_string(have) + " takes of " + req.styles[s] +
                          ", fewer than the " + std::to_string(req.repetitions) + " repetitions asked for");
-      if (req.repetitions == 0) reps = reps == 0 ? static_cast<int>(have) : std::min(reps, static_cast<int>(have));
+      if (req.repetitions == 0)
+        reps = reps == 0 ? static_cast<int>(have)
+                         : req.allowMissing ? std::max(reps, static_cast<int>(have)) : std::min(reps, static_cast<int>(have));
     }
   }
   Manifest m;
@@ -139,6 +141,11 @@ Result<Manifest> manifestFromIndex(const MocapIndex& index, const ManifestReques
       for (int k = 0; k < reps; ++k) {
         ManifestCell c;
         c.at = {static_cast<int>(a), static_cast<int>(s), k};
+        if (static_cast<size_t>(k) >= clips.size()) {  // allowMissing: an empty cell
+          c.missing = true;
+          m.cells.push_back(std::move(c));
+          continue;
+        }
         c.motion = clips[static_cast<size_t>(k)]->file;
         c.skeleton = clips[static_cast<size_t>(k)]->skeletonFile();
         m.cells.push_back(std::move(c));

@@ -45,9 +45,12 @@ struct ManifestRequest {
   Representation representation = Representation::kEuler;
   Arrangement arrangement = Arrangement::kFrameDof;
   AlignmentMethod alignment = AlignmentMethod::kDtw;
+  // Sparse data sets: a subject with fewer takes of a style than `repetitions` gets empty cells (`missing = true`,
+  // estimated by the model) instead of an error; with repetitions == 0, the most takes any subject has.
+  bool allowMissing = false;
 };
 
-// Builds a complete manifest (actor x style x repetition) or says which cell cannot be filled.
+// Builds a manifest (actor x style x repetition; complete unless allowMissing) or says which cell cannot be filled.
 Result<Manifest> manifestFromIndex(const MocapIndex& index, const ManifestRequest& request);
 
 }  // namespace mm

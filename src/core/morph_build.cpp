@@ -4,6 +4,7 @@
 #include "core/clip_io.h"
 #include "core/feature_distance.h"
 #include "core/imdtw.h"
+#include "core/morph_completion.h"
 #include "core/morph_model.h"
 #include "core/morph_model_data.h"
 #include "core/preprocess.h"
@@ -79,6 +80,7 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
   auto report = [&](double f, const std::string& what) { if (progress) progress(f, what); };
   auto cancelled = [&] { return cancel && (*cancel)(); };
   const size_t cells = manifest.cellCount();
+  const std::vector<bool> observed = manifest.observedCells();  // missing cells are estimated by completion
 
   MorphModel model;
   MorphModelData& d = model.data();
@@ -96,9 +98,12 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
   // 1. Load and preprocess every cell (in linear cell order).
   std::vector<Clip> clips(cells);
   std::vector<const ManifestCell*> byIndex(cells, nullptr);
-  for (const ManifestCell& c : manifest.cells) byIndex[static_cast<size_t>(manifest.linearIndex(c.at))] = &c;
+  for (const ManifestCell& c : manifest.cells)
+    if (!c.missing) byIndex[static_cast<size_t>(manifest.linearIndex(c.at))] = &c;
+  int firstObserved = -1;
   for (size_t i = 0; i < cells; ++i) {
     if (cancelled()) return makeError("model build cancelled");
+    if (!observed[i]) continue;
     const ManifestCell& c = *byIndex[i];
     report(0.45 * static_cast<double>(i) / static_cast<double>(cells), "loading " + c.motion.filename().string());
     auto clip = loadCell(manifest, c);
@@ -107,7 +112,9 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
     if (!p) return cellError(manifest, c, "preprocess: " + p.error().what());
     clip->motion = std::move(*p);
     clips[i] = std::move(*clip);
-    if (i > 0 && !sameChannelLayout(clips[0].skeleton, clips[i].skeleton))
+    if (firstObserved < 0) firstObserved = static_cast<int>(i);
+    if (static_cast<int>(i) != firstObserved &&
+        !sameChannelLayout(clips[static_cast<size_t>(firstObserved)].skeleton, clips[i].skeleton))
       return cellError(manifest, c, "its skeleton has other joints or channels than the first cell's; "
                                     "every clip of a data set needs the same channel layout");
   }
@@ -133,6 +140,7 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
   d.aligned.resize(cells);
   for (size_t i = 0; i < cells; ++i) {
     if (cancelled()) return makeError("model build cancelled");
+    if (!observed[i]) continue;
     report(0.45 + 0.4 * static_cast<double>(i) / static_cast<double>(cells),
            "aligning " + byIndex[i]->motion.filename().string());
     if (static_cast<int>(i) == d.referenceCell) {
@@ -148,7 +156,7 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
   // time), so that the tensor does not average 360-degree wraps or the two Euler solutions of a joint across clips
   // (an upside-down root halfway between two clips otherwise).
   for (size_t i = 0; i < cells; ++i) {
-    if (static_cast<int>(i) == d.referenceCell) continue;
+    if (static_cast<int>(i) == d.referenceCell || !observed[i]) continue;
     auto q = toQuatMotion(clips[i].skeleton, d.aligned[i]);
     if (!q) return cellError(manifest, *byIndex[i], q.error().what());
     Motion m = toMotion(*q, d.seed.data());
@@ -167,20 +175,42 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
   d.data = Tensor(dims);
   Eigen::VectorXd hemisphere;
   for (size_t i = 0; i < cells; ++i) {
-    const Eigen::VectorXd* hemi = i == 0 ? nullptr : &hemisphere;
-    auto block = d.codec->encode(d.aligned[i], hemi);
+    d.cellAt.push_back(manifest.cellLabels(i));
+    if (!observed[i]) {  // filled below by completion; shown on the reference's skeleton
+      d.skeletons.push_back(ref.skeleton);
+      continue;
+    }
+    const bool first = static_cast<int>(i) == firstObserved;
+    auto block = d.codec->encode(d.aligned[i], first ? nullptr : &hemisphere);
     if (!block) return cellError(manifest, *byIndex[i], block.error().what());
-    if (i == 0) hemisphere = block->row(0).transpose();
+    if (first) hemisphere = block->row(0).transpose();
     if (!block->allFinite()) return cellError(manifest, *byIndex[i], "non-finite values after alignment");
     std::copy(block->data(), block->data() + block->size(),
               d.data.data() + static_cast<Eigen::Index>(i) * d.frames * dofs);
     d.skeletons.push_back(clips[i].skeleton);
-    d.cellAt.push_back(byIndex[i]->at);
+  }
+  // 3b. Sparse data sets: missing cells by low-rank completion, decoded as their "aligned clips".
+  d.estimated.assign(cells, false);
+  if (manifest.missingCellCount() > 0) {
+    report(0.85, "completing " + std::to_string(manifest.missingCellCount()) + " missing cells");
+    ProgressFn inner;
+    if (progress) inner = [&](double f, const std::string& what) { report(0.85 + 0.1 * f, what); };
+    auto done = completeMissingCells(d.data, manifest, observed, manifest.completion, inner);
+    if (!done) return makeError(manifest.file.string(), 0, 0, done.error().message);
+    d.completion = std::move(*done);
+    for (size_t i = 0; i < cells; ++i) {
+      if (observed[i]) continue;
+      d.estimated[i] = true;
+      const Eigen::Map<const Eigen::MatrixXd> block(d.data.data() + static_cast<Eigen::Index>(i) * d.frames * dofs,
+                                                    d.frames, dofs);
+      d.aligned[i] = d.codec->decode(block, d.fps, d.seed.data());
+      d.aligned[i].name = "estimated (" + manifest.describe(d.cellAt[i]) + ")";
+    }
   }
   // The quaternion hemisphere of each clip follows cell 0; re-decode the aligned clips so that originals and
   // reconstructions share their Euler branch (the tensor holds exactly these values).
   // 4. Lossless N-mode SVD in the manifest's arrangement.
-  report(0.85, "N-mode SVD");
+  report(0.95, "N-mode SVD");
   if (cancelled()) return makeError("model build cancelled");
   const Tensor x = d.arranged(manifest.arrangement);
   HosvdOptions h;

@@ -1,7 +1,10 @@
 // MorphModel::save / load: the model file of model_file.h with a metadata text that holds what synthesis needs:
 //   modemorph-morph 1 | name= | representation= | arrangement= | fps= | frames= | reference= | seed= |
-//   asf-bytes=N followed by the reference skeleton as ASF text.
+//   [estimated=linear cell indices] | asf-bytes=N followed by the reference skeleton as ASF text.
+// Version 2 (sparse data sets) adds the `estimated=` line (the cells filled by completion, may be empty); version 1
+// files (no such line, every cell observed) still load.
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -15,7 +18,8 @@ namespace mm {
 
 namespace {
 
-constexpr const char* kMagicLine = "modemorph-morph 1";
+constexpr const char* kMagicLine = "modemorph-morph 2";
+constexpr const char* kMagicLineV1 = "modemorph-morph 1";
 
 std::string formatDoubles(const Eigen::VectorXd& v) {
   std::string s;
@@ -69,7 +73,14 @@ Status MorphModel::save(const std::filesystem::path& path, const WriteOptions& o
        << "\narrangement=" << toString(d.manifest.arrangement) << "\nfps=" << formatDoubles(Eigen::VectorXd::Constant(1, d.fps))
        << "\nframes=" << d.frames << "\nreference=";
   for (size_t k = 0; k < d.manifest.reference.size(); ++k) meta << (k ? " " : "") << d.manifest.reference[k];
-  meta << "\nseed=" << formatDoubles(d.seed) << "\nasf-bytes=" << asf->size() << "\n" << *asf;
+  meta << "\nseed=" << formatDoubles(d.seed) << "\nestimated=";
+  bool firstEstimated = true;
+  for (size_t i = 0; i < d.estimated.size(); ++i)
+    if (d.estimated[i]) {
+      meta << (firstEstimated ? "" : " ") << i;
+      firstEstimated = false;
+    }
+  meta << "\nasf-bytes=" << asf->size() << "\n" << *asf;
   s.metadata = meta.str();
   return saveModelFile(path, s, options);
 }
@@ -85,13 +96,14 @@ Result<MorphModel> MorphModel::load(const std::filesystem::path& path) {
   size_t pos = 0;
   int line = 0;
   std::string asfText;
+  std::vector<double> estimated;
   while (pos < meta.size()) {
     const size_t nl = meta.find('\n', pos);
     const std::string l = meta.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
     pos = nl == std::string::npos ? meta.size() : nl + 1;
     ++line;
     if (line == 1) {
-      if (l != kMagicLine) return bad(line, "expected '" + std::string(kMagicLine) + "': not a modemorph morph model");
+      if (l != kMagicLine && l != kMagicLineV1) return bad(line, "expected '" + std::string(kMagicLine) + "': not a modemorph morph model");
       continue;
     }
     const size_t eq = l.find('=');
@@ -101,7 +113,9 @@ Result<MorphModel> MorphModel::load(const std::filesystem::path& path) {
     if (key == "name") d.manifest.name = value;
     else if (key == "representation") d.manifest.representation = value == "quaternion" ? Representation::kQuaternion : Representation::kEuler;
     else if (key == "arrangement") d.manifest.arrangement = value == "data" ? Arrangement::kData : Arrangement::kFrameDof;
-    else if (key == "fps" || key == "frames" || key == "reference" || key == "seed") {
+    else if (key == "estimated") {
+      if (!parseDoubles(value, estimated)) return bad(line, "estimated: expected cell indices");
+    } else if (key == "fps" || key == "frames" || key == "reference" || key == "seed") {
       if (!parseDoubles(value, nums)) return bad(line, key + ": expected numbers");
       if (key == "fps" && nums.size() == 1) d.fps = nums[0];
       else if (key == "frames" && nums.size() == 1) d.frames = static_cast<int>(nums[0]);
@@ -137,6 +151,13 @@ Result<MorphModel> MorphModel::load(const std::filesystem::path& path) {
   if (d.frames <= 0 || technical != static_cast<Eigen::Index>(d.frames) * d.codec->width())
     return makeError(file, 0, 0, "the model's technical modes do not match its skeleton and frame count");
   if (d.seed.size() != sk->dofCount()) return makeError(file, 0, 0, "the model's seed frame does not match its skeleton");
+  d.estimated.assign(d.manifest.cellCount(), false);
+  for (double v : estimated) {
+    if (!(v >= 0.0 && v < static_cast<double>(d.estimated.size())) || v != std::floor(v))
+      return makeError(file, 0, 0, "the model's estimated cells name a cell outside its modes");
+    d.estimated[static_cast<size_t>(v)] = true;
+  }
+  d.completion.missingCells = static_cast<int>(estimated.size());
   d.skeletons = {std::move(*sk)};
   d.referenceCell = 0;
   d.full = std::move(stored->model);

@@ -129,6 +129,10 @@ ModelErrors clipErrors(const MorphModelData& d, int cell, const Eigen::MatrixXd&
   return e;
 }
 
+bool isEstimated(const MorphModelData& d, int cell) {
+  return static_cast<size_t>(cell) < d.estimated.size() && d.estimated[static_cast<size_t>(cell)];
+}
+
 ModelErrors modelErrors(const MorphModelData& d, const TuckerModel& model) {
   const int t = d.manifest.arrangement == Arrangement::kData ? 1 : 2;
   std::vector<bool> natural(static_cast<size_t>(model.order()), false);
@@ -138,7 +142,10 @@ ModelErrors modelErrors(const MorphModelData& d, const TuckerModel& model) {
   if (!synth) return total;
   Eigen::VectorXd out(synth->outputSize());
   const int cells = static_cast<int>(d.aligned.size());
+  int observed = 0;
+  for (int c = 0; c < cells; ++c) observed += isEstimated(d, c) ? 0 : 1;
   for (int c = 0; c < cells; ++c) {
+    if (isEstimated(d, c)) continue;
     std::vector<Eigen::VectorXd> w(static_cast<size_t>(t));
     const auto& at = d.cellAt[static_cast<size_t>(c)];
     for (size_t k = 0; k < at.size(); ++k)
@@ -146,8 +153,8 @@ ModelErrors modelErrors(const MorphModelData& d, const TuckerModel& model) {
     if (!synth->run(w, out)) continue;
     const Eigen::Map<const Eigen::MatrixXd> block(out.data(), d.frames, d.codec->width());
     const ModelErrors e = clipErrors(d, c, block);
-    total.meanDegrees += e.meanDegrees / cells;
-    total.meanCm += e.meanCm / cells;
+    total.meanDegrees += e.meanDegrees / observed;
+    total.meanCm += e.meanCm / observed;
     total.maxCm = std::max(total.maxCm, e.maxCm);
   }
   return total;

@@ -29,6 +29,16 @@ struct ModelErrors {
   double maxCm = 0.0;        // largest joint-position error, centimetres
 };
 
+// How the missing cells of a sparse data set were estimated (core/morph_completion.h); empty when none were.
+struct CompletionReport {
+  int missingCells = 0;
+  std::vector<int> ranks;   // completion ranks, frame-dof arrangement: frames, dofs, natural modes
+  int iterations = 0;
+  bool converged = false;
+  double lastChange = 0.0;  // relative change of the imputed entries in the last round
+  double residual = 0.0;    // fit on observed entries: ||P_obs(X - T)|| / ||P_obs X||
+};
+
 struct MorphModelData;  // the aligned clips, the tensor and its decomposition (morph_model.cpp)
 
 class MorphModel {
@@ -45,7 +55,13 @@ class MorphModel {
   bool hasClips() const;
   const Skeleton& skeleton() const;              // the reference cell's skeleton, for synthesised clips
   const Skeleton& cellSkeleton(int cell) const;  // each cell's own skeleton
-  const Motion& alignedClip(int cell) const;     // preprocessed and aligned original of a cell
+  const Motion& alignedClip(int cell) const;     // preprocessed and aligned original of a cell (estimated cells:
+                                                 // the completed values decoded; they have no original)
+  // Sparse data sets (morph_completion.cpp): cells the manifest left empty, filled by tensor completion. Known
+  // for loaded models too (saved in the model file); errors() counts only the other cells.
+  bool cellEstimated(int cell) const;
+  int estimatedCellCount() const;
+  const CompletionReport& completion() const;  // not saved in the model file except the estimated flags
 
   // All modes, technical first: names ("data" or "frame", "dof", then the natural modes) and full ranks.
   std::vector<std::string> modeNames() const;
@@ -62,7 +78,7 @@ class MorphModel {
   Result<Motion> synthesize(const std::vector<Eigen::VectorXd>& weights) const;
   // Reconstruction of one cell from the current truncation (one-hot weights).
   Motion reconstructCell(int cell) const;
-  // Errors of the current truncation over all cells.
+  // Errors of the current truncation over all observed (not estimated) cells.
   ModelErrors errors() const;
 
   MorphModelData& data();

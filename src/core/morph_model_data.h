@@ -30,14 +30,19 @@ struct MorphModelData {
   std::optional<Synthesizer> synthesizer;
   std::vector<std::string> modeNames;
   Eigen::VectorXd seed;                  // the reference's first Motion row: guides decoded Euler angles
+  std::vector<bool> estimated;           // per linear cell: filled by completion (empty: none)
+  CompletionReport completion;
 
   int technicalModes() const { return manifest.arrangement == Arrangement::kData ? 1 : 2; }
   // The data tensor in the given arrangement (same values).
   Tensor arranged(Arrangement a) const;
 };
 
-// Errors of a model's reconstruction against the data it was built from (every cell).
+// Errors of a model's reconstruction against the data it was built from (every observed cell).
 ModelErrors modelErrors(const MorphModelData& d, const TuckerModel& model);
+
+// True when the cell was filled by completion (no original to compare with).
+bool isEstimated(const MorphModelData& d, int cell);
 
 // Per-cell reconstruction errors (degrees, cm) for one frames x dofs block against a cell's aligned clip.
 ModelErrors clipErrors(const MorphModelData& d, int cell, const Eigen::MatrixXd& values);

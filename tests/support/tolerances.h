@@ -54,4 +54,10 @@ inline constexpr double kDrawnPoseCm = 1e-6;      // drawn synthetic pose vs FK 
 inline constexpr int kGoldenChannel = 24;         // app screenshot vs golden: per-channel difference counted
 inline constexpr double kGoldenShare = 0.01;      // ... and at most 1 % of the pixels may differ
 
+// --- sparse data sets (tensor completion, holdout study) ---
+inline constexpr double kCompletionRecovery = 1e-6;  // hidden cells of an exactly low-rank tensor, relative
+// Hidden takes of rotateArms 3x1x3 (sparse_model_test): completion (default ranks) measured 7.04 degrees mean E
+// against 6.95 for averaging the actor's other takes, 1.3 % worse; it may not be more than 5 % worse.
+inline constexpr double kHoldoutBaselineSlack = 1.05;
+
 }  // namespace mm::test
