@@ -112,13 +112,45 @@ INSTANTIATE_TEST_SUITE_P(
       return n;
     });
 
-TEST(ManifestToml, MissingCellIsNamed) {
+// Sparse data sets: a cell may be left out, but every label needs an observed cell.
+TEST(ManifestToml, LabelWithoutAnyClipIsNamed) {
   std::string text = kSmall;
   text = text.substr(0, text.rfind("[[cell]]"));
   auto m = parseManifest(text, "bad.toml", "/data");
   ASSERT_FALSE(m.ok());
-  EXPECT_NE(m.error().what().find("cell (actor=b, style=s1, repetition=1) is empty"), std::string::npos)
+  EXPECT_NE(m.error().what().find("bad.toml"), std::string::npos) << m.error().what();
+  EXPECT_NE(m.error().what().find("label 'b' of mode 'actor' has no observed cell"), std::string::npos)
       << m.error().what();
+}
+
+TEST(ManifestToml, MissingCellsAndCompletionSettingsRoundTrip) {
+  std::string text = kSmall;
+  text.replace(text.find("labels = [\"1\"]"), std::string("labels = [\"1\"]").size(), "labels = [\"1\", \"2\"]");
+  text += "\n[[cell]]\nat = [\"a\", \"s1\", \"2\"]\nmissing = true\n"
+          "\n[[cell]]\nat = [\"b\", \"s1\", \"2\"]\nmotion = \"x/b2.amc\"\n"
+          "\n[completion]\nranks = [2, 1, 1]\ntolerance = 1e-6\nmax_iterations = 50\n";
+  auto m = parseManifest(text, "sparse.toml", "/data");
+  ASSERT_TRUE(m.ok()) << m.error().what();
+  EXPECT_EQ(m->cellCount(), 4u);
+  EXPECT_EQ(m->missingCellCount(), 1u);
+  EXPECT_EQ(m->completion.ranks, (std::vector<int>{2, 1, 1}));
+  EXPECT_EQ(m->completion.maxIterations, 50);
+  auto back = parseManifest(writeManifest(*m), "again.toml", "/data");
+  ASSERT_TRUE(back.ok()) << back.error().what();
+  EXPECT_EQ(back->missingCellCount(), 1u);
+  // Leaving the missing cell out altogether means the same.
+  Manifest unlisted = *m;
+  std::erase_if(unlisted.cells, [](const ManifestCell& c) { return c.missing; });
+  EXPECT_TRUE(unlisted.validate().ok());
+  EXPECT_EQ(unlisted.missingCellCount(), 1u);
+  EXPECT_EQ(back->completion.ranks, m->completion.ranks);
+  EXPECT_DOUBLE_EQ(back->completion.tolerance, 1e-6);
+  // A missing cell that names a clip is refused, at its line.
+  std::string both = text;
+  both.replace(both.find("missing = true"), std::string("missing = true").size(), "missing = true\nmotion = \"x.amc\"");
+  auto bad = parseManifest(both, "both.toml", "/data");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("missing = true names no motion"), std::string::npos) << bad.error().message;
 }
 
 TEST(ManifestToml, ShippedDataSetsParseAndPointAtRealFiles) {
@@ -130,6 +162,7 @@ TEST(ManifestToml, ShippedDataSetsParseAndPointAtRealFiles) {
     auto m = readManifest(e.path(), test::dataRoot());
     ASSERT_TRUE(m.ok()) << m.error().what();
     for (const ManifestCell& c : m->cells) {
+      if (c.missing) continue;  // sparse sets: an empty cell names no clip
       EXPECT_TRUE(std::filesystem::exists(m->resolve(c.motion))) << c.motion;
       EXPECT_TRUE(std::filesystem::exists(m->resolve(c.skeleton))) << c.skeleton;
     }

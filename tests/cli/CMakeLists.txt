@@ -236,12 +236,12 @@ mm_cli_expect(sparse_label_without_clip 1 "sparse_no_dg.toml[^\n]*label 'dg' of 
 if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
   mm_cli_expect(sparse_build 0 "2 missing cells estimated by low-rank completion \\(ranks [0-9]+ 62 3 1 1\\): [0-9]+ iterations.*full-rank reconstruction \\(observed cells\\): E = [0-9.e-]+ degrees.*wrote"
                 build ${MM_CLI_FIXTURES}/sparse_rotate_arms.toml --data ${MM_CLI_DATA} -o ${MM_CLI_OUT}/sparse.mmm --force)
-  mm_cli_expect(sparse_manifest_allow_missing 0 "14 cells \\(2 actors x 1 styles x 7 repetitions\\), 4 of them empty"
-                manifest --data ${MM_CLI_DATA} --styles grabHighR --actors bd,bk --repetitions 7 --allow-missing
+  mm_cli_expect(sparse_manifest_allow_missing 0 "12 cells \\(2 actors x 1 styles x 6 repetitions\\), 2 of them empty"
+                manifest --data ${MM_CLI_DATA} --styles grabHighR --actors bd,bk --repetitions 6 --allow-missing
                 -o ${MM_CLI_OUT}/sparse_grab.toml --force)
   mm_cli_expect(sparse_manifest_without_flag 1 "subject bd has only 4 takes of grabHighR, fewer than the 7"
                 manifest --data ${MM_CLI_DATA} --styles grabHighR --actors bd,bk --repetitions 7)
-  mm_cli_expect(holdout_each_cell 0 "holdout sparse-rotate-arms: 6 hidden cells; E completion [0-9.]+, baseline [0-9.]+ degrees"
+  mm_cli_expect(holdout_each_cell 0 "holdout sparse-rotate-arms: 5 hidden cells; E completion [0-9.]+, baseline [0-9.]+ degrees"
                 holdout ${MM_CLI_FIXTURES}/sparse_rotate_arms.toml --data ${MM_CLI_DATA} --md ${MM_CLI_OUT}/holdout.md
                 --csv ${MM_CLI_OUT}/holdout.csv --force)
   mm_cli_expect(holdout_too_many 1 "cannot hide 9 cells"
