@@ -35,7 +35,8 @@ struct CompletionSettings {
   std::vector<int> ranks;
   double tolerance = 1e-5;   // stop when the relative change of the imputed entries falls below this
   int maxIterations = 500;   // ... or after this many fill-decompose-refill rounds
-  bool center = false;       // decompose the deviations from the mean visible cell (the mean is kept exactly)
+  bool center = false;       // decompose the deviations from the mean visible cell (the mean is kept exactly;
+                             // the reported residual is then relative to the deviations)
 };
 
 struct AlignmentOptions {

@@ -5,8 +5,9 @@
 //   3. replace the missing entries by the reconstruction, keep the observed entries as they are;
 //   4. repeat 2-3 until the relative change of the imputed entries, ||m_k - m_{k-1}|| / ||m_{k-1}||, falls below
 //      `tolerance`, or after `maxIterations` rounds.
-// Each round cannot increase the fit error on the observed entries (majorisation: the ST-HOSVD is a good, not
-// optimal, rank-r fit, so in practice the fit settles rather than strictly decreasing).
+// With an optimal rank-r fit each round could not increase the error on the observed entries (a majorisation
+// argument); ST-HOSVD is only quasi-optimal, so monotonic decrease is not guaranteed, and the iteration stops at
+// the cap when it does not settle (CompletionResult::converged says which).
 //
 // Modes whose rank equals their size are not decomposed at all: projecting onto a complete orthonormal basis is
 // the identity and leaves the other modes' Gram matrices unchanged, so skipping them gives exactly the ST-HOSVD
