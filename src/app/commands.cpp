@@ -14,6 +14,8 @@ void addCommands(CLI::App& app, CommandContext& ctx) {
   addPreprocessCommand(app, ctx);
   addReportCommand(app, ctx);
   addCompareCommand(app, ctx);  // decomp
+  // --- sparse data sets ---
+  addHoldoutCommand(app, ctx);
 #ifdef MODEMORPH_HAS_GUI
   addGuiCommand(app, ctx);
 #endif

@@ -27,6 +27,8 @@ void addPreprocessCommand(CLI::App& app, CommandContext& ctx);
 void addReportCommand(CLI::App& app, CommandContext& ctx);
 // --- decomp ---
 void addCompareCommand(CLI::App& app, CommandContext& ctx);  // cmd_compare.cpp
+// --- sparse data sets ---
+void addHoldoutCommand(CLI::App& app, CommandContext& ctx);  // cmd_holdout.cpp
 #ifdef MODEMORPH_HAS_GUI
 void addGuiCommand(CLI::App& app, CommandContext& ctx);
 // The app on the default data set (`modemorph` without a command).

@@ -65,4 +65,10 @@ inline constexpr double kKnownSlideCmPerS = 1e-6;      // a synthetic foot slidi
 inline constexpr double kRealPlantedMeanCmPerS = 15.0; // real standing/walking clips: mean contact slide below this
 inline constexpr double kRealPlantedP95CmPerS = 40.0;  // ... and its 95th percentile below this
 
+// --- sparse data sets (tensor completion, holdout study) ---
+inline constexpr double kCompletionRecovery = 1e-6;  // hidden cells of an exactly low-rank tensor, relative
+// Hidden takes of rotateArms 3x1x3 (sparse_model_test): completion (default ranks) measured 7.04 degrees mean E
+// against 6.95 for averaging the actor's other takes, 1.3 % worse; it may not be more than 5 % worse.
+inline constexpr double kHoldoutBaselineSlack = 1.05;
+
 }  // namespace mm::test
