@@ -116,7 +116,7 @@ void addConvertCommand(CLI::App& app, CommandContext& ctx) {
       "AMC output from BVH also writes the skeleton as OUT.asf (kept if it exists, unless --force).");
   cmd->add_option("input", args->input, "motion to read (.amc or .bvh)")->required();
   cmd->add_option("-o,--output", args->output, "file to write (.amc or .bvh); never one of the inputs")->required();
-  cmd->add_option("--asf", args->asf, "skeleton of an AMC input")->check(CLI::ExistingFile);
+  cmd->add_option("--asf", args->asf, "skeleton of an AMC input")->check(inputFile());
   cmd->add_option("--fps", args->fps, "frame rate to record (default: AMC 120 Hz, BVH its Frame Time)");
   cmd->add_option("--bvh-unit", args->bvhUnit, "metres per BVH length unit, for reading and writing")
       ->capture_default_str();

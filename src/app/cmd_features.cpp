@@ -97,7 +97,7 @@ void addFeaturesCommand(CLI::App& app, CommandContext& ctx) {
   c->add_option("inputs", args->inputs, "[SKELETON.asf] MOTION.amc (the ASF is found from the mocap layout if left out)")
       ->required()
       ->expected(1, 2)
-      ->check(CLI::ExistingFile);
+      ->check(inputFile());
   c->add_option("-o,--output", args->output, "CSV to write (frame, time, CoM, CoM acceleration, L, flight)")
       ->required();
   c->add_option("--plot", args->plot, "PNG plot of the CoM acceleration with flight phases shaded");

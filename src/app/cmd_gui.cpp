@@ -23,7 +23,8 @@ void addGuiCommand(CLI::App& app, CommandContext& ctx) {
   CLI::App* cmd = app.add_subcommand("gui", "Open the interactive app (the default when no command is given)");
   cmd->add_option("manifest", *manifest,
                   "Data set manifest (.toml) or model file (.mmm); default: assets/datasets/hdm05-reach.toml when the data is present, "
-                  "else the built-in walking set");
+                  "else the built-in walking set")
+      ->check(inputFile());
   cmd->add_flag("--builtin", options->builtin, "Use the built-in walking data set");
   cmd->add_option("--frames", options->frames, "Headless: run N frames, then exit")->check(CLI::Range(1, 1000000));
   cmd->add_option("--screenshot", options->screenshot, "Headless: write the last frame as PNG");

@@ -41,6 +41,28 @@ void printSummary(const MorphModel& model) {
   std::printf(", %zu stored numbers\n", model.storedNumbers());
 }
 
+// --ranks on the command line: each rank within 1..full rank of its mode (the GUI's sliders clamp instead; a typed
+// rank above the full rank is a mistake the user should hear about, not a silent change of the output).
+Status checkRanks(const MorphModel& model, const std::vector<int>& ranks) {
+  const auto names = model.modeNames();
+  const auto full = model.fullRanks();
+  if (ranks.size() != full.size()) return okStatus();  // setRanks names the expected count
+  for (size_t k = 0; k < ranks.size(); ++k) {
+    if (ranks[k] >= 1 && ranks[k] <= full[k]) continue;
+    std::string msg = "--ranks: rank ";
+    msg += std::to_string(ranks[k]);
+    msg += " for mode '";
+    msg += names[k];
+    msg += "' is outside 1..";
+    msg += std::to_string(full[k]);
+    msg += " (its full rank is ";
+    msg += std::to_string(full[k]);
+    msg += ")";
+    return makeError(msg);
+  }
+  return okStatus();
+}
+
 struct BuildArgs {
   std::string manifest, output, dataRoot;
   bool force = false;
@@ -101,6 +123,7 @@ int runSynth(SynthArgs a) {
       }
       s = e + 1;
     }
+    if (Status st = checkRanks(*model, r); !st) return fail("synth", st.error());
     if (Status st = model->setRanks(r); !st) return fail("synth", st.error());
   }
   auto clip = model->synthesize(w);
@@ -119,7 +142,7 @@ int runSynth(SynthArgs a) {
 void addModelCommands(CLI::App& app, CommandContext& ctx) {
   auto b = std::make_shared<BuildArgs>();
   CLI::App* build = app.add_subcommand("build", "Build a multi-mode model from a data-set manifest");
-  build->add_option("manifest", b->manifest, "Manifest (.toml)")->required()->check(CLI::ExistingFile);
+  build->add_option("manifest", b->manifest, "Manifest (.toml)")->required()->check(inputFile());
   build->add_option("-o,--output", b->output, "Model file to write (.mmm)")->required();
   build->add_option("--data", b->dataRoot, "Data root (default: $MODEMORPH_DATA or ../shared/mocap)");
   build->add_flag("--force", b->force, "Allow replacing an input file");
@@ -127,7 +150,7 @@ void addModelCommands(CLI::App& app, CommandContext& ctx) {
 
   auto s = std::make_shared<SynthArgs>();
   CLI::App* synth = app.add_subcommand("synth", "Synthesise a clip from weights over the natural modes' labels");
-  synth->add_option("model", s->model, "Model file (.mmm) or manifest (.toml)")->required()->check(CLI::ExistingFile);
+  synth->add_option("model", s->model, "Model file (.mmm) or manifest (.toml)")->required()->check(inputFile());
   synth->add_option("--actor", s->weights["actor"], "Actor weights: mean | label | label:w,label:w");
   synth->add_option("--style", s->weights["style"], "Style weights");
   synth->add_option("--repetition", s->weights["repetition"], "Repetition weights");

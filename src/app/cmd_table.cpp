@@ -104,7 +104,7 @@ int runTable(const TableArgs& a) {
 void addTableCommand(CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<TableArgs>();
   CLI::App* c = app.add_subcommand("table", "Print the paper's Tables 1-3 and the PCA comparison for a data set");
-  c->add_option("manifest", a->manifest, "Manifest (.toml)")->required()->check(CLI::ExistingFile);
+  c->add_option("manifest", a->manifest, "Manifest (.toml)")->required()->check(inputFile());
   c->add_option("--md", a->markdown, "Write the Markdown here instead of standard output");
   c->add_option("--csv", a->csv, "Also write every row as CSV");
   c->add_option("--plot", a->plotDir, "Folder for the PNG plots (Figures 3-6)");

@@ -1,5 +1,8 @@
 #include "app/commands.h"
 
+#include <filesystem>
+#include <system_error>
+
 namespace mm::app {
 
 void addCommands(CLI::App& app, CommandContext& ctx) {
@@ -16,5 +19,20 @@ void addCommands(CLI::App& app, CommandContext& ctx) {
   addGuiCommand(app, ctx);
 #endif
 }
+
+// --- inputs that must exist (harden2) ---
+CLI::Validator inputFile() {
+  return CLI::Validator(
+      [](std::string& path) -> std::string {
+        std::error_code ec;
+        const auto status = std::filesystem::status(path, ec);
+        if (!std::filesystem::exists(status))
+          throw InputFileError(path + ": cannot open: file does not exist");
+        if (std::filesystem::is_directory(status)) throw InputFileError(path + ": is a folder, expected a file");
+        return {};
+      },
+      "FILE");
+}
+// --- end inputs that must exist ---
 
 }  // namespace mm::app

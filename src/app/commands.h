@@ -29,4 +29,15 @@ void addGuiCommand(CLI::App& app, CommandContext& ctx);
 int runDefaultGui();
 #endif
 
+// --- inputs that must exist (harden2) ---
+// A missing input file (or a folder given as one) is bad input (exit 1), not a usage error: `inputFile()` replaces
+// CLI::ExistingFile on every file argument and throws InputFileError (a CLI::ParseError, so parsing stops there),
+// which main() prints naming the file and turns into kExitBadInput.
+class InputFileError : public CLI::ParseError {
+ public:
+  explicit InputFileError(std::string message) : CLI::ParseError("InputFileError", std::move(message), 1) {}
+};
+CLI::Validator inputFile();
+// --- end inputs that must exist ---
+
 }  // namespace mm::app

@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
   mm::app::addCommands(app, ctx);
   try {
     app.parse(argc, argv);
+  } catch (const mm::app::InputFileError& e) {  // a missing input: bad input, not a usage error
+    std::fprintf(stderr, "modemorph: %s\n", e.what());
+    return mm::app::kExitBadInput;
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? mm::app::kExitOk : mm::app::kExitUsage;

@@ -98,11 +98,12 @@ function(mm_cli_exit name)
   endif()
 endfunction()
 
-# Usage errors (2): a missing input file (CLI11's check names it), a missing required option.
-mm_cli_exit(build_missing_manifest CODE 2 ARGS build ${MM_WORK}/no_such.toml -o ${MM_WORK}/x.mmm
-            PASS "no_such.toml")
-mm_cli_exit(synth_missing_model CODE 2 ARGS synth ${MM_WORK}/no_such.mmm -o ${MM_WORK}/x.amc PASS "no_such.mmm")
-mm_cli_exit(table_missing_manifest CODE 2 ARGS table ${MM_WORK}/no_such.toml PASS "no_such.toml")
+# A missing input file is bad input (1) naming the file; a missing required option is a usage error (2).
+mm_cli_exit(build_missing_manifest CODE 1 ARGS build ${MM_WORK}/no_such.toml -o ${MM_WORK}/x.mmm
+            PASS "no_such.toml: cannot open: file does not exist")
+mm_cli_exit(synth_missing_model CODE 1 ARGS synth ${MM_WORK}/no_such.mmm -o ${MM_WORK}/x.amc
+            PASS "no_such.mmm: cannot open: file does not exist")
+mm_cli_exit(table_missing_manifest CODE 1 ARGS table ${MM_WORK}/no_such.toml PASS "no_such.toml: cannot open: file does not exist")
 mm_cli_exit(build_no_output CODE 2 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml PASS "--output is required")
 # Bad input (1): a bad manifest line names file:line:column; a cell outside the modes names the cell.
 mm_cli_exit(build_bad_manifest_line CODE 1 ARGS build ${MM_CLI_FIXTURES}/bad_fps.toml -o ${MM_WORK}/x.mmm
@@ -224,3 +225,59 @@ if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
                 dtw ${MM_CLI_DATA}/cmu/amc/35_01.amc ${MM_CLI_DATA}/cmu/amc/35_02.amc --features com_acc,feet_acc:2
                 --algorithm exact)
 endif()
+
+# --- harden2: every command's errors: exit code and message (missing inputs are bad input, 1, naming the file;
+# usage errors 2; no display 3; failed writes 4) ---
+set(MM_NOFILE ${MM_WORK}/no_such_file)
+set(MM_MISSING "no_such_file[^\n]*: cannot open: file does not exist")
+mm_cli_expect(info_missing_file 1 "${MM_MISSING}" info ${MM_NOFILE}.asf)
+mm_cli_expect(info_missing_motion 1 "${MM_MISSING}" info ${MM_FIXTURES}/small.asf ${MM_NOFILE}.amc)
+mm_cli_expect(info_no_args 2 "files is required" info)
+mm_cli_expect(render_missing_file 1 "modemorph render: [^\n]*${MM_MISSING}" render ${MM_FIXTURES}/small.asf ${MM_NOFILE}.amc
+              -o ${MM_CLI_OUT}/never.png)
+mm_cli_expect(render_bad_size 2 "--size must be WIDTHxHEIGHT between 16 and 8192, got '12x'" render ${MM_FIXTURES}/small.asf
+              ${MM_FIXTURES}/small.amc --size 12x -o ${MM_CLI_OUT}/never.png)
+mm_cli_expect(render_frames_outside 1 "frames 5\\.\\.9 are outside the clip" render ${MM_FIXTURES}/small.asf
+              ${MM_FIXTURES}/small.amc --frames 5:9 -o ${MM_CLI_OUT}/never_%04d.png)
+mm_cli_expect(render_unknown_trail 1 "--trail: no joint named 'nose'" render ${MM_FIXTURES}/small.asf ${MM_FIXTURES}/small.amc
+              --trail nose -o ${MM_CLI_OUT}/never.png)
+mm_cli_expect(render_broken_motion 1 "nan_value.amc:11:11: 'nan' is not a finite number" render ${MM_FIXTURES}/small.asf
+              ${MM_BROKEN}/nan_value.amc -o ${MM_CLI_OUT}/never.png)
+mm_cli_expect(convert_missing_input 1 "modemorph convert: [^\n]*${MM_MISSING}" convert ${MM_NOFILE}.bvh -o ${MM_CLI_OUT}/never.amc)
+mm_cli_expect(convert_missing_asf 1 "${MM_MISSING}" convert ${MM_FIXTURES}/small.amc --asf ${MM_NOFILE}.asf
+              -o ${MM_CLI_OUT}/never.bvh)
+mm_cli_expect(convert_no_output 2 "--output is required" convert ${MM_FIXTURES}/small.amc)
+mm_cli_expect(preprocess_missing_skeleton 1 "modemorph preprocess: [^\n]*${MM_MISSING}" preprocess ${MM_NOFILE}.asf
+              ${MM_FIXTURES}/small.amc -o ${MM_CLI_OUT}/never.amc)
+mm_cli_expect(preprocess_missing_motion 1 "${MM_MISSING}" preprocess ${MM_FIXTURES}/small.asf ${MM_NOFILE}.amc
+              -o ${MM_CLI_OUT}/never.amc)
+mm_cli_expect(preprocess_no_output 2 "--output is required" preprocess ${MM_FIXTURES}/small.asf ${MM_FIXTURES}/small.amc)
+mm_cli_expect(features_missing_file 1 "${MM_MISSING}" features ${MM_FIXTURES}/small.asf ${MM_NOFILE}.amc
+              -o ${MM_CLI_OUT}/never.csv)
+mm_cli_expect(features_bad_sex 2 "--sex: robot not in \\{male,female\\}" features ${MM_FIXTURES}/small.asf
+              ${MM_FIXTURES}/small.amc --sex robot -o ${MM_CLI_OUT}/never.csv)
+mm_cli_expect(features_broken_motion 1 "nan_value.amc:11:11: 'nan' is not a finite number" features ${MM_FIXTURES}/small.asf
+              ${MM_BROKEN}/nan_value.amc -o ${MM_CLI_OUT}/never.csv)
+mm_cli_expect(dtw_missing_file 1 "modemorph dtw: [^\n]*${MM_MISSING}" dtw ${MM_NOFILE}.amc ${MM_FIXTURES}/small.amc
+              --asf ${MM_FIXTURES}/small.asf)
+mm_cli_expect(dtw_bad_algorithm 2 "--algorithm: fast not in \\{exact,imdtw\\}" dtw ${MM_FIXTURES}/small.amc
+              ${MM_FIXTURES}/small.amc --asf ${MM_FIXTURES}/small.asf --algorithm fast)
+mm_cli_expect(table_no_args 2 "manifest is required" table)
+mm_cli_expect(unknown_command 2 "The following argument was not expected: frobnicate" frobnicate)
+if(TARGET modemorph_render)
+  # The interactive app without a display: exit 3, pointing to xvfb-run and the offscreen mode.
+  add_test(NAME cli.gui_no_display
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${CMAKE_COMMAND};-E;env;--unset=DISPLAY;--unset=WAYLAND_DISPLAY;$<TARGET_FILE:modemorph>;gui;--builtin"
+                   -DEXPECT_CODE=3 "-DREGEX=no display.*xvfb-run -a modemorph" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
+  set_tests_properties(cli.gui_no_display PROPERTIES LABELS cli)
+  mm_cli_expect(gui_bad_size 2 "--size expects WxH between 64 and 8192, got '10x10'" gui --builtin --size 10x10)
+  mm_cli_expect(gui_missing_manifest 1 "${MM_MISSING}" gui ${MM_NOFILE}.toml)
+endif()
+if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  # --ranks outside 1..full rank of a mode is an error naming the mode and its full rank (the GUI's sliders clamp).
+  mm_cli_exit(synth_rank_above_full CODE 1 ARGS synth ${MM_WORK}/model.mmm --ranks 1,1,1,1,9 -o ${MM_WORK}/x.amc
+              PASS "--ranks: rank 9 for mode 'repetition' is outside 1\\.\\.2 \\(its full rank is 2\\)" FIXTURES cli_model)
+  mm_cli_exit(synth_rank_zero CODE 1 ARGS synth ${MM_WORK}/model.mmm --ranks 0,1,1,1,1 -o ${MM_WORK}/x.amc
+              PASS "--ranks: rank 0 for mode '[a-z]+' is outside 1\\.\\.[0-9]+" FIXTURES cli_model)
+endif()
+# --- end harden2 ---
