@@ -18,6 +18,7 @@ option(MODEMORPH_BUILD_GUI "Build the render and app layers (needs GL, GLFW, ImG
 option(MODEMORPH_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 include(cmake/Warnings.cmake)
+include(cmake/Precompiled.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 

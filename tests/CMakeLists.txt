@@ -17,6 +17,7 @@ function(modemorph_layer_tests layer)
   add_executable(${layer}_tests ${sources})
   target_link_libraries(${layer}_tests PRIVATE ${ARGN} modemorph_testsupport modemorph_flags
                         GTest::gtest GTest::gtest_main GTest::gmock)
+  modemorph_pch(${layer}_tests test)
   gtest_discover_tests(${layer}_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS ${layer})
 endfunction()
@@ -69,3 +70,17 @@ if(TARGET modemorph AND TARGET modemorph_render)
                    "-DREGEX=no display.*xvfb-run -a modemorph.*--offscreen" -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_headless.cmake)
   set_tests_properties(app.headless_binary_screenshot app.no_display_message PROPERTIES LABELS app)
 endif()
+
+# --- harden2: the ThreadSanitizer stage (preset tsan) builds only what runs on more than one thread: the core
+# (all of the model build runs on the worker), the app's background build job and the built-in data set it makes,
+# and their test (tests/app/model_job_test.cpp: progress polled while the worker writes, cancel, restart, destroy
+# while running, a real build with error curves). The GUI only calls the job's locked accessors from its thread.
+if(MODEMORPH_TSAN)
+  find_package(Threads REQUIRED)
+  add_executable(thread_tests app/model_job_test.cpp ${PROJECT_SOURCE_DIR}/src/app/model_job.cpp
+                 ${PROJECT_SOURCE_DIR}/src/app/builtin_dataset.cpp)
+  target_link_libraries(thread_tests PRIVATE modemorph_core modemorph_testsupport modemorph_flags Threads::Threads
+                        GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(thread_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
+endif()
+# --- end harden2 ---

@@ -11,6 +11,7 @@ endif()
 add_library(modemorph_app STATIC ${MODEMORPH_APP_SOURCES})
 target_link_libraries(modemorph_app PUBLIC modemorph_core tomlplusplus::tomlplusplus Threads::Threads
                       PRIVATE modemorph_flags)
+modemorph_pch(modemorph_app app)
 if(TARGET CLI11::CLI11)
   target_link_libraries(modemorph_app PUBLIC CLI11::CLI11)
 endif()

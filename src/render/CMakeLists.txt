@@ -14,6 +14,7 @@ modemorph_embed_shaders(modemorph_render ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(modemorph_render
   PUBLIC modemorph_core modemorph_glad glm::glm
   PRIVATE PkgConfig::STB PkgConfig::OSMESA glfw modemorph_flags)
+modemorph_pch(modemorph_render core)
 
 # For the app: the ImGui OpenGL3 back end compiled against the same GLAD loader (STACK.md trap 2). This object
 # library replaces the copy inside libimgui.a; link it before PkgConfig::IMGUI.
