@@ -1,6 +1,7 @@
 // Motion -> AMC text. See writeAmc in amc.h.
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "core/amc.h"
@@ -12,6 +13,27 @@ Status checkMotion(const Skeleton& skeleton, const Motion& motion) {
     return makeError("motion has " + std::to_string(motion.values.cols()) + " values per frame; skeleton '" +
                      skeleton.name + "' expects " + std::to_string(skeleton.dofCount()));
   if (!motion.values.allFinite()) return makeError("motion contains NaN or infinite values");
+  // Every value must also stay finite in the file's units (degrees, ASF length units): 1e307 radians is a finite
+  // double but an infinite number of degrees, which writeAmc would print as "inf" (found by amc_fuzz).
+  if (motion.frameCount() == 0) return okStatus();
+  const double toDeg = 180.0 / std::numbers::pi;
+  const double toUnits = 1.0 / skeleton.lengthToMetres;
+  for (const Joint& j : skeleton.joints) {
+    for (size_t k = 0; k < j.channels.size(); ++k) {
+      const double scale = isRotation(j.channels[k]) ? toDeg : toUnits;
+      const double biggest = motion.values.col(j.firstDof + static_cast<int>(k)).cwiseAbs().maxCoeff();
+      if (!std::isfinite(biggest * scale)) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%.3g", biggest);
+        std::string msg = "bone '";
+        msg += j.name;
+        msg += "': a value (";
+        msg += value;
+        msg += ") is too large to write in the file's units (degrees or ASF lengths)";
+        return makeError(msg);
+      }
+    }
+  }
   return okStatus();
 }
 
