@@ -87,10 +87,62 @@ Status parseEnum(const Reader& r, const toml::table& t, std::string_view key, st
   return r.at(*t.get(key), std::string(key) + ": expected one of " + list + ", found '" + s + "'");
 }
 
+// toml++ 3.x (Debian 12) reaches __builtin_unreachable on some non-ASCII characters outside strings (its table
+// in is_non_ascii_horizontal_whitespace misses them; found by manifest_fuzz: U+03AF in a bare key). TOML allows
+// non-ASCII only inside strings and comments, so such a byte is refused here first, by line and column.
+Status asciiOutsideStrings(std::string_view t, const std::string& file) {
+  enum class S { Code, Comment, Basic, Literal, MlBasic, MlLiteral } s = S::Code;
+  int line = 1, col = 1;
+  for (size_t i = 0; i < t.size(); ++i) {
+    const char c = t[i];
+    const std::string_view three = t.substr(i, 3);
+    size_t skip = 0;  // further bytes consumed by this token
+    switch (s) {
+      case S::Code:
+        if (static_cast<unsigned char>(c) >= 0x80)
+          return makeError(file, line, col,
+                           "a non-ASCII character outside a string or comment; TOML keys and values are ASCII "
+                           "(put names in quotes)");
+        if (c == '#') s = S::Comment;
+        else if (three == "\"\"\"") s = S::MlBasic, skip = 2;
+        else if (three == "'''") s = S::MlLiteral, skip = 2;
+        else if (c == '"') s = S::Basic;
+        else if (c == '\'') s = S::Literal;
+        break;
+      case S::Comment:
+        if (c == '\n') s = S::Code;
+        break;
+      case S::Basic:
+        if (c == '\\' && i + 1 < t.size() && t[i + 1] != '\n') skip = 1;
+        else if (c == '"' || c == '\n') s = S::Code;
+        break;
+      case S::Literal:
+        if (c == '\'' || c == '\n') s = S::Code;
+        break;
+      case S::MlBasic:
+        if (c == '\\' && i + 1 < t.size() && t[i + 1] != '\n') skip = 1;
+        else if (three == "\"\"\"") s = S::Code, skip = 2;
+        break;
+      case S::MlLiteral:
+        if (three == "'''") s = S::Code, skip = 2;
+        break;
+    }
+    if (c == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      col += 1 + static_cast<int>(skip);
+    }
+    i += skip;
+  }
+  return okStatus();
+}
+
 }  // namespace
 
 Result<Manifest> parseManifest(std::string_view text, const std::string& fileName, const std::filesystem::path& dataRoot) {
   Reader r{fileName};
+  if (Status st = asciiOutsideStrings(text, fileName); !st) return st.error();
   toml::table doc;
   try {
     doc = toml::parse(text, fileName);
