@@ -13,6 +13,7 @@ void addCommands(CLI::App& app, CommandContext& ctx) {
   addConvertCommand(app, ctx);
   addPreprocessCommand(app, ctx);
   addReportCommand(app, ctx);
+  addCompareCommand(app, ctx);  // decomp
 #ifdef MODEMORPH_HAS_GUI
   addGuiCommand(app, ctx);
 #endif

@@ -68,6 +68,8 @@ class ReportContext {
   // A model built from a manifest (path relative to the checkout, e.g. "assets/datasets/hdm05-reach.toml"),
   // once per run; its progress goes to the terminal.
   Result<const MorphModel*> model(const std::string& manifest);
+  // A model of its own (not shared), for studies that truncate it.
+  Result<MorphModel> freshModel(const std::string& manifest) const;
 
   // The command prefix for reproducing commands ("./build/src/app/modemorph") and the data root as written in
   // them ("../shared/mocap" when it is the default).
