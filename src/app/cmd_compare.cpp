@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
+#include "app/compare_job.h"
 #include "app/exit_codes.h"
 #include "app/manifest_toml.h"
 #include "app/terminal_progress.h"
@@ -81,34 +82,19 @@ int runCompare(const CompareArgs& a) {
   bo.skating.contactVerticalSpeed = a.contactSpeedCm / 100.0;
   const std::filesystem::path root = a.dataRoot.empty() ? defaultDataRoot() : std::filesystem::path(a.dataRoot);
 
-  std::vector<DataSetStudy> studies;
-  std::vector<BlendStudy> blends;
+  CompareSettings settings{so, bo, a.blendSize};
+  CompareResults results;
   for (const std::string& file : a.manifests) {
     auto m = readManifest(file, root);
     if (!m) return fail(m.error(), kExitBadInput);
     auto model = buildMorphModel(*m, a.quiet ? ProgressFn{} : terminalProgress("building"));
     if (!model) return fail(model.error(), kExitBadInput);
-    auto st = studyDecompositions(*model, so, a.quiet ? ProgressFn{} : terminalProgress("comparing"));
-    if (!st) return fail(st.error(), kExitInternal);
-    studies.push_back(std::move(*st));
-    auto b = studyBlends(*model, "lossless", bo);
-    if (!b) return fail(b.error(), kExitInternal);
-    // The same blends from a HOOI model at the --blend-size budget.
-    const long long budget = static_cast<long long>(a.blendSize * static_cast<double>(studies.back().rawNumbers));
-    const TensorDims r = ranksForBudget(model->data().full, budget);
-    std::vector<int> ranks;
-    std::string label = "hooi ";
-    for (size_t k = 0; k < r.size(); ++k) {
-      ranks.push_back(static_cast<int>(r[k]));
-      if (k) label += " x ";
-      label += std::to_string(r[k]);
-    }
-    if (Status s = applyDecomposition(*model, ranks, {DecompositionMethod::kHooi, so.hooi}); !s)
+    if (Status s = compareModel(*model, settings, a.quiet ? ProgressFn{} : terminalProgress("comparing"), results); !s)
       return fail(s.error(), kExitInternal);
-    if (Status s = addBlendRows(*b, *model, label); !s) return fail(s.error(), kExitInternal);
-    blends.push_back(std::move(*b));
     if (!a.quiet) std::fprintf(stderr, "compared %s\n", file.c_str());
   }
+  const std::vector<DataSetStudy>& studies = results.studies;
+  const std::vector<BlendStudy>& blends = results.blends;
 
   WriteOptions w;
   w.force = a.force;
@@ -158,7 +144,7 @@ void addCompareCommand(CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<CompareArgs>();
   CLI::App* c = app.add_subcommand(
       "compare", "Truncated HOSVD, ST-HOSVD and HOOI at equal size, against PCA at equal error; flips and foot skating");
-  c->add_option("manifests", a->manifests, "Manifests (.toml)")->required()->check(CLI::ExistingFile);
+  c->add_option("manifests", a->manifests, "Manifests (.toml)")->required()->check(inputFile());
   c->add_option("--md", a->markdown, "Write the decomposition tables (Markdown) here instead of standard output");
   c->add_option("--csv", a->csv, "Write every decomposition row as CSV");
   c->add_option("--skating-md", a->skatingMarkdown, "Write the flip and foot-skating tables (Markdown)");

@@ -85,7 +85,7 @@ void addHoldoutCommand(CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<HoldoutArgs>();
   CLI::App* c = app.add_subcommand("holdout", "Hide existing cells, estimate them by tensor completion and compare "
                                               "with the real clips and with averaging the actor's other takes");
-  c->add_option("manifest", a->manifest, "Manifest (.toml)")->required()->check(CLI::ExistingFile);
+  c->add_option("manifest", a->manifest, "Manifest (.toml)")->required()->check(inputFile());
   auto* hide = c->add_option("--hide", a->hide, "Cells hidden at once (1: each cell in turn)")->check(CLI::Range(1, 4096));
   c->add_option("--fraction", a->fraction, "Hide this share of the cells at once (0 < F < 1)")
       ->check(CLI::Range(0.0, 1.0))

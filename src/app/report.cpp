@@ -84,6 +84,12 @@ Result<const MorphModel*> ReportContext::model(const std::string& manifest) {
   return p;
 }
 
+Result<MorphModel> ReportContext::freshModel(const std::string& manifest) const {
+  auto m = readManifest(settings_.sourceDir / manifest, settings_.dataRoot);
+  if (!m) return m.error();
+  return buildMorphModel(*m, terminalProgress("  building"));
+}
+
 std::string shellBlock(const std::vector<std::string>& commands) {
   std::string s = "```sh\n";
   for (const std::string& c : commands) {

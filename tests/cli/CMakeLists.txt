@@ -235,7 +235,7 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
 endif()
 
 # --- decomp: build/table --method, and compare (exit codes, messages, outputs) ---
-mm_cli_exit(compare_missing_manifest CODE 2 ARGS compare ${MM_WORK}/no_such.toml PASS "no_such.toml")
+mm_cli_exit(compare_missing_manifest CODE 1 ARGS compare ${MM_WORK}/no_such.toml PASS "no_such.toml")
 mm_cli_exit(build_unknown_method CODE 2 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml -o ${MM_WORK}/x.mmm --method tucker
             --ranks 2,2,1,1,1 PASS "--method: unknown decomposition method 'tucker'; expected one of: st-hosvd, hosvd, hooi")
 mm_cli_exit(build_hooi_needs_ranks CODE 2 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml -o ${MM_WORK}/x.mmm --method hooi
@@ -272,7 +272,7 @@ endif()
 
 # --- sparse data sets: manifests with empty cells, `modemorph holdout` ---
 mm_cli_expect(holdout_help 0 "--fraction" holdout --help)
-mm_cli_expect(holdout_missing_manifest 2 "no_such.toml" holdout ${MM_CLI_OUT}/no_such.toml)
+mm_cli_expect(holdout_missing_manifest 1 "no_such.toml" holdout ${MM_CLI_OUT}/no_such.toml)
 mm_cli_expect(holdout_bad_ranks 2 "--ranks 'a,b'" holdout ${MM_CLI_FIXTURES}/sparse_rotate_arms.toml --ranks a,b)
 mm_cli_expect(holdout_hide_and_fraction 2 "excludes" holdout ${MM_CLI_FIXTURES}/sparse_rotate_arms.toml --hide 2
               --fraction 0.2)

@@ -39,7 +39,7 @@ foreach(needle "Source revision: `" "INDEX.tsv`: [0-9]+ clips" "Quick run" "mode
 endforeach()
 foreach(f fig1_com_HDM_bd_hopBothLegs1hops_004_120.png fig2_dtw_com.png fig2_dtw_com_feet.png app-tiny-reach.md
         app-tiny-reach.csv app-tiny-reach_fig3_data_mode.png app-tiny-reach_fig6_pca.png fig7_blend_walk_styles.png
-        fig8_blend_reach_styles.png fig9_blend_actors_styles.png)
+        fig8_blend_reach_styles.png fig9_blend_actors_styles.png decomposition.md decomposition.csv skating.md)
   if(NOT EXISTS ${out}/${f})
     message(FATAL_ERROR "${f} not written")
   endif()
