@@ -106,6 +106,8 @@ void drawOverlayPanel(AppState& state) {
   ImGui::Checkbox("onion", &state.options.onionSkin);
   ImGui::SameLine();
   if (ImGui::Checkbox("trail", &state.options.trails)) v.weightsChanged = true;
+  ImGui::SameLine();
+  if (ImGui::Checkbox("flight", &state.options.markFlight)) v.weightsChanged = true;
   ImGui::Checkbox("originals it blends", &v.showBlended);
   if (!v.showBlended) return;
   const std::vector<int> cells = blendedCells(*model, v.weights);
