@@ -4,21 +4,16 @@
 //
 // The seam: each study is one section here. Its run function builds the set's model (ctx.model, or
 // ctx.freshModel when the study truncates it), calls the study, writes its tables (ctx.writeText, Markdown and
-// CSV) and returns the Markdown with the command that reproduces it. A study not merged yet says so.
+// CSV) and returns the Markdown with the command that reproduces it.
+#include <cstdio>
+
 #include "app/compare_job.h"
 #include "app/report_sections.h"
 #include "app/terminal_progress.h"
+#include "core/holdout_study.h"
 
 namespace mm::app {
 namespace {
-
-Result<SectionOutput> notYetMerged(const std::string& what, const std::string& header, const std::string& branch) {
-  SectionOutput out;
-  out.markdown = "**Not measured yet.** " + what + " is being written on branch `" + branch + "` (`" + header +
-                 "`); this section of the report is its place, and fills when that branch is merged and wired in "
-                 "`src/app/report_studies.cpp`.\n";
-  return out;
-}
 
 std::string joined(const std::vector<double>& v) {
   std::string s;
@@ -40,7 +35,9 @@ Result<SectionOutput> runDecomposition(ReportContext& ctx) {
   }
   const std::vector<std::string> manifests =
       ctx.quick() ? std::vector<std::string>{"tests/data/app-tiny-reach.toml"}
-                  : std::vector<std::string>{"assets/datasets/hdm05-reach.toml", "assets/datasets/hdm05-reach-quat.toml"};
+                  : std::vector<std::string>{"assets/datasets/hdm05-reach.toml", "assets/datasets/hdm05-reach-quat.toml",
+                                             "assets/datasets/hdm05-classes.toml", "assets/datasets/hdm05-kick.toml",
+                                             "assets/datasets/cmu-131-walks.toml"};
   CompareResults results;
   std::string command = ctx.cli() + " compare";
   for (const std::string& manifest : manifests) {
@@ -71,15 +68,70 @@ Result<SectionOutput> runDecomposition(ReportContext& ctx) {
   return out;
 }
 
+// One holdout design on one set: the study, its Markdown and CSV, the command that reproduces them.
+struct HoldoutDesign {
+  std::string file;  // output stem, e.g. "sparse-reach-each"
+  std::string args;  // the design's command-line options
+  HoldoutOptions options;
+};
+
+Result<SectionOutput> runSparse(ReportContext& ctx) {
+  SectionOutput out;
+  const std::string manifest = ctx.quick() ? "tests/data/app-tiny-reach.toml" : "assets/datasets/hdm05-reach.toml";
+  std::vector<HoldoutDesign> designs;
+  if (ctx.quick()) {
+    HoldoutDesign each{"sparse-each", " --cells 2", {}};
+    each.options.maxCells = 2;
+    designs.push_back(each);
+  } else {
+    designs.push_back({"sparse-reach-each", "", {}});
+    HoldoutDesign tenth{"sparse-reach-10pct", " --fraction 0.1", {}};
+    tenth.options.fraction = 0.1;
+    designs.push_back(tenth);
+    HoldoutDesign groups{"sparse-reach-groups", " --groups", {}};
+    groups.options.groups = true;
+    designs.push_back(groups);
+  }
+  auto model = ctx.model(manifest);
+  if (!model) return model.error();
+  out.data.push_back(manifest + " (" + std::to_string((*model)->manifest().cells.size()) + " clips)");
+  std::string md =
+      "Cells that exist are hidden, estimated by low-rank Tucker completion (alternating imputation with ST-HOSVD "
+      "at the default completion ranks: full except 1 in the repetition mode) and compared with the real aligned "
+      "clip, beside the baseline of averaging the same actor's other takes of the same style (falling back to the "
+      "style's other actors when the actor has none left). E in degrees (the paper's measure), joint positions in "
+      "cm.\n\n| design | hidden cells | completion E / cm | baseline E / cm | first guess E | completion better (E) |\n"
+      "|---|---:|---:|---:|---:|---:|\n";
+  for (const HoldoutDesign& d : designs) {
+    std::fprintf(stderr, "  holdout %s\n", d.file.c_str());
+    auto report = runHoldoutStudy(**model, d.options, terminalProgress("  completing"));
+    if (!report) return report.error();
+    if (Status s = ctx.writeText(d.file + ".md", holdoutMarkdown(*report), out); !s) return s.error();
+    if (Status s = ctx.writeText(d.file + ".csv", holdoutCsv(*report), out); !s) return s.error();
+    std::string cmd = ctx.cli() + " holdout " + manifest + " --data " + ctx.dataArg();
+    cmd += d.args;
+    cmd += " --md " + ctx.outArg() + "/" + d.file + ".md --csv " + ctx.outArg() + "/" + d.file + ".csv";
+    out.commands.push_back(cmd);
+    const HoldoutSummary& m = report->summary;
+    char row[512];
+    std::snprintf(row, sizeof row, "| %s ([table](%s)) | %d | %.2f / %.1f | %.2f / %.1f | %.2f | %d of %d |\n",
+                  report->design.c_str(), ctx.link(d.file + ".md").c_str(), m.cells, m.completed.meanDegrees,
+                  m.completed.meanCm, m.baseline.meanDegrees, m.baseline.meanCm, m.firstGuess.meanDegrees,
+                  m.completionBetterDegrees, m.cells);
+    md += row;
+  }
+  md += "\nOn this data completion is a safe way to fill a missing take, not a better predictor than averaging the "
+        "actor's other takes; with a whole actor+style pair hidden it is worse than the style's mean over the other "
+        "actors. The per-cell tables give every hidden cell.\n";
+  out.markdown = md;
+  return out;
+}
+
 }  // namespace
 
 ReportSection sparseSection() {
   return {"sparse", "Sparse data sets: hidden cells completed (beyond the paper)",
-          "the error of each hidden cell against the real clip, beside averaging (pending: branch sparse)",
-          [](ReportContext&) {
-            return notYetMerged("Low-rank completion of missing cells, checked on hidden real cells",
-                                "core/holdout_study.h", "sparse");
-          }};
+          "sparse-*.md/.csv: the error of each hidden cell against the real clip, beside averaging", runSparse};
 }
 
 ReportSection decompositionSection() {

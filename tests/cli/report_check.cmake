@@ -32,14 +32,14 @@ endforeach()
 foreach(needle "Source revision: `" "INDEX.tsv`: [0-9]+ clips" "Quick run" "modemorph report --out"
         "modemorph features " "modemorph dtw " "modemorph table tests/data/app-tiny-reach.toml"
         "modemorph render tests/data/app-tiny-reach.toml --weights" "\\| grabHighR 1 \\| [0-9.]+ \\| [0-9.]+ \\|"
-        "Not measured yet")
+        "modemorph holdout tests/data/app-tiny-reach.toml" "\\| the first 2 visible cells[^\n]*\\| 2 \\| [0-9.]+ / [0-9.]+ \\|")
   if(NOT text MATCHES "${needle}")
     message(FATAL_ERROR "results.md lacks '${needle}'")
   endif()
 endforeach()
 foreach(f fig1_com_HDM_bd_hopBothLegs1hops_004_120.png fig2_dtw_com.png fig2_dtw_com_feet.png app-tiny-reach.md
         app-tiny-reach.csv app-tiny-reach_fig3_data_mode.png app-tiny-reach_fig6_pca.png fig7_blend_walk_styles.png
-        fig8_blend_reach_styles.png fig9_blend_actors_styles.png decomposition.md decomposition.csv skating.md)
+        fig8_blend_reach_styles.png fig9_blend_actors_styles.png decomposition.md decomposition.csv skating.md sparse-each.md sparse-each.csv)
   if(NOT EXISTS ${out}/${f})
     message(FATAL_ERROR "${f} not written")
   endif()
