@@ -8,17 +8,20 @@
 namespace mm {
 
 BodyTrajectories bodyTrajectories(const BodyModel& body, const Skeleton& skeleton, const Motion& motion) {
-  const int frames = motion.frameCount();
+  return bodyTrajectories(body, poseTrack(skeleton, motion), motion.fps);
+}
+
+BodyTrajectories bodyTrajectories(const BodyModel& body, const std::vector<Pose>& poses, double fps) {
+  const int frames = static_cast<int>(poses.size());
   const int segs = body.segmentCount();
   BodyTrajectories t;
-  t.fps = motion.fps;
+  t.fps = fps;
   t.segmentCenters.resize(frames, 3 * segs);
   t.rotations.resize(static_cast<size_t>(frames) * static_cast<size_t>(segs));
   t.heading.resize(frames);
-  Pose pose;
   double previous = 0.0;
   for (int f = 0; f < frames; ++f) {
-    computePose(skeleton, motion.values.row(f).data(), pose);
+    const Pose& pose = poses[static_cast<size_t>(f)];
     for (int s = 0; s < segs; ++s) {
       t.segmentCenters.block<1, 3>(f, 3 * s) = body.segmentCenter(s, pose).transpose();
       const int j = body.segments[static_cast<size_t>(s)].rotationJoint;

@@ -26,6 +26,8 @@ struct BodyTrajectories {
 
 // One forward-kinematics pass over the clip.
 BodyTrajectories bodyTrajectories(const BodyModel& body, const Skeleton& skeleton, const Motion& motion);
+// The same from already computed poses (poseTrack) of a clip at `fps`.
+BodyTrajectories bodyTrajectories(const BodyModel& body, const std::vector<Pose>& poses, double fps);
 
 // Whole-body CoM per frame, frames x 3 (world, metres): sum of m_i c_i / M.
 Eigen::MatrixXd centerOfMass(const BodyModel& body, const BodyTrajectories& trajectories);

@@ -82,14 +82,34 @@ std::string formatFeatureSet(const FeatureSet& set) {
 }
 
 void FeatureExtractor::registerFeature(const std::string& name, FeatureFunction fn) {
+  poseFunctions_.erase(name);
   functions_[name] = std::move(fn);
+}
+
+void FeatureExtractor::registerPoseFeature(const std::string& name, PoseFeatureFunction fn) {
+  functions_.erase(name);
+  poseFunctions_[name] = std::move(fn);
 }
 
 Result<RowMatrix> FeatureExtractor::compute(const std::string& name, const Skeleton& skeleton,
                                             const Motion& motion) const {
-  const auto it = functions_.find(name);
-  if (it == functions_.end()) return makeError("feature '" + name + "' is not available in this build");
-  Result<RowMatrix> r = it->second(skeleton, motion);
+  return computeWith(name, skeleton, motion, nullptr);
+}
+
+Result<RowMatrix> FeatureExtractor::computeWith(const std::string& name, const Skeleton& skeleton, const Motion& motion,
+                                                const std::vector<Pose>* poses) const {
+  Result<RowMatrix> r = makeError("feature '" + name + "' is not available in this build");
+  if (const auto it = functions_.find(name); it != functions_.end()) {
+    r = it->second(skeleton, motion);
+  } else if (const auto pit = poseFunctions_.find(name); pit != poseFunctions_.end()) {
+    if (motion.values.cols() != skeleton.dofCount())
+      return makeError("motion '" + motion.name + "' has " + std::to_string(motion.values.cols()) +
+                       " values a frame, skeleton '" + skeleton.name + "' expects " +
+                       std::to_string(skeleton.dofCount()));
+    r = poses ? pit->second(skeleton, motion, *poses) : pit->second(skeleton, motion, poseTrack(skeleton, motion));
+  } else {
+    return r;
+  }
   if (r.ok() && r->rows() != motion.frameCount())
     return makeError("feature '" + name + "' returned " + std::to_string(r->rows()) + " rows for " +
                      std::to_string(motion.frameCount()) + " frames");
@@ -99,8 +119,14 @@ Result<RowMatrix> FeatureExtractor::compute(const std::string& name, const Skele
 Result<std::vector<FeatureBlock>> FeatureExtractor::extract(const FeatureSet& set, const Skeleton& skeleton,
                                                             const Motion& motion) const {
   std::vector<FeatureBlock> blocks;
+  std::vector<Pose> poses;  // one forward-kinematics pass for every pose feature of the set
+  bool posesReady = false;
   for (const FeatureSpec& spec : set.features) {
-    Result<RowMatrix> values = compute(spec.name, skeleton, motion);
+    if (!posesReady && poseFunctions_.count(spec.name) && motion.values.cols() == skeleton.dofCount()) {
+      poses = poseTrack(skeleton, motion);
+      posesReady = true;
+    }
+    Result<RowMatrix> values = computeWith(spec.name, skeleton, motion, posesReady ? &poses : nullptr);
     if (!values) {
       Error e = values.error();
       if (e.file.empty()) e.file = motion.name;

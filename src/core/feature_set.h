@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/kinematics.h"
 #include "core/motion.h"
 #include "core/skeleton.h"
 
@@ -47,19 +48,28 @@ struct FeatureBlock {
 };
 
 using FeatureFunction = std::function<Result<RowMatrix>(const Skeleton&, const Motion&)>;
+// A feature computed from the clip's poses (kinematics.h poseTrack): extract() computes them once for all such
+// features of a set.
+using PoseFeatureFunction =
+    std::function<Result<RowMatrix>(const Skeleton&, const Motion&, const std::vector<Pose>& poses)>;
 
 class FeatureExtractor {
  public:
   // Replaces any function already registered under `name`.
   void registerFeature(const std::string& name, FeatureFunction fn);
-  bool has(const std::string& name) const { return functions_.count(name) != 0; }
+  void registerPoseFeature(const std::string& name, PoseFeatureFunction fn);
+  bool has(const std::string& name) const { return functions_.count(name) != 0 || poseFunctions_.count(name) != 0; }
   Result<RowMatrix> compute(const std::string& name, const Skeleton& skeleton, const Motion& motion) const;
   // Every feature of `set`, in order; the first failure is returned.
   Result<std::vector<FeatureBlock>> extract(const FeatureSet& set, const Skeleton& skeleton,
                                             const Motion& motion) const;
 
  private:
+  Result<RowMatrix> computeWith(const std::string& name, const Skeleton& skeleton, const Motion& motion,
+                                const std::vector<Pose>* poses) const;
+
   std::map<std::string, FeatureFunction> functions_;
+  std::map<std::string, PoseFeatureFunction> poseFunctions_;
 };
 
 // com_pos, com_vel, com_acc (whole-body CoM, heading frame; com_pos relative to the root's floor point) and

@@ -61,6 +61,11 @@ RowMatrix toHeadingFrame(const RowMatrix& world, const std::vector<double>& yaw,
 }
 
 Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, bool hands, int order) {
+  return limbFeature(skeleton, motion, poseTrack(skeleton, motion), hands, order);
+}
+
+Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, const std::vector<Pose>& poses, bool hands,
+                              int order) {
   const std::vector<std::string> left = hands ? std::vector<std::string>{"lhand", "LeftHand", "lwrist"}
                                               : std::vector<std::string>{"lfoot", "LeftFoot", "LeftAnkle"};
   const std::vector<std::string> right = hands ? std::vector<std::string>{"rhand", "RightHand", "rwrist"}
@@ -70,14 +75,15 @@ Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, bo
   Result<int> r = findAnyJoint(skeleton, right);
   if (!r) return r.error();
   if (motion.frameCount() == 0) return RowMatrix(0, 6);
-  // One forward-kinematics pass for the two joints, the root and the heading (worldPositions, headingYaw).
+  // The two joints, the root and the heading (as worldPositions and headingYaw give them) from the poses.
   const int frames = motion.frameCount();
+  if (poses.size() != static_cast<std::size_t>(frames))
+    return makeError("limb feature: " + std::to_string(poses.size()) + " poses for " + std::to_string(frames) + " frames");
   RowMatrix world(frames, 6), root(frames, 3);
   std::vector<double> yaw(static_cast<std::size_t>(frames));
-  Pose pose;
   double previous = 0.0;
   for (int f = 0; f < frames; ++f) {
-    computePose(skeleton, motion.values.row(f).data(), pose);
+    const Pose& pose = poses[static_cast<std::size_t>(f)];
     world.block<1, 3>(f, 0) = pose.origin[static_cast<std::size_t>(*l)].transpose();
     world.block<1, 3>(f, 3) = pose.origin[static_cast<std::size_t>(*r)].transpose();
     root.row(f) = pose.origin[0].transpose();
@@ -114,12 +120,14 @@ Result<RowMatrix> rotationFeature(const Skeleton& skeleton, const Motion& motion
 void registerKinematicFeatures(FeatureExtractor& ex) {
   const char* kOrders[3] = {"pos", "vel", "acc"};
   for (int order = 0; order < 3; ++order) {
-    ex.registerFeature(std::string("hands_") + kOrders[order], [order](const Skeleton& s, const Motion& m) {
-      return limbFeature(s, m, true, order);
-    });
-    ex.registerFeature(std::string("feet_") + kOrders[order], [order](const Skeleton& s, const Motion& m) {
-      return limbFeature(s, m, false, order);
-    });
+    ex.registerPoseFeature(std::string("hands_") + kOrders[order],
+                           [order](const Skeleton& s, const Motion& m, const std::vector<Pose>& poses) {
+                             return limbFeature(s, m, poses, true, order);
+                           });
+    ex.registerPoseFeature(std::string("feet_") + kOrders[order],
+                           [order](const Skeleton& s, const Motion& m, const std::vector<Pose>& poses) {
+                             return limbFeature(s, m, poses, false, order);
+                           });
   }
   ex.registerFeature("rotations", rotationFeature);
 }

@@ -91,6 +91,12 @@ void computePose(const Skeleton& skeleton, const double* frame, Pose& pose) {
   }
 }
 
+std::vector<Pose> poseTrack(const Skeleton& skeleton, const Motion& motion) {
+  std::vector<Pose> poses(static_cast<size_t>(motion.frameCount()));
+  for (int f = 0; f < motion.frameCount(); ++f) computePose(skeleton, motion.values.row(f).data(), poses[static_cast<size_t>(f)]);
+  return poses;
+}
+
 Pose computePose(const Skeleton& skeleton, const double* frame) {
   Pose p;
   computePose(skeleton, frame, p);

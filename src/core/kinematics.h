@@ -34,6 +34,9 @@ struct Pose {
 void computePose(const Skeleton& skeleton, const double* frame, Pose& pose);
 Pose computePose(const Skeleton& skeleton, const double* frame);
 
+// computePose of every frame of a clip (one forward-kinematics pass that several features can share).
+std::vector<Pose> poseTrack(const Skeleton& skeleton, const Motion& motion);
+
 // Joint origins for every frame: frames x (3 * joints), row = [x0 y0 z0 x1 y1 z1 ...].
 Eigen::MatrixXd jointOrigins(const Skeleton& skeleton, const Motion& motion);
 // Segment ends (tips) for every frame, same layout.

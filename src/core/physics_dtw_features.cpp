@@ -12,11 +12,14 @@ namespace {
 
 enum class PhysicsQuantity { kPosition, kVelocity, kAcceleration, kSegmentMomentum };
 
-Result<RowMatrix> physicsFeature(const Skeleton& skeleton, const Motion& motion, PhysicsQuantity what) {
+Result<RowMatrix> physicsFeature(const Skeleton& skeleton, const Motion& motion, const std::vector<Pose>& poses,
+                                 PhysicsQuantity what) {
   PhysicsOptions opt;
   opt.segmentMomenta = what == PhysicsQuantity::kSegmentMomentum;
   opt.angularMomentum = what == PhysicsQuantity::kSegmentMomentum;
-  Result<PhysicsFeatures> f = computePhysicsFeatures(skeleton, motion, opt);
+  Result<BodyModel> body = buildBodyModel(skeleton, opt.body);
+  if (!body) return body.error();
+  Result<PhysicsFeatures> f = computePhysicsFeatures(*body, skeleton, motion, poses, opt);
   if (!f) return f.error();
   switch (what) {
     case PhysicsQuantity::kVelocity: return RowMatrix(f->localComVelocity);
@@ -25,10 +28,12 @@ Result<RowMatrix> physicsFeature(const Skeleton& skeleton, const Motion& motion,
     case PhysicsQuantity::kPosition: break;
   }
   // CoM relative to the root's floor point, in the heading frame.
-  const RowMatrix root = worldPositions(skeleton, motion, {0});
   Eigen::MatrixXd rel = f->com;
-  rel.col(0) -= root.col(0);
-  rel.col(2) -= root.col(2);
+  for (Eigen::Index r = 0; r < rel.rows(); ++r) {
+    const Eigen::Vector3d& root = poses[static_cast<std::size_t>(r)].origin[0];
+    rel(r, 0) -= root.x();
+    rel(r, 2) -= root.z();
+  }
   return RowMatrix(toHeadingFrame(rel, f->heading));
 }
 
@@ -40,7 +45,9 @@ void registerPhysicsFeatures(FeatureExtractor& ex) {
                                                                {"com_acc", PhysicsQuantity::kAcceleration},
                                                                {"angmom", PhysicsQuantity::kSegmentMomentum}};
   for (const auto& [name, what] : kFeatures)
-    ex.registerFeature(name, [what = what](const Skeleton& s, const Motion& m) { return physicsFeature(s, m, what); });
+    ex.registerPoseFeature(name, [what = what](const Skeleton& s, const Motion& m, const std::vector<Pose>& poses) {
+      return physicsFeature(s, m, poses, what);
+    });
 }
 
 }  // namespace mm

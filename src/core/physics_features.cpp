@@ -23,9 +23,18 @@ Status checkMotion(const Skeleton& skeleton, const Motion& motion) {
 Result<PhysicsFeatures> computePhysicsFeatures(const BodyModel& body, const Skeleton& skeleton, const Motion& motion,
                                                const PhysicsOptions& options) {
   if (Status s = checkMotion(skeleton, motion); !s) return s.error();
+  return computePhysicsFeatures(body, skeleton, motion, poseTrack(skeleton, motion), options);
+}
+
+Result<PhysicsFeatures> computePhysicsFeatures(const BodyModel& body, const Skeleton& skeleton, const Motion& motion,
+                                               const std::vector<Pose>& poses, const PhysicsOptions& options) {
+  if (Status s = checkMotion(skeleton, motion); !s) return s.error();
+  if (poses.size() != static_cast<size_t>(motion.frameCount()))
+    return makeError("motion '" + motion.name + "': " + std::to_string(poses.size()) + " poses for " +
+                     std::to_string(motion.frameCount()) + " frames");
   PhysicsFeatures out;
   out.fps = motion.fps;
-  const BodyTrajectories t = bodyTrajectories(body, skeleton, motion);
+  const BodyTrajectories t = bodyTrajectories(body, poses, motion.fps);
   out.com = centerOfMass(body, t);
   out.comVelocity = savitzkyGolay(out.com, motion.fps, 1, options.filter);
   out.comAcceleration = savitzkyGolay(out.com, motion.fps, 2, options.filter);

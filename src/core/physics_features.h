@@ -55,6 +55,10 @@ Result<PhysicsFeatures> computePhysicsFeatures(const Skeleton& skeleton, const M
 Result<PhysicsFeatures> computePhysicsFeatures(const BodyModel& body, const Skeleton& skeleton, const Motion& motion,
                                                const PhysicsOptions& options = {});
 
+// The same from the clip's poses (poseTrack(skeleton, motion)), computed once for several features.
+Result<PhysicsFeatures> computePhysicsFeatures(const BodyModel& body, const Skeleton& skeleton, const Motion& motion,
+                                               const std::vector<Pose>& poses, const PhysicsOptions& options = {});
+
 // DTW features: frames x 3, heading frame.
 Result<Eigen::MatrixXd> comAccelerationFeature(const Skeleton& skeleton, const Motion& motion,
                                                const PhysicsOptions& options = {});
