@@ -86,10 +86,11 @@ endif()
 # --- harden2: the ThreadSanitizer stage (preset tsan) builds only what runs on more than one thread: the core
 # (all of the model build runs on the worker), the app's background build job and the built-in data set it makes,
 # and their test (tests/app/model_job_test.cpp: progress polled while the worker writes, cancel, restart, destroy
-# while running, a real build with error curves). The GUI only calls the job's locked accessors from its thread.
+# while running, a real build with error curves) and tests/app/background_job_test.cpp (the DTW inspector's worker:
+# BackgroundJob<T>). The GUI only calls the jobs' locked accessors from its thread.
 if(MODEMORPH_TSAN)
   find_package(Threads REQUIRED)
-  add_executable(thread_tests app/model_job_test.cpp ${PROJECT_SOURCE_DIR}/src/app/model_job.cpp
+  add_executable(thread_tests app/model_job_test.cpp app/background_job_test.cpp ${PROJECT_SOURCE_DIR}/src/app/model_job.cpp
                  ${PROJECT_SOURCE_DIR}/src/app/builtin_dataset.cpp)
   target_link_libraries(thread_tests PRIVATE modemorph_core modemorph_testsupport modemorph_flags Threads::Threads
                         GTest::gtest GTest::gtest_main)
