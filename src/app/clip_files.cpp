@@ -1,5 +1,7 @@
 #include "app/clip_files.h"
 
+#include <algorithm>
+
 #include "core/bvh.h"
 #include "core/bvh_convert.h"
 
@@ -21,9 +23,28 @@ Result<Clip> loadClipFile(const std::filesystem::path& first, const std::optiona
   return clip;
 }
 
+const ManifestCell* manifestCellAt(const Manifest& manifest, long cell) {
+  for (const ManifestCell& c : manifest.cells)
+    if (!c.missing && manifest.linearIndex(c.at) == cell) return &c;
+  return nullptr;
+}
+
+std::vector<int> cellLabels(const Manifest& manifest, long cell) {
+  std::vector<int> at(manifest.modes.size(), 0);
+  for (size_t m = 0; m < manifest.modes.size(); ++m) {
+    const long n = std::max<long>(1, static_cast<long>(manifest.modes[m].labels.size()));
+    at[m] = static_cast<int>(cell % n);
+    cell /= n;
+  }
+  return at;
+}
+
 Result<Clip> loadCellClip(const Manifest& manifest, int cell) {
-  if (cell < 0 || cell >= static_cast<int>(manifest.cells.size())) return makeError("no such cell");
-  const ManifestCell& c = manifest.cells[static_cast<size_t>(cell)];
+  if (cell < 0 || static_cast<size_t>(cell) >= manifest.cellCount()) return makeError("no such cell");
+  const ManifestCell* found = manifestCellAt(manifest, cell);
+  if (!found) return makeError("cell " + manifest.describe(cellLabels(manifest, cell)) +
+                               " has no clip in the manifest (it is estimated by completion)");
+  const ManifestCell& c = *found;
   if (c.skeleton.empty()) return loadClipFile(manifest.resolve(c.motion), std::nullopt, manifest.sourceFps);
   return loadClipFile(manifest.resolve(c.skeleton), manifest.resolve(c.motion), manifest.sourceFps);
 }

@@ -16,8 +16,14 @@ namespace mm::app {
 // ".bvh" through the BVH reader, everything else through loadAnyClip.
 Result<Clip> loadClipFile(const std::filesystem::path& first, const std::optional<std::filesystem::path>& second,
                           double fps);
-// The original (unaligned) clip of a manifest cell, at its source rate.
+// The original (unaligned) clip of a cell, at its source rate. `cell` is the model's linear cell index (mode 0
+// fastest, as MorphModel::alignedClip takes it), not a position in manifest.cells (a manifest may list its cells
+// in any order and leave some out: those have no clip and give an error).
 Result<Clip> loadCellClip(const Manifest& manifest, int cell);
+// The manifest cell at a linear index, or null when the manifest leaves that cell empty.
+const ManifestCell* manifestCellAt(const Manifest& manifest, long cell);
+// The label index per natural mode of a linear cell index (mode 0 fastest).
+std::vector<int> cellLabels(const Manifest& manifest, long cell);
 
 // Writes the clip by the path's extension: ".amc" (and the skeleton as "<stem>.asf" beside it) or ".bvh".
 // Returns the paths written.

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "app/clip_files.h"
 #include "app/model_view.h"
 #include "app/panels.h"
 #include "app/scene_view.h"
@@ -121,7 +122,7 @@ void drawOverlayPanel(AppState& state) {
     const glm::vec3 c = originalColour(k);
     colourSwatch(c.r, c.g, c.b);
     double w = 1.0;
-    const auto& at = man.cells[static_cast<size_t>(cell)].at;
+    const std::vector<int> at = cellLabels(man, cell);  // `cell` is the model's linear index
     for (size_t m = 0; m < v.weights.size(); ++m) w *= v.weights[m][at[m]];
     const std::string label = cellName(*model, cell);
     bool shown = v.showCell[static_cast<size_t>(cell)] != 0;

@@ -60,5 +60,34 @@ TEST(ClipFiles, PlansDrops) {
   EXPECT_FALSE(alone.clips[0].second);  // its ASF is found by name when loading
 }
 
+// Cells are the model's linear indices (mode 0 fastest): a manifest listing its cells in another order, or
+// leaving one out, still loads the right clip for each index.
+TEST(ClipFiles, LoadsCellsByLinearIndexWhateverTheManifestOrder) {
+  const fs::path dir = tempDir();
+  const Skeleton s = walkerSkeleton(1.0);
+  ASSERT_TRUE(exportClip(dir / "short.amc", s, walkerMotion(s, WalkParams{}, 20)));
+  ASSERT_TRUE(exportClip(dir / "long.amc", s, walkerMotion(s, WalkParams{}, 30)));
+  Manifest m;
+  m.dataRoot = dir;
+  m.modes = {{"actor", {"a", "b", "c"}}, {"style", {"x"}}};
+  m.cells.push_back({{1, 0}, "long.amc", "long.asf", 1, false});   // linear index 1, listed first
+  m.cells.push_back({{0, 0}, "short.amc", "short.asf", 2, false});  // linear index 0; index 2 (actor c) left empty
+  m.sourceFps = 30.0;
+  auto first = loadCellClip(m, 0);
+  ASSERT_TRUE(first) << first.error().what();
+  EXPECT_EQ(first->motion.frameCount(), 20);
+  auto second = loadCellClip(m, 1);
+  ASSERT_TRUE(second) << second.error().what();
+  EXPECT_EQ(second->motion.frameCount(), 30);
+  auto empty = loadCellClip(m, 2);
+  ASSERT_FALSE(empty);
+  EXPECT_NE(std::string(empty.error().what()).find("actor=c"), std::string::npos) << empty.error().what();
+  EXPECT_FALSE(loadCellClip(m, 3));
+  EXPECT_EQ(cellLabels(m, 2), (std::vector<int>{2, 0}));
+  EXPECT_EQ(manifestCellAt(m, 1)->motion, fs::path("long.amc"));
+  EXPECT_EQ(manifestCellAt(m, 2), nullptr);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mm::app
