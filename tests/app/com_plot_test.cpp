@@ -16,6 +16,7 @@ Manifest twoClips() {
   m.dataRoot = test::dataRoot();
   m.sourceFps = 120.0;
   m.bodyMass = 75.0;
+  m.modes = {{"clip", {"jump", "reach"}}};  // cells are found by their labels (linear index = label here)
   m.cells.push_back({{0}, "cmu/amc/131_07.amc", "cmu/asf/131.asf", 0});
   m.cells.push_back({{1}, "hdm05/amc/grabHighR/HDM_bd_grabHighR_001_120.amc", "hdm05/asf/HDM_bd.asf", 0});
   return m;
