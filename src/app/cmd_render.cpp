@@ -123,7 +123,15 @@ int runRender(const RenderArgs& a) {
       return fail(kExitUsage, "--mark takes flight and/or contacts, got '" + mark + "'");
     }
   }
+  std::optional<render::FlightTrack> comPath;
   for (const std::string& name : a.trails) {
+    if (name == "com") {  // the centre of mass (de Leva body model), not a joint
+      auto track = render::flightTrack(skeleton, motion);
+      if (!track) return fail(kExitBadInput, "--trail com: " + track.error().what());
+      comPath = std::move(*track);
+      options.comTrail = &*comPath;
+      continue;
+    }
     const int j = skeleton.findJoint(name);
     if (j < 0) return fail(kExitBadInput, "--trail: no joint named '" + name + "' in " + skeleton.name);
     options.trailJoints.push_back(j);
@@ -191,7 +199,7 @@ void addRenderCommand(CLI::App& app, CommandContext& ctx) {
   c->add_flag("--follow", args->follow, "Move the camera with the root");
   c->add_option("--onion", args->onion, "Ghost poses before and after the frame")->capture_default_str();
   c->add_option("--onion-step", args->onionStep, "Frames between ghost poses")->capture_default_str();
-  c->add_option("--trail", args->trails, "Joints whose path to draw (e.g. lhand,rtoes)")->delimiter(',');
+  c->add_option("--trail", args->trails, "Joints whose path to draw (e.g. lhand,rtoes), or com for the centre of mass")->delimiter(',');
   c->add_flag("--contacts", args->contacts, "Mark foot contacts with green discs");
   c->add_option("--mark", args->marks,
                 "What to mark: flight (violet ring under the CoM on flight frames), contacts (green discs)")

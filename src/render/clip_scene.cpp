@@ -23,6 +23,7 @@ bool isFootJoint(const std::string& name) {
 }
 
 const glm::vec3 kTrailColours[] = {kBlue, kGreen, {0.55f, 0.35f, 0.75f}, {0.15f, 0.6f, 0.65f}};
+const glm::vec3 kCoMTrailColour{0.95f, 0.45f, 0.1f};
 
 }  // namespace
 
@@ -40,8 +41,23 @@ void addClipFrame(Scene& scene, const Skeleton& skeleton, const Motion& motion, 
     for (glm::vec3& p : t.points) p += options.offset;
     scene.trails.push_back(std::move(t));
   }
+  if (options.comTrail != nullptr) {
+    Trail t = comTrail(*options.comTrail, frame - options.trailFrames, frame + options.trailFrames, 2, kCoMTrailColour);
+    for (glm::vec3& p : t.points) p += options.offset;
+    scene.trails.push_back(std::move(t));
+  }
   if (options.contacts) addFootContacts(scene, skeleton, motion, frame, options.offset);
   if (options.flight != nullptr) addFlightMarker(scene, *options.flight, frame, options.offset);
+}
+
+Trail comTrail(const FlightTrack& track, int first, int last, int step, glm::vec3 colour) {
+  Trail trail;
+  trail.colour = colour;
+  if (track.com.empty() || step <= 0) return trail;
+  first = std::max(first, 0);
+  last = std::min(last, static_cast<int>(track.com.size()) - 1);
+  for (int f = first; f <= last; f += step) trail.points.push_back(track.com[static_cast<size_t>(f)]);
+  return trail;
 }
 
 Result<FlightTrack> flightTrack(const Skeleton& skeleton, const Motion& motion) {

@@ -33,7 +33,11 @@ struct ClipSceneOptions {
   int trailFrames = 120;         // trail window: frames before (and after) the current one
   bool contacts = false;         // green discs under feet that touch the floor
   const FlightTrack* flight = nullptr;  // when set: a violet ring on the floor under the CoM on flight frames
+  const FlightTrack* comTrail = nullptr;  // when set: the centre of mass's path over the trail window (orange)
 };
+
+// The centre of mass's path over frames [first, last] every `step` frames, from a track (flightTrack()).
+Trail comTrail(const FlightTrack& track, int first, int last, int step, glm::vec3 colour);
 
 // Appends the figure of `frame` and its extras to `scene` (the camera is not touched).
 void addClipFrame(Scene& scene, const Skeleton& skeleton, const Motion& motion, int frame,

@@ -349,3 +349,10 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
               PASS "--ranks: rank 0 for mode '[a-z]+' is outside 1\\.\\.[0-9]+" FIXTURES cli_model)
 endif()
 # --- end harden2 ---
+
+# render: the centre of mass as a trail (de Leva body model) beside a joint trail, with flight marks.
+if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_cli_expect(render_com_trail 0 "flight: 1 phase\\(s\\).*wrote .*hop_com.png \\(frame 50, 320x180\\)"
+                render ${MM_DATA}/hdm05/asf/HDM_bd.asf ${MM_DATA}/hdm05/amc/hopBothLegs1hops/HDM_bd_hopBothLegs1hops_004_120.amc
+                --frame 50 --trail com,lfoot --mark flight --size 320x180 -o ${MM_CLI_OUT}/hop_com.png --force)
+endif()

@@ -80,5 +80,32 @@ TEST(FlightMarks, HopClipMarksFlightFramesOnly) {
               clip->motion.frameCount(), violet[0], violet[1]);
 }
 
+
+// The centre-of-mass trail (`render --trail com`): the CoM path over the window, one point every other frame,
+// equal to the track's CoM; on a hop its highest point lies inside a flight phase (a ballistic apex).
+TEST(FlightMarks, ComTrailFollowsTheCentreOfMassAndPeaksInFlight) {
+  MM_REQUIRE_DATA();
+  auto clip = loadAsfAmc(test::dataRoot() / kHopAsf, test::dataRoot() / kHopAmc);
+  ASSERT_TRUE(clip.ok()) << clip.error().what();
+  auto track = flightTrack(clip->skeleton, clip->motion);
+  ASSERT_TRUE(track.ok()) << track.error().what();
+  const int frames = clip->motion.frameCount();
+  ClipSceneOptions options;
+  options.comTrail = &*track;
+  options.trailFrames = frames;  // the whole clip
+  Scene scene;
+  addClipFrame(scene, clip->skeleton, clip->motion, 0, options);
+  ASSERT_EQ(scene.trails.size(), 1u);
+  const Trail& t = scene.trails[0];
+  ASSERT_EQ(static_cast<int>(t.points.size()), (frames + 1) / 2);
+  int apex = 0;
+  for (size_t i = 0; i < t.points.size(); ++i) {
+    EXPECT_LT(glm::length(t.points[i] - track->com[2 * i]), 1e-6f);
+    if (t.points[i].y > t.points[static_cast<size_t>(apex)].y) apex = static_cast<int>(i);
+  }
+  EXPECT_TRUE(track->inFlight(2 * apex) || track->inFlight(2 * apex + 1) || track->inFlight(2 * apex - 1))
+      << "CoM apex at frame " << 2 * apex;
+}
+
 }  // namespace
 }  // namespace mm::render
