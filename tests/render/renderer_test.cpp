@@ -31,7 +31,7 @@ TEST(Renderer, DrawsAHandMadeSkeletonOffscreen) {
   ASSERT_TRUE((*ctx)->readPixels(img).ok());
   EXPECT_EQ(img.width, 480);
   EXPECT_EQ(img.height, 270);
-  ASSERT_TRUE(writePng(std::filesystem::path("renderer_smoke.png"), img).ok());
+  ASSERT_TRUE(writePng(std::filesystem::temp_directory_path() / "modemorph_renderer_smoke.png", img).ok());
   // The centre column holds the red figure somewhere; the top row is sky.
   int red = 0;
   for (int y = 0; y < img.height; ++y)
