@@ -15,34 +15,15 @@
 #include "render/image_compare.h"
 #include "render/png.h"
 #include "support/test_data.h"
+#include "support/headless_app.h"
 #include "support/tolerances.h"
 
 namespace mm::app {
 namespace {
 
-std::unique_ptr<GuiSession> headless(GuiOptions o, bool syncJobs = true) {
-  o.frames = 1;
-  o.offscreen = true;
-  o.persistSettings = false;
-  o.syncJobs = syncJobs;
-  auto s = GuiSession::create(o);
-  EXPECT_TRUE(s) << s.error().what();
-  if (!s) return nullptr;
-  (*s)->startBuild();
-  Status st = (*s)->waitForModel();
-  EXPECT_TRUE(st) << st.error().what();
-  return st ? std::move(s.value()) : nullptr;
-}
+using test::builtinOptions;
+using test::headless;
 
-GuiOptions builtinOptions(int w, int h) {
-  GuiOptions o;
-  o.builtin = true;
-  o.width = w;
-  o.height = h;
-  // Keep the built-in files out of the user's cache.
-  setenv("XDG_CACHE_HOME", (std::filesystem::temp_directory_path() / "modemorph_app_tests").c_str(), 1);
-  return o;
-}
 
 const DrawnFigure* synthesizedFigure(const AppState& s) {
   for (const DrawnFigure& d : s.drawn) {

@@ -12,6 +12,7 @@
 #include "app/gui_app.h"
 #include "app/gui_input.h"
 #include "core/kinematics.h"
+#include "support/headless_app.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
 
@@ -19,25 +20,11 @@ namespace mm::app {
 namespace {
 
 std::unique_ptr<GuiSession> builtinSession() {
-  setenv("XDG_CACHE_HOME", (std::filesystem::temp_directory_path() / "modemorph_app_tests").c_str(), 1);
-  GuiOptions o;
-  o.builtin = true;
-  o.width = 960;
-  o.height = 540;
-  o.frames = 1;
-  o.offscreen = true;
-  o.persistSettings = false;
-  o.syncJobs = true;
-  auto s = GuiSession::create(o);
-  EXPECT_TRUE(s) << s.error().what();
+  auto s = test::headless(test::builtinOptions(960, 540));
   if (!s) return nullptr;
-  (*s)->startBuild();
-  Status st = (*s)->waitForModel();
-  EXPECT_TRUE(st) << st.error().what();
-  if (!st) return nullptr;
-  (*s)->state().playback.playing = false;
-  for (int f = 0; f < 2; ++f) (*s)->frame(1.0 / 30.0);  // first framing of the camera
-  return std::move(s.value());
+  s->state().playback.playing = false;
+  for (int f = 0; f < 2; ++f) s->frame(1.0 / 30.0);  // first framing of the camera
+  return s;
 }
 
 // Runs a script (input_events.h format) for `frames` frames.
