@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "render/png.h"
+#include "support/run_command.h"
 #include "support/test_data.h"
 
 namespace mm::app {
@@ -18,20 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 
 int run(std::vector<std::string> args) {
-  CLI::App app{"modemorph"};
-  CommandContext ctx;
-  addCommands(app, ctx);
   args.insert(args.begin(), "render");
   args.push_back("--data");
   args.push_back(test::dataRoot().string());
-  std::vector<const char*> argv = {"modemorph"};
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  try {
-    app.parse(static_cast<int>(argv.size()), const_cast<char**>(argv.data()));
-  } catch (const CLI::ParseError&) {
-    return kExitUsage;
-  }
-  return ctx.exitCode;
+  return test::runModemorph(args);
 }
 
 fs::path tempDir() {

@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "render/png.h"
+#include "support/run_command.h"
 #include "support/test_data.h"
 
 namespace mm::app {
@@ -18,18 +19,8 @@ namespace fs = std::filesystem;
 
 // Runs `modemorph render ARGS...`; returns the exit code (kExitUsage when CLI11 rejects the line).
 int run(std::vector<std::string> args) {
-  CLI::App app{"modemorph"};
-  CommandContext ctx;
-  addCommands(app, ctx);
   args.insert(args.begin(), "render");
-  std::vector<const char*> argv = {"modemorph"};
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  try {
-    app.parse(static_cast<int>(argv.size()), const_cast<char**>(argv.data()));
-  } catch (const CLI::ParseError&) {
-    return kExitUsage;
-  }
-  return ctx.exitCode;
+  return test::runModemorph(args);
 }
 
 fs::path tempDir() {

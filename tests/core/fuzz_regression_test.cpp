@@ -10,6 +10,7 @@
 #include "core/asf.h"
 #include "core/file_io.h"
 #include "core/skeleton_builder.h"
+#include "fuzz/amc_fuzz_skeleton.h"
 
 namespace mm {
 namespace {
@@ -22,16 +23,6 @@ std::vector<std::filesystem::path> regressions(const std::string& target) {
   return out;
 }
 
-// The skeleton of tests/fuzz/amc_fuzz.cpp.
-const char* kAmcFuzzAsf =
-    ":units\n mass 1.0\n length 0.45\n angle deg\n"
-    ":root\n order TX TY TZ RX RY RZ\n axis XYZ\n position 0 0 0\n orientation 0 0 0\n"
-    ":bonedata\n"
-    " begin\n id 1\n name lfemur\n direction 0 -1 0\n length 7\n axis 0 0 20 XYZ\n dof rx ry rz\n end\n"
-    " begin\n id 2\n name ltibia\n direction 0 -1 0\n length 7\n axis 0 0 20 XYZ\n dof rx\n end\n"
-    " begin\n id 3\n name lowerback\n direction 0 1 0\n length 2\n axis 0 0 0 XYZ\n dof rx ry rz\n end\n"
-    " begin\n id 4\n name stretch\n direction 1 0 0\n length 1\n axis 0 0 0 XYZ\n dof tx l\n end\n"
-    ":hierarchy\n begin\n root lfemur lowerback\n lfemur ltibia\n lowerback stretch\n end\n";
 
 TEST(FuzzRegression, AmcInputsReadBackOrAreRefused) {
   auto raw = parseAsf(kAmcFuzzAsf, "fuzz.asf");

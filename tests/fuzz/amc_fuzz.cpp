@@ -8,22 +8,14 @@
 #include "core/amc.h"
 #include "core/asf.h"
 #include "core/skeleton_builder.h"
+#include "amc_fuzz_skeleton.h"
 
 namespace {
 
-const char* kAsf =
-    ":units\n mass 1.0\n length 0.45\n angle deg\n"
-    ":root\n order TX TY TZ RX RY RZ\n axis XYZ\n position 0 0 0\n orientation 0 0 0\n"
-    ":bonedata\n"
-    " begin\n id 1\n name lfemur\n direction 0 -1 0\n length 7\n axis 0 0 20 XYZ\n dof rx ry rz\n end\n"
-    " begin\n id 2\n name ltibia\n direction 0 -1 0\n length 7\n axis 0 0 20 XYZ\n dof rx\n end\n"
-    " begin\n id 3\n name lowerback\n direction 0 1 0\n length 2\n axis 0 0 0 XYZ\n dof rx ry rz\n end\n"
-    " begin\n id 4\n name stretch\n direction 1 0 0\n length 1\n axis 0 0 0 XYZ\n dof tx l\n end\n"
-    ":hierarchy\n begin\n root lfemur lowerback\n lfemur ltibia\n lowerback stretch\n end\n";
 
 const mm::Skeleton& skeleton() {
   static const mm::Skeleton s = [] {
-    mm::Result<mm::RawAsf> raw = mm::parseAsf(kAsf, "fuzz.asf");
+    mm::Result<mm::RawAsf> raw = mm::parseAsf(kAmcFuzzAsf, "fuzz.asf");
     if (!raw) std::abort();
     mm::Result<mm::Skeleton> built = mm::buildSkeleton(*raw);
     if (!built) std::abort();
