@@ -50,7 +50,9 @@ class OnePassAmc {
         if (frames_ > 0 || !header()) return std::nullopt;
       } else if (c >= '0' && c <= '9') {
         if (!frameNumber()) return std::nullopt;
-      } else if (frames_ == 0 || !boneLine()) {
+      } else if (frames_ == 0) {
+        return std::nullopt;
+      } else if (const char* before = p_; (usualLines(), p_ == before) && !boneLine()) {
         return std::nullopt;
       }
     }
@@ -209,6 +211,48 @@ class OnePassAmc {
       out[k] = v * scale[k];
     }
     return lineEnds();
+  }
+
+  // Bone lines of the usual form, one after another, until one is not (p_ is then at its start): the predicted
+  // joint, spelled as before, and its values, each a short decimal, blanks between them, the whole line within 64
+  // bytes. Token bounds come from byte masks (lineMasks), so the values of a line parse independently of each
+  // other (no chain through the end of the previous value) and no byte is looked at twice.
+  void usualLines() {
+    while (end_ - p_ >= 128) {  // the 64 bytes of the masks, and shortDecimal may read 40 past a token at 64
+      const int j = previous_ < 0 ? frameStart_ : successor_[static_cast<size_t>(previous_)];
+      if (j < 0) return;
+      const NameKey& key = keys_[static_cast<size_t>(j)];
+      std::uint64_t blank = 0, newline = 0, dots = 0;
+      if (key.len == 0 || stamp_[static_cast<size_t>(j)] == static_cast<long long>(frames_) ||
+          !detail::lineMasks(p_, blank, newline, dots))
+        return;
+      const int length = std::countr_zero(newline);
+      const std::uint64_t token = ~blank & ~newline & ((std::uint64_t{1} << length) - 1);
+      if ((((load8(p_) ^ key.word[0]) & key.mask[0]) | ((load8(p_ + 8) ^ key.word[1]) & key.mask[1])) != 0 ||
+          ((token >> key.len) & 1) != 0)  // the name, ending where the joint's spelling ends
+        return;
+      const Joint& joint = sk_.joints[static_cast<size_t>(j)];
+      const size_t count = joint.channels.size();
+      double* out = row_ + joint.firstDof;
+      const double* scale = scale_.data() + joint.firstDof;
+      const std::uint64_t values = token & ~((std::uint64_t{2} << key.len) - 1);
+      std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
+      bool ok = true;
+      for (size_t k = 0; k < count; ++k) {
+        if (starts == 0) return;  // fewer tokens than values
+        const int s = __builtin_ctzll(starts), e = __builtin_ctzll(ends) + 1;  // ends has as many bits as starts
+        starts &= starts - 1;
+        ends &= ends - 1;
+        double v = 0.0;
+        if (!detail::boundedDecimal(p_ + s, e - s, dots >> s, v)) ok &= detail::shortDecimal(p_ + s, v) == p_ + e;
+        out[k] = v * scale[k];
+      }
+      if (!ok || starts != 0) return;  // starts != 0: more tokens than values
+      stamp_[static_cast<size_t>(j)] = static_cast<long long>(frames_);
+      previous_ = j;
+      if (count > 0) ++seen_;
+      p_ += length + 1;
+    }
   }
 
   const char* p_;

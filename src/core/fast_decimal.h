@@ -6,6 +6,10 @@
 #include <cstdint>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace mm::detail {
 
 inline constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
@@ -136,6 +140,86 @@ inline const char* shortDecimal(const char* p, double& out) {
   if (m != 0) v = exp10 < 0 ? v / kPow10[-exp10] : v * kPow10[exp10];
   out = negative ? -v : v;
   return p;
+}
+
+// Byte classes of 32 bytes from p (all readable) as bit masks, bit i for p[i], OR-ed into the masks shifted by
+// `shift` (0 or 32): `blank` gets the blanks, tabs and carriage returns, `newline` the '\n' bytes, `dot` the '.'
+// bytes. False where SSE2 is missing (then the callers scan bytewise). Token bounds found this way do not depend
+// on the values being parsed, so the parses of one line overlap.
+inline bool lineMasks32(const char* p, int shift, std::uint64_t& blank, std::uint64_t& newline, std::uint64_t& dot) {
+#if defined(__SSE2__)
+  const __m128i space = _mm_set1_epi8(' '), tab = _mm_set1_epi8('\t'), cr = _mm_set1_epi8('\r');
+  const __m128i lf = _mm_set1_epi8('\n'), period = _mm_set1_epi8('.');
+  const auto bits = [](__m128i m) { return static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(m))); };
+  for (int i = 0; i < 2; ++i) {
+    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * i));
+    const __m128i b = _mm_or_si128(_mm_cmpeq_epi8(x, space), _mm_or_si128(_mm_cmpeq_epi8(x, tab), _mm_cmpeq_epi8(x, cr)));
+    const int at = shift + 16 * i;
+    blank |= bits(b) << at;
+    newline |= bits(_mm_cmpeq_epi8(x, lf)) << at;
+    dot |= bits(_mm_cmpeq_epi8(x, period)) << at;
+  }
+  return true;
+#else
+  (void)p, (void)shift, (void)blank, (void)newline, (void)dot;
+  return false;
+#endif
+}
+
+// The masks of lineMasks32 up to the first '\n', for a line of at most 64 bytes (the 64 bytes from p readable):
+// the masks of the first 32 bytes, and of the next 32 only when the line goes on. False when there is no '\n' in
+// the 64 bytes or no SSE2.
+inline bool lineMasks(const char* p, std::uint64_t& blank, std::uint64_t& newline, std::uint64_t& dot) {
+  blank = newline = dot = 0;
+  if (!lineMasks32(p, 0, blank, newline, dot)) return false;
+  if (newline == 0) lineMasks32(p + 32, 32, blank, newline, dot);
+  return newline != 0;
+}
+
+// A token of known length `len` (1 to 63 bytes) of the form [-]digits[.digits] with 1 to 8 digits in all (most AMC
+// values): its value in `out`, exactly the double from_chars gives (Clinger: the mantissa is below 2^53 and the
+// power of ten at most 1e8). `dots` has bit i set where t[i] == '.' (from lineMasks; bits at and above len are
+// ignored). 16 bytes from t must be readable. False when the token is of another form (then shortDecimal decides).
+// Unlike shortDecimal it needs no scan for the end of each digit run: the int and fraction digits are joined into
+// one 8-byte word by dropping the dot, and converted at once.
+inline bool boundedDecimal(const char* t, int len, std::uint64_t dots, double& out) {
+  if constexpr (std::endian::native != std::endian::little) return false;
+  const bool negative = *t == '-';
+  t += negative;
+  len -= negative;
+  const int first = std::countr_zero(dots >> static_cast<int>(negative));  // 64 when there is none
+  const bool hasDot = first < len;
+  const int d = hasDot ? first : len;  // digits before the dot
+  const int n = len - hasDot;          // digits in all (a second dot is among them: not a digit, refused below)
+  if (n < 1 || n > 8) return false;
+  std::uint64_t a, b;
+  std::memcpy(&a, t, 8);
+  std::memcpy(&b, t + 1, 8);
+  static constexpr std::uint64_t kLowBytes[] = {0,
+                                                0xFF,
+                                                0xFFFF,
+                                                0xFFFFFF,
+                                                0xFFFFFFFF,
+                                                0xFFFFFFFFFF,
+                                                0xFFFFFFFFFFFF,
+                                                0xFFFFFFFFFFFFFF,
+                                                ~std::uint64_t{0}};  // the low i bytes set
+  const std::uint64_t low = kLowBytes[d];  // d <= n <= 8
+  std::uint64_t w = (a & low) | (b & ~low);  // the digits after the dot moved down one byte, over it
+  const std::uint64_t keep = kLowBytes[n];
+  const std::uint64_t nonDigit = (((w & 0xF0F0F0F0F0F0F0F0u) ^ 0x3030303030303030u) |
+                                  (((w + 0x0606060606060606u) & 0xF0F0F0F0F0F0F0F0u) ^ 0x3030303030303030u)) &
+                                 keep;
+  if (nonDigit != 0) return false;
+  w -= 0x3030303030303030u;
+  w <<= 8 * (8 - n);
+  w = (w * 10) + (w >> 8);
+  w = (((w & 0x000000FF000000FFu) * (100 + (1000000ULL << 32))) +
+       (((w >> 16) & 0x000000FF000000FFu) * (1 + (10000ULL << 32)))) >> 32;
+  static constexpr double kSign[] = {1.0, -1.0};
+  // Division by 1e0 is exact; so is the sign, applied by a multiplication off the division's path (-0.0 kept).
+  out = kSign[negative] * (static_cast<double>(static_cast<std::int64_t>(w)) / kPow10[len - d - hasDot]);
+  return true;
 }
 
 }  // namespace mm::detail

@@ -72,6 +72,51 @@ TEST(AmcRead, UnusualButValidTextMatchesTwoStep) {
   expectSameAsTwoStep(t.substr(0, t.size() - 1), s, "no final newline");
 }
 
+// 300 frames of varied real-looking values, so that most lines take the reader's mask path (it needs 128 bytes
+// after the line start) and the unusual ones below fall back in the middle of a file.
+std::string longText() {
+  std::string t = "#!OML:ASF small.asf\n:FULLY-SPECIFIED\n:DEGREES\n";
+  for (int f = 1; f <= 300; ++f) {
+    const std::string a = std::to_string(f % 17) + "." + std::to_string(1000 + f * 37 % 9000);
+    t += std::to_string(f) + "\nroot -" + a + " 17.25 2 -0.00" + std::to_string(f) + " 4.5 -" + a + "\n";
+    t += "lfemur 10.125 -" + a + " 30\nltibia " + a + "\nlowerback 1 -2." + std::to_string(f) + " 3\n";
+  }
+  return t;
+}
+
+// `from` replaced once, at its occurrence nearest the middle of `s` (away from the end, where the reader scans
+// bytewise).
+std::string replacedMid(std::string s, const std::string& from, const std::string& to) {
+  const size_t at = s.find(from, s.size() / 2);
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+TEST(AmcRead, LongTextWithUnusualLinesMatchesTwoStep) {
+  const Skeleton s = smallSkeleton();
+  const std::string t = longText();
+  expectSameAsTwoStep(t, s, "long, as is");
+  expectSameAsTwoStep(replaced(t, "\n", "\r\n"), s, "long CRLF");
+  expectSameAsTwoStep(replaced(t, " 17.25 ", "\t17.25\t"), s, "long tabs");
+  expectSameAsTwoStep(replaced(t, " 17.25 ", " 17.25,  "), s, "long comma");
+  expectSameAsTwoStep(replaced(t, " 4.5 ", "   4.5e0                                                   "), s,
+                      "long: root lines longer than 64 bytes, exponent");
+  expectSameAsTwoStep(replaced(t, "ltibia", "lTibia"), s, "long upper case");
+  expectSameAsTwoStep(replacedMid(replacedMid(t, "lfemur 10", "LFEMUR 10"), "ltibia", " ltibia"), s,
+                      "long: two spellings, a leading blank");
+  expectSameAsTwoStep(replaced(t, " 30\n", " 30.000000001\n"), s, "long: more than 8 digits");
+  expectSameAsTwoStep(replaced(t, " 30\n", " -.5\n"), s, "long: no integer digit");
+  expectSameAsTwoStep(replaced(t, "lowerback 1 ", "lowerback 1. "), s, "long: no fraction digit");
+  expectSameAsTwoStep(replaced(t, "ltibia ", "ltibia -0.0 #"), s, "long: text after the values");
+  expectSameAsTwoStep(replacedMid(t, "ltibia ", "ltibia 1 "), s, "long: one extra value");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", "\n"), s, "long: one value missing");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " 3.0.1\n"), s, "long: two dots");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " 3-1\n"), s, "long: minus inside");
+  expectSameAsTwoStep(replacedMid(t, "\nltibia", "\nltibia 1\nltibia"), s, "long: a bone twice");
+  expectSameAsTwoStep(replacedMid(t, "ltibia ", "ltibiax "), s, "long: a longer name starting with a bone's");
+  expectSameAsTwoStep(replacedMid(t, "ltibia ", "ltibi "), s, "long: a shorter name");
+}
+
 TEST(AmcRead, BrokenTextGivesTheTwoStepError) {
   const Skeleton s = smallSkeleton();
   const std::string t = smallText();

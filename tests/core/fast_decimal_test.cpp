@@ -1,5 +1,6 @@
-// shortDecimal (the AMC reader's no-end-check decimal path) against std::from_chars: bit for bit, on fixed edge
-// cases, on random short decimals, and on every numeric token of every AMC file of the data root.
+// shortDecimal and boundedDecimal (the AMC reader's no-end-check decimal paths) against std::from_chars: bit for
+// bit, on fixed edge cases, on random short decimals, and on every numeric token of every AMC file of the data root.
+// lineMasks against a bytewise classification.
 #include "core/fast_decimal.h"
 
 #include <gtest/gtest.h>
@@ -40,6 +41,82 @@ bool sameAsFromChars(std::string_view token) {
   return true;
 }
 
+// The '.' mask of the 64 bytes from p, bytewise (what lineMasks gives, for boundedDecimal).
+std::uint64_t dotsOf(const char* p) {
+  std::uint64_t m = 0;
+  for (int i = 0; i < 64; ++i) m |= static_cast<std::uint64_t>(p[i] == '.') << i;
+  return m;
+}
+
+// Checks `token` (padded as in a file) with boundedDecimal; returns whether it was taken.
+bool boundedSameAsFromChars(std::string_view token) {
+  std::string padded(token);
+  padded += '\n';
+  padded.resize(padded.size() + 80, '\0');
+  double got = 0.0;
+  if (!detail::boundedDecimal(padded.data(), static_cast<int>(token.size()), dotsOf(padded.data()), got))
+    return false;
+  double expected = 0.0;
+  auto [p, ec] = std::from_chars(token.data(), token.data() + token.size(), expected);
+  EXPECT_TRUE(ec == std::errc() && p == token.data() + token.size()) << token;
+  EXPECT_EQ(bits(got), bits(expected)) << token;
+  return true;
+}
+
+TEST(FastDecimal, BoundedEdgeCasesEqualFromChars) {
+  for (const char* t : {"0", "-0", "-0.0", "1.", ".5", "-.5", "5", "12345678", "-12345678", "1234.5678",
+                        "0.0000001", ".00000001", "-36.306", "59.1761", "248.435", "-0.0490239", "00000000"})
+    EXPECT_TRUE(boundedSameAsFromChars(t)) << t;
+  // Not taken: more than 8 digits, exponents, signs other than a leading '-', two dots, no digit, other bytes.
+  for (const char* t : {"-", ".", "-.", "+1", "123456789", "1.23456789", "-0.00478198", "1e5", "3.97569e-015",
+                        "1.2.3", "1..2", "--1", "1-2", "1,5", "0x10", "nan", "inf", "1\xb0" "2", "12:5", "9/8"})
+    EXPECT_FALSE(boundedSameAsFromChars(t)) << t;
+}
+
+TEST(FastDecimal, RandomBoundedDecimalsEqualFromChars) {
+  std::mt19937_64 rng(23);
+  const std::string alphabet = "0123456789.-e+ x";
+  int taken = 0;
+  for (int i = 0; i < 200000; ++i) {
+    std::string t;
+    const int len = 1 + static_cast<int>(rng() % 11);
+    if (rng() % 4 == 0) {  // mostly well-formed: [-]digits.digits
+      if (rng() % 2) t += '-';
+      const int n = 1 + static_cast<int>(rng() % 8), d = static_cast<int>(rng() % (n + 1));
+      for (int k = 0; k < n; ++k) {
+        if (k == d) t += '.';
+        t += static_cast<char>('0' + rng() % 10);
+      }
+    } else {
+      for (int k = 0; k < len; ++k) t += alphabet[rng() % alphabet.size()];
+      if (t.find(' ') != std::string::npos) continue;  // a blank would end the token
+    }
+    taken += boundedSameAsFromChars(t);
+  }
+  EXPECT_GT(taken, 40000);
+}
+
+TEST(FastDecimal, LineMasksClassifyEveryByte) {
+  std::mt19937_64 rng(5);
+  const std::string alphabet = " \t\r\n.-0123456789abc,";
+  for (int i = 0; i < 2000; ++i) {
+    std::string line(64, ' ');
+    for (char& c : line) c = alphabet[rng() % alphabet.size()];
+    std::uint64_t blank = 0, newline = 0, dot = 0;
+    const bool found = detail::lineMasks(line.data(), blank, newline, dot);
+    const size_t nl = line.find('\n');
+    ASSERT_EQ(found, nl != std::string::npos);
+    if (!found) continue;
+    // Bits are exact up to and including the first newline (the masks of later bytes may be missing).
+    for (size_t k = 0; k <= nl; ++k) {
+      const char c = line[k];
+      EXPECT_EQ((blank >> k) & 1, static_cast<std::uint64_t>(c == ' ' || c == '\t' || c == '\r')) << k;
+      EXPECT_EQ((newline >> k) & 1, static_cast<std::uint64_t>(c == '\n')) << k;
+      EXPECT_EQ((dot >> k) & 1, static_cast<std::uint64_t>(c == '.')) << k;
+    }
+  }
+}
+
 TEST(FastDecimal, EdgeCasesEqualFromChars) {
   for (const char* t : {"0", "-0", "-0.0", "1.", ".5", "-.5", "1e22", "1e-22", "7.62852e-016", "-1.27222e-014",
                         "1E+3", "9999999.9999999", "1234567.7654321", "0.0000001", "-36.306", "59.1761"})
@@ -74,10 +151,10 @@ TEST(FastDecimal, RandomShortDecimalsEqualFromChars) {
   EXPECT_GT(taken, 150000);
 }
 
-// Every token of every AMC file that shortDecimal takes gives exactly from_chars' double.
+// Every token of every AMC file that shortDecimal or boundedDecimal takes gives exactly from_chars' double.
 TEST(FastDecimal, EveryAmcValueEqualsFromChars) {
   MM_REQUIRE_DATA();
-  size_t files = 0, taken = 0;
+  size_t files = 0, taken = 0, takenBounded = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(test::dataRoot())) {
     if (!e.is_regular_file() || lowerExtension(e.path()) != ".amc") continue;
     Result<std::string> text = readFile(e.path());
@@ -85,7 +162,7 @@ TEST(FastDecimal, EveryAmcValueEqualsFromChars) {
     ++files;
     std::string& s = *text;
     const size_t size = s.size();
-    s.resize(size + 64, '\0');
+    s.resize(size + 128, '\0');
     const char* p = s.data();
     const char* end = p + size;
     size_t failures = 0;
@@ -94,6 +171,15 @@ TEST(FastDecimal, EveryAmcValueEqualsFromChars) {
       const char* q = p;
       while (q < end && !(*q == ' ' || *q == '\r' || *q == '\n' || *q == '\t')) ++q;
       if (q == p) break;
+      double bounded = 0.0;
+      if (q - p < 64 && detail::boundedDecimal(p, static_cast<int>(q - p), dotsOf(p), bounded)) {
+        ++takenBounded;
+        double expected = 0.0;
+        auto [r, ec] = std::from_chars(p, q, expected);
+        if (ec != std::errc() || r != q || bits(bounded) != bits(expected)) {
+          if (++failures < 5) ADD_FAILURE() << e.path() << ": bounded '" << std::string(p, q) << "'";
+        }
+      }
       double got = 0.0;
       const char* stop = detail::shortDecimal(p, got);
       if (stop == q) {
@@ -109,6 +195,7 @@ TEST(FastDecimal, EveryAmcValueEqualsFromChars) {
   }
   EXPECT_GT(files, 300u);
   EXPECT_GT(taken, 7000000u);
+  EXPECT_GT(takenBounded, 6000000u);  // most real values have at most 8 digits
 }
 
 }  // namespace
