@@ -1,6 +1,7 @@
 // The preprocessing chain (Lee-Shin filter binomial 5, normalise, resample 120 -> 30 Hz, channels -> quaternions ->
-// channels) over every HDM05 clip, beside parsing the same clips from in-memory AMC text (parseAmc + buildMotion
-// with the already built skeleton), measured in the same run. Counter `frames_per_second` counts input frames.
+// channels) over every HDM05 clip, beside parsing the same clips from in-memory AMC text (readAmc, the one-pass
+// reader loadAmc uses, with the already built skeleton; also the slower two-step parseAmc + buildMotion),
+// measured in the same run. Counter `frames_per_second` counts input frames.
 // BM_ChainVsParse times both in each iteration and reports chain_over_parse = chain time / parse time (goal < 1),
 // wall-clock and (chain_over_parse_cpu) in CPU time of the thread;
 // with Arg(1) the chain also computes the physics features (physics_features.h, defaults) on the filtered,
@@ -81,7 +82,18 @@ double threadCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// The parse that loadAmc does: the one-pass reader.
 double parseAll(const Corpus& c) {
+  double sum = 0.0;
+  for (size_t i = 0; i < c.amcText.size(); ++i) {
+    auto m = mm::readAmc(c.amcText[i], "bench.amc", c.skeletons[static_cast<size_t>(c.skeletonOf[i])], 120.0);
+    sum += m->values(0, 0);
+  }
+  return sum;
+}
+
+// The two-step path (text -> RawAmc -> Motion), which readAmc falls back to on anything unusual.
+double parseAllTwoStep(const Corpus& c) {
   double sum = 0.0;
   for (size_t i = 0; i < c.amcText.size(); ++i) {
     auto raw = mm::parseAmc(c.amcText[i], "bench.amc");
@@ -138,10 +150,10 @@ void report(benchmark::State& state, const Corpus& c) {
 void BM_ParseHdm05(benchmark::State& state) {
   const Corpus& c = corpus();
   if (c.motions.empty()) return state.SkipWithError("no HDM05 clips found (set MODEMORPH_DATA)");
-  for (auto _ : state) benchmark::DoNotOptimize(parseAll(c));
+  for (auto _ : state) benchmark::DoNotOptimize(state.range(0) ? parseAllTwoStep(c) : parseAll(c));
   report(state, c);
 }
-BENCHMARK(BM_ParseHdm05)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseHdm05)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_ChainHdm05(benchmark::State& state) {
   const Corpus& c = corpus();
@@ -160,9 +172,12 @@ void BM_ChainVsParse(benchmark::State& state) {
   const Corpus& c = corpus();
   if (c.motions.empty()) return state.SkipWithError("no HDM05 clips found (set MODEMORPH_DATA)");
   const mm::PreprocessOptions o;
-  double parse = 0.0, chain = 0.0, parseCpu = 0.0, chainCpu = 0.0;
+  double parse = 0.0, chain = 0.0, parseCpu = 0.0, chainCpu = 0.0, twoStepCpu = 0.0;
   using Clock = std::chrono::steady_clock;
   for (auto _ : state) {
+    const double s0 = threadCpuSeconds();
+    benchmark::DoNotOptimize(parseAllTwoStep(c));
+    twoStepCpu += threadCpuSeconds() - s0;
     const auto t0 = Clock::now();
     const double c0 = threadCpuSeconds();
     benchmark::DoNotOptimize(parseAll(c));
@@ -183,6 +198,7 @@ void BM_ChainVsParse(benchmark::State& state) {
   state.counters["chain_frames_per_second"] = static_cast<double>(c.frames) * n / chain;
   state.counters["chain_over_parse"] = chain / parse;               // wall-clock
   state.counters["chain_over_parse_cpu"] = chainCpu / parseCpu;     // CPU time of this thread (the figure to quote)
+  state.counters["chain_over_two_step_parse_cpu"] = chainCpu / twoStepCpu;  // against parseAmc + buildMotion
 }
 // Arg 0: preprocess only; 1: features on the filtered, normalised 120 Hz clip; 2: features on the 30 Hz result.
 BENCHMARK(BM_ChainVsParse)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0);

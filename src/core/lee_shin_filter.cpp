@@ -9,12 +9,6 @@ namespace mm {
 
 namespace {
 
-// Index into the displacement sequence 0..count-1 after odd reflection about both ends.
-int reflect(int m, int count) {
-  while (m < 0 || m >= count) m = m < 0 ? -1 - m : 2 * count - 1 - m;
-  return m;
-}
-
 struct Scratch {
   std::vector<Eigen::Vector3d> omega;  // per frame displacement of one joint
   std::vector<double> diff;            // per frame difference of one channel
@@ -31,7 +25,7 @@ void filterRotation(QuatMotion& clip, int r, const std::vector<double>& b, int k
     s.omega[static_cast<size_t>(f)] = logMap(s.q[static_cast<size_t>(f)].conjugate() * s.q[static_cast<size_t>(f + 1)]);
   for (int f = 0; f < n; ++f) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int m = -k; m < k; ++m) sum += b[static_cast<size_t>(m + k)] * s.omega[static_cast<size_t>(reflect(f + m, count))];
+    for (int m = -k; m < k; ++m) sum += b[static_cast<size_t>(m + k)] * s.omega[static_cast<size_t>(detail::reflectDisplacement(f + m, count))];
     clip.setQuat(f, r, (s.q[static_cast<size_t>(f)] * expMap(sum)).normalized());
   }
 }
@@ -45,7 +39,7 @@ void filterChannel(QuatMotion& clip, int c, const std::vector<double>& b, int k,
   double x = clip.values(0, c);
   for (int f = 0; f < n; ++f) {
     double sum = 0.0;
-    for (int m = -k; m < k; ++m) sum += b[static_cast<size_t>(m + k)] * s.diff[static_cast<size_t>(reflect(f + m, count))];
+    for (int m = -k; m < k; ++m) sum += b[static_cast<size_t>(m + k)] * s.diff[static_cast<size_t>(detail::reflectDisplacement(f + m, count))];
     const double next = f < count ? x + s.diff[static_cast<size_t>(f)] : x;
     clip.values(f, c) = x + sum;
     x = next;
@@ -112,83 +106,6 @@ Status filterLeeShin(QuatMotion& clip, const LeeShinOptions& options) {
   }
   alignHemispheres(clip);
   return okStatus();
-}
-
-Result<QuatMotion> filterLeeShinResampled(QuatMotion clip, const LeeShinOptions& options, double fps) {
-  Result<std::vector<double>> mask = smoothingMask(options);
-  if (!mask) return mask.error();
-  if (Status st = checkResampleRates(clip, fps); !st) return st.error();
-  if (options.iterations != 1 || clip.frameCount() < 2 || mask->size() < 2) {
-    if (Status st = filterLeeShin(clip, options); !st) return st.error();
-    return resample(clip, fps);
-  }
-  const std::vector<double> b = displacementWeights(*mask);
-  const int k = static_cast<int>(mask->size() / 2);
-  alignHemispheres(clip);
-  const int n = clip.frameCount(), count = n - 1;
-  const int m = resampledFrameCount(n, clip.fps, fps);
-  // The source frames the output reads, and their rows in `filtered`.
-  std::vector<int> rowOf(static_cast<size_t>(n), -1), frames;
-  for (int o = 0; o < m; ++o) {
-    const ResampleSource src = resampleSource(o, n, clip.fps, fps);
-    for (int f : {src.i, src.u == 0.0 ? src.i : src.i + 1})
-      if (rowOf[static_cast<size_t>(f)] < 0) {
-        rowOf[static_cast<size_t>(f)] = static_cast<int>(frames.size());
-        frames.push_back(f);
-      }
-  }
-  QuatMotion filtered;
-  filtered.layout = clip.layout;
-  filtered.fps = clip.fps;
-  filtered.values.resize(static_cast<Eigen::Index>(frames.size()), clip.values.cols());
-  std::vector<Eigen::Vector3d> omega(static_cast<size_t>(count));
-  for (int r = 0; r < clip.layout.rotationCount(); ++r) {
-    for (int f = 0; f < count; ++f) omega[static_cast<size_t>(f)] = logMap(clip.quat(f, r).conjugate() * clip.quat(f + 1, r));
-    for (size_t row = 0; row < frames.size(); ++row) {
-      const int f = frames[row];
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      if (f >= k && f + k <= count) {  // interior: no reflection
-        for (int j = -k; j < k; ++j) sum += b[static_cast<size_t>(j + k)] * omega[static_cast<size_t>(f + j)];
-      } else {
-        for (int j = -k; j < k; ++j) sum += b[static_cast<size_t>(j + k)] * omega[static_cast<size_t>(reflect(f + j, count))];
-      }
-      filtered.setQuat(static_cast<int>(row), r, (clip.quat(f, r) * expMap(sum)).normalized());
-    }
-  }
-  std::vector<double> diff(static_cast<size_t>(count));
-  for (int c = 0; c < clip.layout.channelCount(); ++c) {
-    for (int f = 0; f < count; ++f) diff[static_cast<size_t>(f)] = clip.values(f + 1, c) - clip.values(f, c);
-    double x = clip.values(0, c);  // walked forward as filterChannel does, for the same rounding
-    for (int f = 0; f < n; ++f) {
-      if (const int row = rowOf[static_cast<size_t>(f)]; row >= 0) {
-        double sum = 0.0;
-        for (int j = -k; j < k; ++j) sum += b[static_cast<size_t>(j + k)] * diff[static_cast<size_t>(reflect(f + j, count))];
-        filtered.values(row, c) = x + sum;
-      }
-      if (f < count) x += diff[static_cast<size_t>(f)];
-    }
-  }
-  QuatMotion out;
-  out.layout = clip.layout;
-  out.name = clip.name;
-  out.fps = fps;
-  out.values.resize(m, clip.values.cols());
-  const int nc = clip.layout.channelCount();
-  for (int o = 0; o < m; ++o) {
-    const ResampleSource src = resampleSource(o, n, clip.fps, fps);
-    const int a = rowOf[static_cast<size_t>(src.i)];
-    if (src.u == 0.0) {
-      out.values.row(o) = filtered.values.row(a);
-      continue;
-    }
-    const int z = rowOf[static_cast<size_t>(src.i + 1)];
-    const double u = src.u;
-    for (int c = 0; c < nc; ++c) out.values(o, c) = (1.0 - u) * filtered.values(a, c) + u * filtered.values(z, c);
-    for (int r = 0; r < clip.layout.rotationCount(); ++r)
-      out.setQuat(o, r, slerpShortest(filtered.quat(a, r), filtered.quat(z, r), u));
-  }
-  alignHemispheres(out);
-  return out;
 }
 
 Result<Motion> filterLeeShin(const Skeleton& skeleton, const Motion& motion, const LeeShinOptions& options) {

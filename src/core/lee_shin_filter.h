@@ -55,6 +55,20 @@ Status filterLeeShin(QuatMotion& clip, const LeeShinOptions& options);
 // bit for bit: every output frame is a copied source frame). With iterations > 1 it filters everything first.
 Result<QuatMotion> filterLeeShinResampled(QuatMotion clip, const LeeShinOptions& options, double fps);
 
+// The same from channel values: each joint's quaternions are made from the Motion's angles one joint at a time
+// (as toQuatMotion makes them, so the result is the same bit for bit), and the clip at its own rate is never
+// held as quaternions. The fast path of preprocess.
+Result<QuatMotion> filterLeeShinResampled(const Skeleton& skeleton, const Motion& motion, const LeeShinOptions& options,
+                                          double fps);
+
+namespace detail {
+// Index into the displacement sequence 0..count-1 after odd reflection about both ends.
+inline int reflectDisplacement(int m, int count) {
+  while (m < 0 || m >= count) m = m < 0 ? -1 - m : 2 * count - 1 - m;
+  return m;
+}
+}  // namespace detail
+
 // Motion -> QuatMotion -> filter -> Motion (angles continued from the input's first frame).
 Result<Motion> filterLeeShin(const Skeleton& skeleton, const Motion& motion, const LeeShinOptions& options);
 

@@ -21,11 +21,20 @@ Result<QuatMotion> preprocess(const Skeleton& skeleton, QuatMotion clip, const P
 }
 
 Result<Motion> preprocess(const Skeleton& skeleton, const Motion& motion, const PreprocessOptions& options) {
+  const double* seed = motion.frameCount() > 0 ? motion.values.row(0).data() : nullptr;
+  if (options.filter && options.resample) {
+    // The same as below without holding the clip at its own rate as quaternions (see filterLeeShinResampled).
+    Result<QuatMotion> r = filterLeeShinResampled(skeleton, motion, options.filterOptions, options.fps);
+    if (!r) return r.error();
+    if (options.normalize)
+      if (Status s = normalizeRootAndFacing(skeleton, *r, options.normalizeOptions); !s) return s.error();
+    return toMotion(*r, seed);
+  }
   Result<QuatMotion> q = toQuatMotion(skeleton, motion);
   if (!q) return q.error();
   Result<QuatMotion> out = preprocess(skeleton, std::move(*q), options);
   if (!out) return out.error();
-  return toMotion(*out, motion.frameCount() > 0 ? motion.values.row(0).data() : nullptr);
+  return toMotion(*out, seed);
 }
 
 }  // namespace mm

@@ -1,4 +1,5 @@
-// The fused filter + resampling (filterLeeShinResampled, used by preprocess) against the steps one by one.
+// The fused filter + resampling (filterLeeShinResampled, used by preprocess) against the steps one by one; its
+// Motion form (quaternions made one joint at a time, no clip-long QuatMotion) against its QuatMotion form.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -80,6 +81,36 @@ TEST(PreprocessFused, SameClipAsTheStepsInThePapersOrder) {
     const Motion a = toMotion(*expected), b = toMotion(*fused);
     EXPECT_LT((jointOrigins(c.skeleton, a) - jointOrigins(c.skeleton, b)).cwiseAbs().maxCoeff(), 1e-10) << rel;
   }
+}
+
+// From channel values (preprocess's path) the same values bit for bit as from toQuatMotion's QuatMotion, at 30 Hz
+// and at a rate that is not a divisor; and preprocess on a Motion equals preprocess on its QuatMotion.
+TEST(PreprocessFused, FromChannelsEqualsFromQuaternionsBitForBit) {
+  MM_REQUIRE_DATA();
+  for (const char* rel : kClips) {
+    const Clip c = load(rel);
+    auto q = toQuatMotion(c.skeleton, c.motion);
+    ASSERT_TRUE(q.ok());
+    for (double fps : {30.0, 25.0}) {
+      auto fromQuats = filterLeeShinResampled(*q, {}, fps);
+      auto fromChannels = filterLeeShinResampled(c.skeleton, c.motion, {}, fps);
+      ASSERT_TRUE(fromQuats.ok() && fromChannels.ok());
+      EXPECT_EQ(maxAbsDifference(fromQuats->values, fromChannels->values), 0.0) << rel << " at " << fps;
+      EXPECT_EQ(fromChannels->name, c.motion.name);
+      EXPECT_EQ(fromChannels->fps, fps);
+    }
+    auto viaQuats = preprocess(c.skeleton, *q, PreprocessOptions{});
+    auto viaChannels = preprocess(c.skeleton, c.motion, PreprocessOptions{});
+    ASSERT_TRUE(viaQuats.ok() && viaChannels.ok());
+    const Motion expected = toMotion(*viaQuats, c.motion.values.row(0).data());
+    EXPECT_EQ(maxAbsDifference(expected.values, viaChannels->values), 0.0) << rel;
+  }
+  // Bad input is refused as before: a motion of the wrong width, a bad rate.
+  const Clip c = load(kClips[0]);
+  Motion narrow = c.motion;
+  narrow.values = narrow.values.leftCols(3).eval();
+  EXPECT_FALSE(filterLeeShinResampled(c.skeleton, narrow, {}, 30.0).ok());
+  EXPECT_FALSE(filterLeeShinResampled(c.skeleton, c.motion, {}, 0.0).ok());
 }
 
 }  // namespace

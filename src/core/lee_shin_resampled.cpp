@@ -1,0 +1,147 @@
+// filterLeeShinResampled: the Lee-Shin filter evaluated only at the source frames a resampling reads, then the
+// resampling (see lee_shin_filter.h). One core over a source of per-joint quaternion sequences, fed either by a
+// QuatMotion or straight from a Motion's channel values.
+#include <string>
+
+#include "core/lee_shin_filter.h"
+#include "core/resample.h"
+#include "core/rotations.h"
+
+namespace mm {
+
+namespace {
+
+// `quatsOf(r, q)` fills q (n entries) with joint r's quaternions, hemispheres aligned over time; `channel(f, c)`
+// is non-rotation channel c at frame f. Mask of at least 2 taps, n >= 2, one iteration.
+template <class Quats, class Channel>
+QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn, const std::vector<double>& mask,
+                                   double fps, Quats&& quatsOf, Channel&& channel) {
+  const std::vector<double> b = displacementWeights(mask);
+  const int k = static_cast<int>(mask.size() / 2);
+  const int count = n - 1;
+  const int m = resampledFrameCount(n, fpsIn, fps);
+  // The source frames the output reads, and their rows in `filtered`.
+  std::vector<int> rowOf(static_cast<size_t>(n), -1), frames;
+  for (int o = 0; o < m; ++o) {
+    const ResampleSource src = resampleSource(o, n, fpsIn, fps);
+    for (int f : {src.i, src.u == 0.0 ? src.i : src.i + 1})
+      if (rowOf[static_cast<size_t>(f)] < 0) {
+        rowOf[static_cast<size_t>(f)] = static_cast<int>(frames.size());
+        frames.push_back(f);
+      }
+  }
+  QuatMotion filtered;
+  filtered.layout = layout;
+  filtered.fps = fpsIn;
+  filtered.values.resize(static_cast<Eigen::Index>(frames.size()), layout.width());
+  std::vector<Eigen::Quaterniond> q(static_cast<size_t>(n));
+  std::vector<Eigen::Vector3d> omega(static_cast<size_t>(count));
+  for (int r = 0; r < layout.rotationCount(); ++r) {
+    quatsOf(r, q);
+    for (int f = 0; f < count; ++f)
+      omega[static_cast<size_t>(f)] = logMap(q[static_cast<size_t>(f)].conjugate() * q[static_cast<size_t>(f + 1)]);
+    for (size_t row = 0; row < frames.size(); ++row) {
+      const int f = frames[row];
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      if (f >= k && f + k <= count) {  // interior: no reflection
+        for (int j = -k; j < k; ++j) sum += b[static_cast<size_t>(j + k)] * omega[static_cast<size_t>(f + j)];
+      } else {
+        for (int j = -k; j < k; ++j)
+          sum += b[static_cast<size_t>(j + k)] * omega[static_cast<size_t>(detail::reflectDisplacement(f + j, count))];
+      }
+      filtered.setQuat(static_cast<int>(row), r, (q[static_cast<size_t>(f)] * expMap(sum)).normalized());
+    }
+  }
+  std::vector<double> diff(static_cast<size_t>(count));
+  for (int c = 0; c < layout.channelCount(); ++c) {
+    for (int f = 0; f < count; ++f) diff[static_cast<size_t>(f)] = channel(f + 1, c) - channel(f, c);
+    double x = channel(0, c);  // walked forward as filterChannel does, for the same rounding
+    for (int f = 0; f < n; ++f) {
+      if (const int row = rowOf[static_cast<size_t>(f)]; row >= 0) {
+        double sum = 0.0;
+        for (int j = -k; j < k; ++j)
+          sum += b[static_cast<size_t>(j + k)] * diff[static_cast<size_t>(detail::reflectDisplacement(f + j, count))];
+        filtered.values(row, c) = x + sum;
+      }
+      if (f < count) x += diff[static_cast<size_t>(f)];
+    }
+  }
+  QuatMotion out;
+  out.layout = layout;
+  out.fps = fps;
+  out.values.resize(m, layout.width());
+  const int nc = layout.channelCount();
+  for (int o = 0; o < m; ++o) {
+    const ResampleSource src = resampleSource(o, n, fpsIn, fps);
+    const int a = rowOf[static_cast<size_t>(src.i)];
+    if (src.u == 0.0) {
+      out.values.row(o) = filtered.values.row(a);
+      continue;
+    }
+    const int z = rowOf[static_cast<size_t>(src.i + 1)];
+    const double u = src.u;
+    for (int c = 0; c < nc; ++c) out.values(o, c) = (1.0 - u) * filtered.values(a, c) + u * filtered.values(z, c);
+    for (int r = 0; r < layout.rotationCount(); ++r)
+      out.setQuat(o, r, slerpShortest(filtered.quat(a, r), filtered.quat(z, r), u));
+  }
+  alignHemispheres(out);
+  return out;
+}
+
+}  // namespace
+
+Result<QuatMotion> filterLeeShinResampled(QuatMotion clip, const LeeShinOptions& options, double fps) {
+  Result<std::vector<double>> mask = smoothingMask(options);
+  if (!mask) return mask.error();
+  if (Status st = checkResampleRates(clip, fps); !st) return st.error();
+  if (options.iterations != 1 || clip.frameCount() < 2 || mask->size() < 2) {
+    if (Status st = filterLeeShin(clip, options); !st) return st.error();
+    return resample(clip, fps);
+  }
+  alignHemispheres(clip);
+  QuatMotion out = filterAtResampledFrames(
+      clip.layout, clip.frameCount(), clip.fps, *mask, fps,
+      [&](int r, std::vector<Eigen::Quaterniond>& q) {
+        for (int f = 0; f < clip.frameCount(); ++f) q[static_cast<size_t>(f)] = clip.quat(f, r);
+      },
+      [&](int f, int c) { return clip.values(f, c); });
+  out.name = clip.name;
+  return out;
+}
+
+Result<QuatMotion> filterLeeShinResampled(const Skeleton& skeleton, const Motion& motion, const LeeShinOptions& options,
+                                          double fps) {
+  Result<std::vector<double>> mask = smoothingMask(options);
+  if (!mask) return mask.error();
+  if (options.iterations != 1 || motion.frameCount() < 2 || mask->size() < 2) {
+    Result<QuatMotion> q = toQuatMotion(skeleton, motion);
+    if (!q) return q.error();
+    return filterLeeShinResampled(std::move(*q), options, fps);
+  }
+  Result<QuatLayout> layout = quatLayout(skeleton);
+  if (!layout) return layout.error();
+  if (motion.values.cols() != layout->motionWidth)
+    return makeError("motion '" + motion.name + "' has " + std::to_string(motion.values.cols()) +
+                     " values per frame, skeleton '" + skeleton.name + "' expects " +
+                     std::to_string(layout->motionWidth));
+  QuatMotion header;
+  header.fps = motion.fps;
+  header.name = motion.name;
+  if (Status st = checkResampleRates(header, fps); !st) return st.error();
+  const QuatLayout& l = *layout;
+  QuatMotion out = filterAtResampledFrames(
+      l, motion.frameCount(), motion.fps, *mask, fps,
+      [&](int r, std::vector<Eigen::Quaterniond>& q) {  // as toQuatMotion makes them
+        const RotationLayout& rl = l.rotations[static_cast<size_t>(r)];
+        for (int f = 0; f < motion.frameCount(); ++f) {
+          Eigen::Quaterniond qr = eulerToQuaternion(rl, motion.values.row(f).data());
+          if (f > 0 && qr.dot(q[static_cast<size_t>(f - 1)]) < 0.0) qr.coeffs() = -qr.coeffs();
+          q[static_cast<size_t>(f)] = qr;
+        }
+      },
+      [&](int f, int c) { return motion.values(f, l.channelColumns[static_cast<size_t>(c)]); });
+  out.name = motion.name;
+  return out;
+}
+
+}  // namespace mm
