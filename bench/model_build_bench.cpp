@@ -1,15 +1,19 @@
 // Building the HDM05 reach model (5 actors x {grabHighR, depositFloorR} x 4 takes, 40 clips) from files, beside
 // the time to parse its clips from the same files in the same run. Goal: the build costs at most three times
-// the parse. Also: one re-truncation (setRanks) and one synthesis after a slider move.
+// the parse (BM_BuildVsParse: the ratio in wall-clock and in CPU time, with the build on one thread and on
+// all). Also: one re-truncation (setRanks) and one synthesis after a slider move.
 // Run: build/bench/model_build_bench
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdio>
+#include <ctime>
 
 #include "core/clip_io.h"
 #include "core/data_root.h"
 #include "core/mocap_index.h"
 #include "core/morph_model.h"
+#include "core/parallel.h"
 
 namespace {
 
@@ -30,31 +34,69 @@ const mm::Manifest* reachManifest() {
   return m;
 }
 
+// Every clip of the manifest read from its files (ASF and AMC), one after the other: the baseline.
+long parseClips(const mm::Manifest& m) {
+  long frames = 0;
+  for (const mm::ManifestCell& c : m.cells) {
+    auto clip = mm::loadAsfAmc(m.resolve(c.skeleton), m.resolve(c.motion));
+    frames += clip ? clip->motion.frameCount() : 0;
+  }
+  return frames;
+}
+
 void BM_ParseReachClips(benchmark::State& state) {
   const mm::Manifest* m = reachManifest();
   if (!m) { state.SkipWithError("no data: set MODEMORPH_DATA"); return; }
-  for (auto _ : state) {
-    long frames = 0;
-    for (const mm::ManifestCell& c : m->cells) {
-      auto clip = mm::loadAsfAmc(m->resolve(c.skeleton), m->resolve(c.motion));
-      if (!clip) { state.SkipWithError(clip.error().what().c_str()); return; }
-      frames += clip->motion.frameCount();
-    }
-    benchmark::DoNotOptimize(frames);
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(parseClips(*m));
 }
 BENCHMARK(BM_ParseReachClips)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
+// Arg: worker threads of the build (1: everything on one thread; 0: one per hardware thread).
 void BM_BuildReachModel(benchmark::State& state) {
   const mm::Manifest* m = reachManifest();
   if (!m) { state.SkipWithError("no data: set MODEMORPH_DATA"); return; }
   for (auto _ : state) {
-    auto model = mm::buildMorphModel(*m);
+    auto model = mm::buildMorphModel(*m, {}, nullptr, static_cast<int>(state.range(0)));
     if (!model) { state.SkipWithError(model.error().what().c_str()); return; }
     benchmark::DoNotOptimize(model->frameCount());
   }
 }
-BENCHMARK(BM_BuildReachModel)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_BuildReachModel)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The goal's ratio, parse and build timed alternately in each iteration: build_over_parse (wall-clock) and
+// build_over_parse_cpu (CPU time of the process: all the build's threads). Arg: the build's worker threads as
+// above. With one thread both ratios are the same work; with more, the wall-clock ratio falls, the CPU one not.
+void BM_BuildVsParse(benchmark::State& state) {
+  const mm::Manifest* m = reachManifest();
+  if (!m) { state.SkipWithError("no data: set MODEMORPH_DATA"); return; }
+  using Clock = std::chrono::steady_clock;
+  double parse = 0.0, build = 0.0, parseCpu = 0.0, buildCpu = 0.0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    const double c0 = processCpuSeconds();
+    benchmark::DoNotOptimize(parseClips(*m));
+    const auto t1 = Clock::now();
+    const double c1 = processCpuSeconds();
+    auto model = mm::buildMorphModel(*m, {}, nullptr, static_cast<int>(state.range(0)));
+    const auto t2 = Clock::now();
+    const double c2 = processCpuSeconds();
+    if (!model) { state.SkipWithError(model.error().what().c_str()); return; }
+    parse += std::chrono::duration<double>(t1 - t0).count();
+    build += std::chrono::duration<double>(t2 - t1).count();
+    parseCpu += c1 - c0;
+    buildCpu += c2 - c1;
+  }
+  state.counters["build_over_parse"] = build / parse;
+  state.counters["build_over_parse_cpu"] = buildCpu / parseCpu;
+  state.counters["threads"] = mm::workerCount(static_cast<int>(state.range(0)), m->cells.size());
+}
+BENCHMARK(BM_BuildVsParse)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_SliderMove(benchmark::State& state) {
   const mm::Manifest* m = reachManifest();

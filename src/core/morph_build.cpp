@@ -1,5 +1,7 @@
 // buildMorphModel: manifest -> load -> preprocess -> align to the reference -> tensor -> lossless N-mode SVD.
 #include <cmath>
+#include <mutex>
+#include <optional>
 
 #include "core/clip_io.h"
 #include "core/feature_distance.h"
@@ -7,6 +9,7 @@
 #include "core/morph_completion.h"
 #include "core/morph_model.h"
 #include "core/morph_model_data.h"
+#include "core/parallel.h"
 #include "core/preprocess.h"
 #include "core/warp.h"
 
@@ -75,9 +78,17 @@ Result<Motion> alignToReference(const Manifest& m, const ManifestCell& c, const 
 
 }  // namespace
 
-Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& progress, const CancelToken* cancel) {
+Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& progress, const CancelToken* cancel,
+                                   int threads) {
   if (Status s = manifest.validate(); !s) return s.error();
-  auto report = [&](double f, const std::string& what) { if (progress) progress(f, what); };
+  std::mutex reportMutex;
+  double reported = 0.0;
+  auto report = [&](double f, const std::string& what) {  // from any worker; one call at a time, never backwards
+    if (!progress) return;
+    std::lock_guard lock(reportMutex);
+    reported = std::max(reported, f);
+    progress(reported, what);
+  };
   auto cancelled = [&] { return cancel && (*cancel)(); };
   const size_t cells = manifest.cellCount();
   const std::vector<bool> observed = manifest.observedCells();  // missing cells are estimated by completion
@@ -95,28 +106,41 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
   pre.resample = true;
   pre.fps = manifest.fps;
 
-  // 1. Load and preprocess every cell (in linear cell order).
+  // 1. Load and preprocess every cell, on the workers; errors are reported for the first failing cell in linear
+  // cell order, whatever the thread count.
   std::vector<Clip> clips(cells);
   std::vector<const ManifestCell*> byIndex(cells, nullptr);
   for (const ManifestCell& c : manifest.cells)
     if (!c.missing) byIndex[static_cast<size_t>(manifest.linearIndex(c.at))] = &c;
-  int firstObserved = -1;
-  for (size_t i = 0; i < cells; ++i) {
-    if (cancelled()) return makeError("model build cancelled");
-    if (!observed[i]) continue;
+  std::vector<std::optional<Error>> failed(cells);
+  std::atomic<size_t> loaded{0};
+  const int workers = workerCount(threads, cells);
+  parallelFor(cells, workers, [&](size_t i) {
+    if (!observed[i]) return;
+    if (cancelled()) return void(failed[i] = makeError("model build cancelled"));
     const ManifestCell& c = *byIndex[i];
-    report(0.45 * static_cast<double>(i) / static_cast<double>(cells), "loading " + c.motion.filename().string());
+    report(0.45 * static_cast<double>(loaded++) / static_cast<double>(cells), "loading " + c.motion.filename().string());
     auto clip = loadCell(manifest, c);
-    if (!clip) return clip.error();
+    if (!clip) return void(failed[i] = clip.error());
     auto p = preprocess(clip->skeleton, clip->motion, pre);
-    if (!p) return cellError(manifest, c, "preprocess: " + p.error().what());
+    if (!p) return void(failed[i] = cellError(manifest, c, "preprocess: " + p.error().what()));
     clip->motion = std::move(*p);
     clips[i] = std::move(*clip);
+  });
+  auto firstFailure = [&]() -> std::optional<Error> {
+    for (const std::optional<Error>& e : failed)
+      if (e) return e;
+    return std::nullopt;
+  };
+  if (auto e = firstFailure()) return *e;
+  int firstObserved = -1;
+  for (size_t i = 0; i < cells; ++i) {
+    if (!observed[i]) continue;
     if (firstObserved < 0) firstObserved = static_cast<int>(i);
     if (static_cast<int>(i) != firstObserved &&
         !sameChannelLayout(clips[static_cast<size_t>(firstObserved)].skeleton, clips[i].skeleton))
-      return cellError(manifest, c, "its skeleton has other joints or channels than the first cell's; "
-                                    "every clip of a data set needs the same channel layout");
+      return cellError(manifest, *byIndex[i], "its skeleton has other joints or channels than the first cell's; "
+                                              "every clip of a data set needs the same channel layout");
   }
   const Clip& ref = clips[static_cast<size_t>(d.referenceCell)];
   d.frames = ref.motion.frameCount();
@@ -137,33 +161,31 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
     if (!b) return cellError(manifest, *byIndex[static_cast<size_t>(d.referenceCell)], "features: " + b.error().what());
     refBlocks = std::move(*b);
   }
+  // 2. Every clip aligned to the reference's timeline, then its Euler angles put on the branch nearest the
+  // reference's first frame (the same poses, continuous in time), so that the tensor does not average 360-degree
+  // wraps or the two Euler solutions of a joint across clips (an upside-down root halfway between two clips
+  // otherwise). On the workers, one cell per item.
   d.aligned.resize(cells);
-  for (size_t i = 0; i < cells; ++i) {
-    if (cancelled()) return makeError("model build cancelled");
-    if (!observed[i]) continue;
-    report(0.45 + 0.4 * static_cast<double>(i) / static_cast<double>(cells),
+  std::atomic<size_t> aligned{0};
+  parallelFor(cells, workers, [&](size_t i) {
+    if (!observed[i]) return;
+    if (cancelled()) return void(failed[i] = makeError("model build cancelled"));
+    report(0.45 + 0.4 * static_cast<double>(aligned++) / static_cast<double>(cells),
            "aligning " + byIndex[i]->motion.filename().string());
     if (static_cast<int>(i) == d.referenceCell) {
       d.aligned[i] = ref.motion;
-      continue;
+      return;
     }
     auto a = alignToReference(manifest, *byIndex[i], ref, clips[i], extractor, features, refBlocks);
-    if (!a) return a.error();
-    d.aligned[i] = std::move(*a);
-  }
-
-  // Euler angles of every clip on the branch nearest the reference's first frame (the same poses, continuous in
-  // time), so that the tensor does not average 360-degree wraps or the two Euler solutions of a joint across clips
-  // (an upside-down root halfway between two clips otherwise).
-  for (size_t i = 0; i < cells; ++i) {
-    if (static_cast<int>(i) == d.referenceCell || !observed[i]) continue;
-    auto q = toQuatMotion(clips[i].skeleton, d.aligned[i]);
-    if (!q) return cellError(manifest, *byIndex[i], q.error().what());
+    if (!a) return void(failed[i] = a.error());
+    auto q = toQuatMotion(clips[i].skeleton, *a);
+    if (!q) return void(failed[i] = cellError(manifest, *byIndex[i], q.error().what()));
     Motion m = toMotion(*q, d.seed.data());
-    m.fps = d.aligned[i].fps;
-    m.name = d.aligned[i].name;
+    m.fps = a->fps;
+    m.name = a->name;
     d.aligned[i] = std::move(m);
-  }
+  });
+  if (auto e = firstFailure()) return *e;
 
   // 3. The data tensor: frames x dofs x natural modes; cell blocks contiguous in linear cell order.
   auto codec = DofCodec::make(ref.skeleton, manifest.representation);

@@ -94,8 +94,10 @@ class MorphModel {
 };
 
 // Builds everything from a manifest: load, preprocess, resample, align to the reference, tensor, HOSVD.
-// `progress` is called from the calling thread; `cancel` is polled between clips.
+// Cells are loaded, preprocessed and aligned on `threads` threads (0: one per hardware thread); the model is the
+// same bit for bit for any count. `progress` is called from those threads, one call at a time, with fractions
+// that never decrease; `cancel` is polled before each clip.
 Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& progress = {},
-                                   const CancelToken* cancel = nullptr);
+                                   const CancelToken* cancel = nullptr, int threads = 0);
 
 }  // namespace mm

@@ -26,9 +26,9 @@ struct BuildRun {
   std::string modelBytes, amc;
 };
 
-BuildRun buildAndSynthesize(const fs::path& dir, const std::string& tag) {
+BuildRun buildAndSynthesize(const fs::path& dir, const std::string& tag, int threads = 0) {
   BuildRun out;
-  Result<MorphModel> model = buildMorphModel(rotateArms());
+  Result<MorphModel> model = buildMorphModel(rotateArms(), {}, nullptr, threads);
   EXPECT_TRUE(model.ok()) << (model ? "" : model.error().what());
   if (!model) return out;
   const fs::path file = dir / (tag + ".mmm");
@@ -60,6 +60,20 @@ TEST(Determinism, SameManifestGivesTheSameModelFileAndClip) {
   EXPECT_EQ(a.modelBytes.size(), b.modelBytes.size());
   EXPECT_TRUE(a.modelBytes == b.modelBytes) << "model files differ";
   EXPECT_TRUE(a.amc == b.amc) << "synthesised AMC differs";
+}
+
+// The cells are loaded, preprocessed and aligned on worker threads: one thread or five (more than the cells'
+// share of the machine, so items finish in varying order) give the same model file bit for bit.
+TEST(Determinism, ThreadCountDoesNotChangeTheModel) {
+  MM_REQUIRE_DATA();
+  const fs::path dir = fs::temp_directory_path() / ("modemorph-threads-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const BuildRun one = buildAndSynthesize(dir, "one", 1);
+  const BuildRun five = buildAndSynthesize(dir, "five", 5);
+  fs::remove_all(dir);
+  ASSERT_FALSE(one.modelBytes.empty());
+  EXPECT_TRUE(one.modelBytes == five.modelBytes) << "model files differ between 1 and 5 threads";
+  EXPECT_TRUE(one.amc == five.amc) << "synthesised AMC differs between 1 and 5 threads";
 }
 
 }  // namespace
