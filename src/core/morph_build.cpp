@@ -1,5 +1,6 @@
 // buildMorphModel: manifest -> load -> preprocess -> align to the reference -> tensor -> lossless N-mode SVD.
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <optional>
 
@@ -21,10 +22,33 @@ Error cellError(const Manifest& m, const ManifestCell& c, const std::string& wha
   return makeError(m.file.string(), c.line, 0, "cell (" + m.describe(c.at) + "): " + what);
 }
 
-Result<Clip> loadCell(const Manifest& m, const ManifestCell& c) {
+// Skeletons of the ASF/AMC cells, each ASF read once for all the cells that share it (5 actors, 40 cells).
+using SkeletonCache = std::map<std::filesystem::path, Result<Skeleton>>;
+
+bool asfAmcCell(const ManifestCell& c) {
+  return !c.skeleton.empty() && lowerExtension(c.skeleton) == ".asf" && lowerExtension(c.motion) == ".amc";
+}
+
+SkeletonCache loadSkeletons(const Manifest& m, const std::vector<bool>& observed) {
+  SkeletonCache out;
+  for (const ManifestCell& c : m.cells)
+    if (!c.missing && asfAmcCell(c) && observed[static_cast<size_t>(m.linearIndex(c.at))])
+      if (const std::filesystem::path p = m.resolve(c.skeleton); !out.count(p)) out.emplace(p, loadAsf(p));
+  return out;
+}
+
+Result<Clip> loadCell(const Manifest& m, const ManifestCell& c, const SkeletonCache& skeletons) {
   const auto motion = m.resolve(c.motion);
   std::optional<std::filesystem::path> second;
   if (!c.skeleton.empty()) second = m.resolve(c.skeleton);
+  if (const auto cached = second ? skeletons.find(*second) : skeletons.end(); cached != skeletons.end()) {
+    // What loadAsfAmc does, with the skeleton read once.
+    if (!cached->second) return cellError(m, c, cached->second.error().what());
+    Result<Motion> amc = loadAmc(motion, *cached->second, m.sourceFps);
+    if (!amc) return cellError(m, c, amc.error().what());
+    if (amc->frameCount() < 2) return cellError(m, c, "the clip has fewer than 2 frames");
+    return Clip{*cached->second, std::move(*amc), *second, motion};
+  }
   // loadAnyClip takes the skeleton first for an ASF/AMC pair.
   auto clip = second ? loadAnyClip(*second, motion, m.sourceFps) : loadAnyClip(motion, std::nullopt, m.sourceFps);
   if (!clip) return cellError(m, c, clip.error().what());
@@ -112,6 +136,7 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
   std::vector<const ManifestCell*> byIndex(cells, nullptr);
   for (const ManifestCell& c : manifest.cells)
     if (!c.missing) byIndex[static_cast<size_t>(manifest.linearIndex(c.at))] = &c;
+  const SkeletonCache skeletons = loadSkeletons(manifest, observed);
   std::vector<std::optional<Error>> failed(cells);
   std::atomic<size_t> loaded{0};
   const int workers = workerCount(threads, cells);
@@ -120,7 +145,7 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
     if (cancelled()) return void(failed[i] = makeError("model build cancelled"));
     const ManifestCell& c = *byIndex[i];
     report(0.45 * static_cast<double>(loaded++) / static_cast<double>(cells), "loading " + c.motion.filename().string());
-    auto clip = loadCell(manifest, c);
+    auto clip = loadCell(manifest, c, skeletons);
     if (!clip) return void(failed[i] = clip.error());
     auto p = preprocess(clip->skeleton, clip->motion, pre);
     if (!p) return void(failed[i] = cellError(manifest, c, "preprocess: " + p.error().what()));
