@@ -59,6 +59,7 @@ struct BuildArgs {
   double hooiTolerance = 1e-10;
   bool hooiOptionGiven = false;
   bool force = false;
+  int threads = 0;
 };
 
 int runBuild(const BuildArgs& a) {
@@ -76,7 +77,7 @@ int runBuild(const BuildArgs& a) {
   }
   auto m = readManifest(a.manifest, dataRootOr(a.dataRoot));
   if (!m) return fail("build", m.error());
-  auto model = buildMorphModel(*m, terminalProgress("building"));
+  auto model = buildMorphModel(*m, terminalProgress("building"), nullptr, a.threads);
   if (!model) return fail("build", model.error());
   printSummary(*model);
   if (const CompletionReport& c = model->completion(); c.missingCells > 0) {
@@ -162,6 +163,10 @@ void addModelCommands(CLI::App& app, CommandContext& ctx) {
   build->add_option("-o,--output", b->output, "Model file to write (.mmm)")->required();
   build->add_option("--data", b->dataRoot, "Data root (default: $MODEMORPH_DATA or ../shared/mocap)");
   build->add_flag("--force", b->force, "Allow replacing an input file");
+  build->add_option("--threads", b->threads,
+                    "Threads that load, preprocess and align the clips (default 0: one per hardware thread; "
+                    "the model is the same for any count)")
+      ->check(CLI::Range(0, 256));
   build->add_option("--method", b->method,
                     "With --ranks: st-hosvd (default, computed at the ranks), hosvd (lossless HOSVD truncated) or "
                     "hooi (st-hosvd refined by Tucker ALS); the truncated model is what the file stores");

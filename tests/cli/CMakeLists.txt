@@ -244,6 +244,8 @@ mm_cli_exit(build_hooi_options_need_hooi CODE 2 ARGS build ${MM_CLI_FIXTURES}/ro
             --ranks 2,2,1,1,1 --hooi-iterations 3 PASS "need --method hooi")
 mm_cli_exit(build_bad_rank_list CODE 2 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml -o ${MM_WORK}/x.mmm --ranks 2,,1
             PASS "--ranks '2,,1': expected positive integers")
+mm_cli_exit(build_bad_threads CODE 2 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml -o ${MM_WORK}/x.mmm --threads -1
+            PASS "--threads: Value -1 not in range 0 to 256")
 mm_cli_exit(table_unknown_method CODE 2 ARGS table ${MM_CLI_FIXTURES}/rotate_arms.toml --method svd
             PASS "unknown decomposition method 'svd'")
 mm_cli_exit(compare_bad_sizes CODE 2 ARGS compare ${MM_CLI_FIXTURES}/rotate_arms.toml --sizes 0.1,1.5 PASS "--sizes '0.1,1.5'")
