@@ -16,6 +16,7 @@
 #include "app/gui_input.h"
 #include "app/gui_settings.h"
 #include "app/model_view.h"
+#include "core/parallel.h"
 #include "render/context.h"
 #include "render/framebuffer.h"
 #include "render/renderer.h"
@@ -146,7 +147,7 @@ void GuiSession::startBuild() {
     if (progress) progress(0.0, "generating the built-in walks");
     auto m = writeBuiltinDataset(builtinDatasetDir());
     if (!m) return m.error();
-    return buildMorphModel(*m, progress, cancel);
+    return buildMorphModel(*m, progress, cancel, backgroundWorkerCount());
   });
 }
 

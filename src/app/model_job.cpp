@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/parallel.h"
+
 namespace mm::app {
 
 std::vector<int> curveRanks(int full, int maxPoints) {
@@ -62,7 +64,7 @@ void ModelJob::wait() { join(); }
 
 void ModelJob::startManifest(const Manifest& manifest) {
   start(manifest.name, [manifest](const ProgressFn& progress, const CancelToken* cancel) {
-    return buildMorphModel(manifest, progress, cancel);
+    return buildMorphModel(manifest, progress, cancel, backgroundWorkerCount());  // a core left for the window
   });
 }
 
