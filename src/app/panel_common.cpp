@@ -19,14 +19,17 @@ void plotCurve(const char* id, const std::vector<float>& xs, const std::vector<f
   dl->AddRectFilled(p0, p1, ImGui::GetColorU32(ImGuiCol_FrameBg));
   const size_t n = std::min(xs.size(), ys.size());
   if (n >= 1) {
-    const auto [xlo, xhi] = std::minmax_element(xs.begin(), xs.begin() + static_cast<long>(n));
+    // Plain values, not a structured binding: clang 14 cannot capture bindings in the lambda below.
+    const auto xrange = std::minmax_element(xs.begin(), xs.begin() + static_cast<long>(n));
+    const float xlo = *xrange.first;
+    const float xhi = *xrange.second;
     const float ylo = 0.0f;
     float yhi = *std::max_element(ys.begin(), ys.begin() + static_cast<long>(n));
     if (!(yhi > ylo)) yhi = ylo + 1.0f;
-    const float xspan = std::max(1e-6f, *xhi - *xlo);
+    const float xspan = std::max(1e-6f, xhi - xlo);
     const float pad = 4.0f;
     auto toScreen = [&](float x, float y) {
-      return ImVec2(p0.x + pad + (x - *xlo) / xspan * (width - 2 * pad),
+      return ImVec2(p0.x + pad + (x - xlo) / xspan * (width - 2 * pad),
                     p1.y - pad - (y - ylo) / (yhi - ylo) * (height - 2 * pad));
     };
     for (size_t i = 1; i < n; ++i) {
@@ -34,7 +37,7 @@ void plotCurve(const char* id, const std::vector<float>& xs, const std::vector<f
     }
     if (n == 1) dl->AddCircleFilled(toScreen(xs[0], ys[0]), 2.5f, IM_COL32(90, 170, 250, 255));
     if (std::isfinite(markerX)) {
-      const ImVec2 m = toScreen(std::clamp(markerX, *xlo, *xhi), ylo);
+      const ImVec2 m = toScreen(std::clamp(markerX, xlo, xhi), ylo);
       dl->AddLine(ImVec2(m.x, p0.y), ImVec2(m.x, p1.y), IM_COL32(250, 200, 40, 255), 1.5f);
     }
     char scale[32];
