@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (CMake preset `fuzz`, clang, ASan + UBSan) and runs each tests/fuzz/*_fuzz.cpp
-# target (or only the TARGETs given) for SECONDS each (default 60). Seeds: tests/fuzz/corpus/<target>/ (read only);
-# the growing corpus and any crash files go to BUILD/corpus/<target>/ and BUILD/crashes/<target>/, where BUILD is
-# $MODEMORPH_FUZZ_BUILD or build-fuzz. Each run ends with libFuzzer's stats (stat::number_of_executed_units).
+# Builds the libFuzzer targets and runs each tests/fuzz/*_fuzz.cpp target (or only the TARGETs given) for SECONDS
+# each (default 60). BUILD is $MODEMORPH_FUZZ_BUILD or build-fuzz: a missing build-fuzz is configured with the
+# preset `fuzz` (clang, -O2, ASan + UBSan); CI uses build-asan (preset asan, -O1), whose tree holds the same
+# targets. Seeds: tests/fuzz/corpus/<target>/ (read only); the growing corpus, crash files and libFuzzer's log go
+# to BUILD/corpus/<target>/, BUILD/crashes/<target>/ and BUILD/fuzz-logs/<target>.log. A summary table at the end
+# gives each target's executions (stat::number_of_executed_units) and coverage; any crash, sanitizer report, leak,
+# timeout (10 s per input) or out-of-memory (2 GB) fails the run and prints the end of that target's log.
 # Usage: scripts/fuzz.sh [SECONDS [TARGET...]]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,18 +18,30 @@ if [ ${#targets[@]} -eq 0 ]; then
 fi
 if [ ! -f "$build/CMakeCache.txt" ]; then cmake --preset fuzz -B "$build" >/dev/null; fi
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
+mkdir -p "$build/fuzz-logs"
 status=0
+summary=()
 for name in "${targets[@]}"; do
   work=$build/corpus/$name
   crashes=$build/crashes/$name
+  log=$build/fuzz-logs/$name.log
   mkdir -p "$work" "$crashes"
   dict=()
   if [ -f "tests/fuzz/$name.dict" ]; then dict=(-dict="tests/fuzz/$name.dict"); fi
-  echo "== $name: $seconds s"
+  echo "== $name: $seconds s (log $log)"
+  result=ok
   if ! "$build/tests/fuzz/$name" "${dict[@]}" -max_total_time="$seconds" -max_len=8192 -timeout=10 \
-      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$crashes/" "$work" "tests/fuzz/corpus/$name"; then
-    echo "== $name FAILED: see $crashes/" >&2
+      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$crashes/" "$work" "tests/fuzz/corpus/$name" \
+      >"$log" 2>&1; then
+    result=FAILED
     status=1
+    tail -n 60 "$log" >&2
+    echo "== $name FAILED: the input is in $crashes/, the log in $log" >&2
   fi
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+  cov=$(grep -o 'cov: [0-9]* ft: [0-9]*' "$log" | tail -n 1 || true)
+  summary+=("$(printf '%-16s %-7s %10s executions  %s' "$name" "$result" "${runs:-?}" "${cov:-}")")
 done
+echo "== fuzz summary ($seconds s per target, build $build)"
+printf '%s\n' "${summary[@]}"
 exit $status

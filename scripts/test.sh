@@ -1,38 +1,72 @@
 #!/usr/bin/env bash
-# Builds modemorph and runs every test: ASan + UBSan with -Werror (every test, the header self-containment check),
-# then ThreadSanitizer (thread_tests: the core, the background model build job and the DTW inspector's
-# BackgroundJob; the rest of the code runs on one thread). CI runs exactly this (through .ci/run): two clean
-# builds fit its 30 minutes, three do not.
-# Usage: scripts/test.sh [--release] [--no-sanitize]
-#   --release      also (first) the Release build with -Werror (preset ci) and every test in it, benchmarks built
-#   --no-sanitize  only the Release build and its tests
+# Builds modemorph and runs every test, the way CI does (through .ci/run), in three stages:
+#   asan  clang ASan + UBSan with -Werror (preset asan): every test, the header self-containment check; the same
+#         build tree holds the libFuzzer targets (tests/fuzz/*_fuzz.cpp), so fuzzing costs no extra build;
+#   fuzz  every fuzz target for FUZZ_SECONDS (30 s) from tests/fuzz/corpus (scripts/fuzz.sh on build-asan); any
+#         crash, sanitizer report or hang fails the run;
+#   tsan  clang ThreadSanitizer with -Werror (preset tsan): every test again (GL on llvmpipe with LP_NUM_THREADS=0).
+# Two clean clang builds, the tests and the fuzz runs fit CI's 30 minutes on two cores; three clean builds do not,
+# so the GCC Release build is the optional first stage --release.
+# Usage: scripts/test.sh [--release] [--no-sanitize] [--no-fuzz] [--fuzz-seconds N]
+#   --release         also (first) the GCC Release build with -Werror (preset ci), every test, benchmarks built
+#   --no-sanitize     only the Release build and its tests
+#   --no-fuzz         skip the fuzz stage (quick local runs)
+#   --fuzz-seconds N  run each fuzz target N seconds instead of 30
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 release=0
 sanitize=1
-for arg in "$@"; do
-  case "$arg" in
+fuzz=1
+fuzz_seconds=30
+while [ $# -gt 0 ]; do
+  case "$1" in
     --release) release=1 ;;
     --no-sanitize) release=1; sanitize=0 ;;
-    *) echo "scripts/test.sh: unknown option '$arg' (expected --release or --no-sanitize)" >&2; exit 2 ;;
+    --no-fuzz) fuzz=0 ;;
+    --fuzz-seconds)
+      fuzz_seconds=${2:-}
+      shift || true
+      if ! [[ "$fuzz_seconds" =~ ^[0-9]+$ ]]; then
+        echo "scripts/test.sh: --fuzz-seconds needs a whole number of seconds" >&2
+        exit 2
+      fi
+      ;;
+    *)
+      echo "scripts/test.sh: unknown option '$1' (expected --release, --no-sanitize, --no-fuzz or --fuzz-seconds N)" >&2
+      exit 2
+      ;;
   esac
+  shift
 done
-stage() { echo "== $1 ($(date +%T))"; }
+start=$(date +%s)
+last=$start
+stage() {
+  local now
+  now=$(date +%s)
+  echo "== $1 ($(date +%T); previous stage $((now - last)) s, total $((now - start)) s)"
+  last=$now
+}
 if [ "$release" = 1 ]; then
-  stage "ci: Release -Werror"
+  stage "ci: Release -Werror (GCC)"
   cmake --preset ci
   cmake --build --preset ci -j"$jobs"
   ctest --preset ci -j"$jobs"
 fi
 if [ "$sanitize" = 1 ]; then
-  stage "asan: ASan + UBSan, -Werror"
+  stage "asan: build, ASan + UBSan, -Werror (clang), tests and fuzz targets"
   cmake --preset asan
   cmake --build --preset asan -j"$jobs"
+  stage "asan: tests"
   ctest --preset asan -j"$jobs"
-  stage "tsan: ThreadSanitizer, threaded code"
+  if [ "$fuzz" = 1 ]; then
+    stage "fuzz: every target ${fuzz_seconds} s (build-asan)"
+    MODEMORPH_FUZZ_BUILD=build-asan bash scripts/fuzz.sh "$fuzz_seconds"
+  fi
+  stage "tsan: build, ThreadSanitizer, -Werror (clang)"
   cmake --preset tsan
   cmake --build --preset tsan -j"$jobs"
+  stage "tsan: tests"
   ctest --preset tsan -j"$jobs"
 fi
 stage "done"

@@ -36,7 +36,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
 endif()
 
 # Every public header compiles on its own (one generated translation unit per header), and the core includes
-# nothing from GL, GLFW or ImGui.
+# nothing from GL, GLFW or ImGui. MODEMORPH_HEADER_CHECK=OFF leaves the first part out (the tsan stage: the asan
+# stage of scripts/test.sh has already compiled every header on its own).
+option(MODEMORPH_HEADER_CHECK "Compile every core header on its own" ON)
 file(GLOB MODEMORPH_CORE_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.h)
 set(header_units "")
 foreach(h ${MODEMORPH_CORE_HEADERS})
@@ -45,8 +47,10 @@ foreach(h ${MODEMORPH_CORE_HEADERS})
   file(GENERATE OUTPUT ${unit} CONTENT "#include \"core/${stem}.h\"\n#include \"core/${stem}.h\"\n")
   list(APPEND header_units ${unit})
 endforeach()
-add_library(modemorph_core_header_check OBJECT ${header_units})
-target_link_libraries(modemorph_core_header_check PRIVATE modemorph_core modemorph_flags)
+if(MODEMORPH_HEADER_CHECK)
+  add_library(modemorph_core_header_check OBJECT ${header_units})
+  target_link_libraries(modemorph_core_header_check PRIVATE modemorph_core modemorph_flags)
+endif()
 
 add_test(NAME layering.core_includes_no_gl
          COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/src/core
@@ -83,17 +87,7 @@ if(TARGET modemorph AND TARGET modemorph_render)
   set_tests_properties(app.headless_input_script app.headless_input_bad_script PROPERTIES LABELS app)
 endif()
 
-# --- harden2: the ThreadSanitizer stage (preset tsan) builds only what runs on more than one thread: the core
-# (all of the model build runs on the worker), the app's background build job and the built-in data set it makes,
-# and their test (tests/app/model_job_test.cpp: progress polled while the worker writes, cancel, restart, destroy
-# while running, a real build with error curves) and tests/app/background_job_test.cpp (the DTW inspector's worker:
-# BackgroundJob<T>). The GUI only calls the jobs' locked accessors from its thread.
-if(MODEMORPH_TSAN)
-  find_package(Threads REQUIRED)
-  add_executable(thread_tests app/model_job_test.cpp app/background_job_test.cpp ${PROJECT_SOURCE_DIR}/src/app/model_job.cpp
-                 ${PROJECT_SOURCE_DIR}/src/app/builtin_dataset.cpp)
-  target_link_libraries(thread_tests PRIVATE modemorph_core modemorph_testsupport modemorph_flags Threads::Threads
-                        GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(thread_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS threads)
-endif()
-# --- end harden2 ---
+# --- harden2 / ci3: the ThreadSanitizer stage (preset tsan) builds and runs every test above, like the asan stage:
+# the background model build (app/model_job), the DTW inspector's BackgroundJob<T> and the GUI tests that poll them.
+# GL runs on llvmpipe with LP_NUM_THREADS=0 (set by the tsan test preset), so Mesa renders on the calling thread.
+# --- end harden2 / ci3 ---

@@ -356,3 +356,11 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
                 render ${MM_DATA}/hdm05/asf/HDM_bd.asf ${MM_DATA}/hdm05/amc/hopBothLegs1hops/HDM_bd_hopBothLegs1hops_004_120.amc
                 --frame 50 --trail com,lfoot --mark flight --size 320x180 -o ${MM_CLI_OUT}/hop_com.png --force)
 endif()
+
+# --- ci3: under ThreadSanitizer (preset tsan) the disk-full test cannot run: clang 14's TSan runtime itself dies
+# with SIGBUS at start-up when the file size limit is small (even `modemorph --help` under `ulimit -f 1000`; fine
+# at 100000 blocks). The asan stage runs it; here it and the check that depends on it are disabled, not failed.
+if(MODEMORPH_TSAN AND TEST cli.synth_disk_full_keeps_earlier)
+  set_tests_properties(cli.synth_disk_full_keeps_earlier cli.synth_earlier_intact PROPERTIES DISABLED TRUE)
+endif()
+# --- end ci3 ---
