@@ -10,5 +10,5 @@ $SUDO apt-get install -y --no-install-recommends \
   libeigen3-dev libcli11-dev libtomlplusplus-dev \
   libglfw3-dev libimgui-dev libglm-dev libosmesa6-dev libstb-dev libgl-dev libegl-dev python3-glad \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  clang libclang-rt-14-dev \
+  clang libclang-rt-14-dev lld \
   xvfb xauth imagemagick x11-apps

@@ -18,6 +18,9 @@ function(modemorph_layer_tests layer)
   target_link_libraries(${layer}_tests PRIVATE ${ARGN} modemorph_testsupport modemorph_flags
                         GTest::gtest GTest::gtest_main GTest::gmock)
   modemorph_pch(${layer}_tests test)
+  # Unity builds (CMAKE_UNITY_BUILD, on in the asan and tsan presets) join the library sources in batches; test
+  # files keep file-local helpers of the same names (kDeg, load, tempDir, run...), so they compile one by one.
+  set_target_properties(${layer}_tests PROPERTIES UNITY_BUILD OFF)
   gtest_discover_tests(${layer}_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS ${layer})
 endfunction()
@@ -49,6 +52,7 @@ foreach(h ${MODEMORPH_CORE_HEADERS})
 endforeach()
 if(MODEMORPH_HEADER_CHECK)
   add_library(modemorph_core_header_check OBJECT ${header_units})
+  set_target_properties(modemorph_core_header_check PROPERTIES UNITY_BUILD OFF)  # one header per unit, always
   target_link_libraries(modemorph_core_header_check PRIVATE modemorph_core modemorph_flags)
 endif()
 

@@ -88,7 +88,6 @@ class GuiSession {
   std::string iniPath_;
   bool imguiReady_ = false, platformReady_ = false, rendererReady_ = false;
   Image frameImage_;
-  bool frameImageValid_ = false;
 };
 
 // `modemorph` / `modemorph gui`: runs the app (interactive or headless) and returns the exit code.
