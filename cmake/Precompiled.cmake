@@ -1,5 +1,5 @@
 # Precompiled headers: the std headers, Eigen, GoogleTest and CLI11 are parsed once per target instead of once
-# per source file, which is most of a clean build's compile time (CI builds from scratch three times).
+# per source file, which is most of a clean build's compile time (CI builds from scratch twice: asan and tsan).
 # MODEMORPH_PCH defaults to ON unless a compiler launcher (ccache) is set: ccache cannot cache compiles that use
 # a precompiled header without `sloppiness = pch_defines,time_macros`, and with a warm cache it is faster anyway.
 # Nothing in the sources relies on these includes: every file still includes what it uses (the header-check
