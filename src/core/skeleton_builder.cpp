@@ -81,16 +81,23 @@ Result<Skeleton> buildSkeleton(const RawAsf& raw) {
     s.joints.push_back(std::move(j));
   }
   s.assignDofIndices();
-  // Units can blow finite file values up (e.g. length 1e-300): refuse what no metre-based code can use.
+  // Units can blow finite file values up (e.g. length 1e-300): refuse what no metre-based code can use, and
+  // lengths beyond kMaxBoneMetres, whose conversion back to file units (writeAsf) could overflow.
   for (size_t i = 0; i < s.joints.size(); ++i) {
     const Joint& j = s.joints[i];
-    if (j.offset.allFinite() && j.tip.allFinite() && j.axis.allFinite() && j.rest.allFinite()) continue;
+    const bool finite = j.offset.allFinite() && j.tip.allFinite() && j.axis.allFinite() && j.rest.allFinite();
+    const bool sane = finite && j.offset.lpNorm<Eigen::Infinity>() <= kMaxBoneMetres &&
+                      j.tip.lpNorm<Eigen::Infinity>() <= kMaxBoneMetres;
+    if (sane) continue;
     const RawAsfBone* b = nullptr;
     for (const RawAsfBone& bone : raw.bones)
       if (bone.name == j.name) b = &bone;
-    return makeError(raw.file, b ? b->nameLine : raw.rootLine, b ? b->nameColumn : 1,
-                     "bone '" + j.name + "' is not finite in metres (length unit " + std::to_string(raw.length) +
-                         "); expected lengths and angles that fit a double after unit conversion");
+    std::string what = "bone '" + j.name + "' is ";
+    what += finite ? "longer than " + std::to_string(static_cast<long long>(kMaxBoneMetres)) + " m" : "not finite in metres";
+    what += " (length unit " + std::to_string(raw.length) + "); expected lengths and angles that fit a double ";
+    what += "after unit conversion, and bones of at most " + std::to_string(static_cast<long long>(kMaxBoneMetres)) +
+            " m (check the :units length and the bone lengths)";
+    return makeError(raw.file, b ? b->nameLine : raw.rootLine, b ? b->nameColumn : 1, std::move(what));
   }
   return s;
 }

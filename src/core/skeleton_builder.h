@@ -14,6 +14,10 @@
 namespace mm {
 
 // Validates `raw` and builds the skeleton.
+// Bones and the root position longer than this in metres are refused (a skeleton of mocap units gone wrong, and
+// beyond it the writers' unit conversion and norms overflow to infinity).
+inline constexpr double kMaxBoneMetres = 1e4;
+
 Result<Skeleton> buildSkeleton(const RawAsf& raw);
 
 }  // namespace mm

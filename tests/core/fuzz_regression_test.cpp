@@ -65,5 +65,50 @@ TEST(FuzzRegression, AnglesTooLargeForDegreesAreRefused) {
       << s.error().what();
 }
 
+// asf_fuzz's checks: a built skeleton writes and reads back with the same joints, or the input is refused.
+TEST(FuzzRegression, AsfInputsWriteAndReadBackOrAreRefused) {
+  const auto files = regressions("asf_fuzz");
+  EXPECT_FALSE(files.empty());
+  for (const auto& path : files) {
+    SCOPED_TRACE(path.string());
+    auto text = readFile(path);
+    ASSERT_TRUE(text) << text.error().what();
+    auto raw = parseAsf(*text, path.string());
+    if (!raw) continue;
+    auto skeleton = buildSkeleton(*raw);
+    if (!skeleton) continue;
+    auto written = writeAsf(*skeleton);
+    if (!written) continue;
+    auto again = parseAsf(*written, "written.asf");
+    ASSERT_TRUE(again) << again.error().what() << "\n" << *written;
+    auto rebuilt = buildSkeleton(*again);
+    ASSERT_TRUE(rebuilt) << rebuilt.error().what();
+    EXPECT_EQ(rebuilt->jointCount(), skeleton->jointCount());
+  }
+}
+
+// The first asf_fuzz finding (CI, session 3): a bone of about 1e307 (finite) whose offset is finite in metres, but
+// whose length back in file units overflowed to "inf" in writeAsf, text the reader refuses. Bones longer than
+// kMaxBoneMetres are now refused when the skeleton is built, naming the bone.
+TEST(FuzzRegression, BonesTooLongToWriteAreRefused) {
+  auto text = readFile(std::filesystem::path(MODEMORPH_SOURCE_DIR) / "tests" / "fuzz" / "regressions" / "asf_fuzz" /
+                       "length_overflows_when_written.asf");
+  ASSERT_TRUE(text);
+  auto raw = parseAsf(*text, "long.asf");
+  ASSERT_TRUE(raw) << raw.error().what();
+  auto skeleton = buildSkeleton(*raw);
+  ASSERT_FALSE(skeleton);
+  EXPECT_NE(skeleton.error().what().find("long.asf:33:10: bone 'lowerback' is longer than 10000 m"), std::string::npos)
+      << skeleton.error().what();
+  // A long but sane bone still builds, writes and reads back.
+  std::string sane = *text;
+  const size_t at = sane.find("length 2000");
+  const size_t end = sane.find('\n', at);
+  sane.replace(at, end - at, "length 300");
+  auto ok = parseAsf(sane, "sane.asf");
+  ASSERT_TRUE(ok) << ok.error().what();
+  EXPECT_TRUE(buildSkeleton(*ok)) << "a 300-unit bone";
+}
+
 }  // namespace
 }  // namespace mm
