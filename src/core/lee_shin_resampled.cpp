@@ -118,12 +118,8 @@ Result<QuatMotion> filterLeeShinResampled(const Skeleton& skeleton, const Motion
     if (!q) return q.error();
     return filterLeeShinResampled(std::move(*q), options, fps);
   }
-  Result<QuatLayout> layout = quatLayout(skeleton);
+  Result<QuatLayout> layout = quatLayout(skeleton, motion);
   if (!layout) return layout.error();
-  if (motion.values.cols() != layout->motionWidth)
-    return makeError("motion '" + motion.name + "' has " + std::to_string(motion.values.cols()) +
-                     " values per frame, skeleton '" + skeleton.name + "' expects " +
-                     std::to_string(layout->motionWidth));
   QuatMotion header;
   header.fps = motion.fps;
   header.name = motion.name;

@@ -31,13 +31,19 @@ Result<QuatLayout> quatLayout(const Skeleton& skeleton) {
   return out;
 }
 
-Result<QuatMotion> toQuatMotion(const Skeleton& skeleton, const Motion& motion) {
+Result<QuatLayout> quatLayout(const Skeleton& skeleton, const Motion& motion) {
   Result<QuatLayout> layout = quatLayout(skeleton);
   if (!layout) return layout.error();
   if (motion.values.cols() != layout->motionWidth)
     return makeError("motion '" + motion.name + "' has " + std::to_string(motion.values.cols()) +
                      " values per frame, skeleton '" + skeleton.name + "' expects " +
                      std::to_string(layout->motionWidth));
+  return layout;
+}
+
+Result<QuatMotion> toQuatMotion(const Skeleton& skeleton, const Motion& motion) {
+  Result<QuatLayout> layout = quatLayout(skeleton, motion);
+  if (!layout) return layout.error();
   QuatMotion q;
   q.layout = std::move(*layout);
   q.fps = motion.fps;

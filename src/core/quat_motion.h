@@ -38,6 +38,8 @@ struct QuatLayout {
 };
 
 Result<QuatLayout> quatLayout(const Skeleton& skeleton);
+// The same, and fails when `motion` does not have the skeleton's number of values per frame.
+Result<QuatLayout> quatLayout(const Skeleton& skeleton, const Motion& motion);
 
 struct QuatMotion {
   QuatLayout layout;
