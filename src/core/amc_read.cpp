@@ -117,7 +117,7 @@ class OnePassAmc {
   }
 
   int joint(std::string_view name) {
-    const int predicted = previous_ < 0 ? frameStart_ : successor_[static_cast<size_t>(previous_)];
+    const int predicted = predictedIndex();
     if (predicted >= 0 && spelling_[static_cast<size_t>(predicted)] == name) return predicted;
     for (size_t j = 0; j < spelling_.size(); ++j)
       if (spelling_[j] == name) return static_cast<int>(j);
@@ -151,14 +151,21 @@ class OnePassAmc {
     k.len = name.size();
   }
 
+  // The joint that followed the previous one last time (the first of the last frame at a frame's start), or -1.
+  int predictedIndex() const { return previous_ < 0 ? frameStart_ : successor_[static_cast<size_t>(previous_)]; }
+
+  // Whether the 16 bytes at p start with the spelling of key (key.len > 0).
+  static bool startsWithKey(const char* p, const NameKey& key) {
+    return (((load8(p) ^ key.word[0]) & key.mask[0]) | ((load8(p + 8) ^ key.word[1]) & key.mask[1])) == 0;
+  }
+
   // The joint that usually comes next, spelled as before and ending its token at p_: its index, else -1.
   int predictedJoint(const char*& e) const {
-    const int predicted = previous_ < 0 ? frameStart_ : successor_[static_cast<size_t>(previous_)];
+    const int predicted = predictedIndex();
     if (predicted < 0) return -1;
     const NameKey& k = keys_[static_cast<size_t>(predicted)];
     if (k.len > 0 && end_ - p_ >= 32) {  // 16 bytes of name and its end are readable
-      if ((((load8(p_) ^ k.word[0]) & k.mask[0]) | ((load8(p_ + 8) ^ k.word[1]) & k.mask[1])) != 0 ||
-          !endsToken(p_ + k.len, end_))
+      if (!startsWithKey(p_, k) || !endsToken(p_ + k.len, end_))
         return -1;
       e = p_ + k.len;
       return predicted;
@@ -219,7 +226,7 @@ class OnePassAmc {
   // other (no chain through the end of the previous value) and no byte is looked at twice.
   void usualLines() {
     while (end_ - p_ >= 128) {  // the 64 bytes of the masks, and shortDecimal may read 40 past a token at 64
-      const int j = previous_ < 0 ? frameStart_ : successor_[static_cast<size_t>(previous_)];
+      const int j = predictedIndex();
       if (j < 0) return;
       const NameKey& key = keys_[static_cast<size_t>(j)];
       std::uint64_t blank = 0, newline = 0, dots = 0;
@@ -228,8 +235,7 @@ class OnePassAmc {
         return;
       const int length = std::countr_zero(newline);
       const std::uint64_t token = ~blank & ~newline & ((std::uint64_t{1} << length) - 1);
-      if ((((load8(p_) ^ key.word[0]) & key.mask[0]) | ((load8(p_ + 8) ^ key.word[1]) & key.mask[1])) != 0 ||
-          ((token >> key.len) & 1) != 0)  // the name, ending where the joint's spelling ends
+      if (!startsWithKey(p_, key) || ((token >> key.len) & 1) != 0)  // the name, ending where its spelling ends
         return;
       const Joint& joint = sk_.joints[static_cast<size_t>(j)];
       const size_t count = joint.channels.size();

@@ -50,10 +50,16 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
   return s;
 }
 
-std::string replacedOnce(std::string s, const std::string& from, const std::string& to) {
-  const size_t at = s.rfind(from);
+// `from` replaced once: its last occurrence, or (nearMiddle) the first one in the second half of `s`, away from
+// the end, where the reader scans bytewise.
+std::string replacedOnce(std::string s, const std::string& from, const std::string& to, bool nearMiddle = false) {
+  const size_t at = nearMiddle ? s.find(from, s.size() / 2) : s.rfind(from);
   if (at != std::string::npos) s.replace(at, from.size(), to);
   return s;
+}
+
+std::string replacedMid(const std::string& s, const std::string& from, const std::string& to) {
+  return replacedOnce(s, from, to, /*nearMiddle=*/true);
 }
 
 TEST(AmcRead, UnusualButValidTextMatchesTwoStep) {
@@ -82,14 +88,6 @@ std::string longText() {
     t += "lfemur 10.125 -" + a + " 30\nltibia " + a + "\nlowerback 1 -2." + std::to_string(f) + " 3\n";
   }
   return t;
-}
-
-// `from` replaced once, at its occurrence nearest the middle of `s` (away from the end, where the reader scans
-// bytewise).
-std::string replacedMid(std::string s, const std::string& from, const std::string& to) {
-  const size_t at = s.find(from, s.size() / 2);
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
 }
 
 TEST(AmcRead, LongTextWithUnusualLinesMatchesTwoStep) {

@@ -26,6 +26,14 @@ std::uint64_t bits(double v) {
   return b;
 }
 
+// A value a fast path took for `token`: from_chars must read the whole token and give the same double.
+void expectFromChars(std::string_view token, double got) {
+  double expected = 0.0;
+  auto [p, ec] = std::from_chars(token.data(), token.data() + token.size(), expected);
+  EXPECT_TRUE(ec == std::errc() && p == token.data() + token.size()) << token;
+  EXPECT_EQ(bits(got), bits(expected)) << token;
+}
+
 // Checks `token` (followed by padding, as in a file) and returns whether shortDecimal took it.
 bool sameAsFromChars(std::string_view token) {
   std::string padded(token);
@@ -34,10 +42,7 @@ bool sameAsFromChars(std::string_view token) {
   double got = 0.0;
   const char* stop = detail::shortDecimal(padded.data(), got);
   if (!stop || stop != padded.data() + token.size()) return false;  // not taken (or stopped inside the token)
-  double expected = 0.0;
-  auto [p, ec] = std::from_chars(token.data(), token.data() + token.size(), expected);
-  EXPECT_TRUE(ec == std::errc() && p == token.data() + token.size()) << token;
-  EXPECT_EQ(bits(got), bits(expected)) << token;
+  expectFromChars(token, got);
   return true;
 }
 
@@ -56,10 +61,7 @@ bool boundedSameAsFromChars(std::string_view token) {
   double got = 0.0;
   if (!detail::boundedDecimal(padded.data(), static_cast<int>(token.size()), dotsOf(padded.data()), got))
     return false;
-  double expected = 0.0;
-  auto [p, ec] = std::from_chars(token.data(), token.data() + token.size(), expected);
-  EXPECT_TRUE(ec == std::errc() && p == token.data() + token.size()) << token;
-  EXPECT_EQ(bits(got), bits(expected)) << token;
+  expectFromChars(token, got);
   return true;
 }
 
