@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <sstream>
 
 #include "core/file_io.h"
@@ -67,9 +68,10 @@ std::vector<Word> split(const std::string& line) {
   return out;
 }
 
+// A finite number (nan and inf are refused: every script number is a frame, a pixel or a wheel step).
 bool toNumber(const std::string& s, double& out) {
   const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+  return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(out);
 }
 
 int buttonIndex(const std::string& s) {

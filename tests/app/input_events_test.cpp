@@ -60,6 +60,10 @@ TEST(InputScript, ErrorsNameLineAndColumn) {
       {"0 drop\n", 1, 7, "file paths"},
       {"0 move 1 2 3\n", 1, 12, "the end of the line"},
       {"-1 scroll 1\n", 1, 1, "a frame number"},
+      // Found by input_script_fuzz: a frame "nan" reached a cast to int (undefined behaviour).
+      {"nan move 1 2\n", 1, 1, "a frame number"},
+      {"0 move inf 2\n", 1, 8, "X Y"},
+      {"0 scroll nan\n", 1, 10, "a wheel"},
   };
   for (const Case& c : cases) {
     auto r = parseInputScript(c.text, "s.txt");
