@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/resample.h"
+#include "core/rotation_batch.h"
 #include "core/rotations.h"
 
 namespace mm {
@@ -10,24 +11,31 @@ namespace mm {
 namespace {
 
 struct Scratch {
-  std::vector<Eigen::Vector3d> omega;  // per frame displacement of one joint
-  std::vector<double> diff;            // per frame difference of one channel
-  std::vector<Eigen::Quaterniond> q;   // input quaternions of one joint
+  QuatSeries q, smoothed;  // input and output quaternions of one joint
+  VectorSeries omega, sum;  // per frame displacement of one joint, and its filtered sum
+  std::vector<int> frames;  // 0, 1, ..., n - 1
+  std::vector<double> diff;  // per frame difference of one channel
 };
 
 void filterRotation(QuatMotion& clip, int r, const std::vector<double>& b, int k, Scratch& s) {
   const int n = clip.frameCount();
   const int count = n - 1;
-  s.q.resize(static_cast<size_t>(n));
-  s.omega.resize(static_cast<size_t>(count));
-  for (int f = 0; f < n; ++f) s.q[static_cast<size_t>(f)] = clip.quat(f, r);
-  for (int f = 0; f < count; ++f)
-    s.omega[static_cast<size_t>(f)] = logMap(s.q[static_cast<size_t>(f)].conjugate() * s.q[static_cast<size_t>(f + 1)]);
-  for (int f = 0; f < n; ++f) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int m = -k; m < k; ++m) sum += b[static_cast<size_t>(m + k)] * s.omega[static_cast<size_t>(detail::reflectDisplacement(f + m, count))];
-    clip.setQuat(f, r, (s.q[static_cast<size_t>(f)] * expMap(sum)).normalized());
+  s.q.resize(n);
+  for (int f = 0; f < n; ++f) s.q.set(f, clip.quat(f, r));
+  displacementLogs(s.q, s.omega);
+  s.frames.resize(static_cast<size_t>(n));
+  for (size_t i = 0; i < 3; ++i) {
+    s.sum[i].resize(static_cast<size_t>(n));
+    const double* o = s.omega[i].data();
+    for (int f = 0; f < n; ++f) {
+      double sum = 0.0;
+      for (int m = -k; m < k; ++m) sum += b[static_cast<size_t>(m + k)] * o[detail::reflectDisplacement(f + m, count)];
+      s.sum[i][static_cast<size_t>(f)] = sum;
+      s.frames[static_cast<size_t>(f)] = f;
+    }
   }
+  applyDisplacements(s.q, s.frames, s.sum, s.smoothed);
+  for (int f = 0; f < n; ++f) clip.setQuat(f, r, s.smoothed.at(f));
 }
 
 void filterChannel(QuatMotion& clip, int c, const std::vector<double>& b, int k, Scratch& s) {

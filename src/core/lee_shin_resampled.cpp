@@ -5,13 +5,14 @@
 
 #include "core/lee_shin_filter.h"
 #include "core/resample.h"
+#include "core/rotation_batch.h"
 #include "core/rotations.h"
 
 namespace mm {
 
 namespace {
 
-// `quatsOf(r, q)` fills q (n entries) with joint r's quaternions, hemispheres aligned over time; `channel(f, c)`
+// `quatsOf(r, q)` fills q (n frames) with joint r's quaternions, hemispheres aligned over time; `channel(f, c)`
 // is non-rotation channel c at frame f. Mask of at least 2 taps, n >= 2, one iteration.
 template <class Quats, class Channel>
 QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn, const std::vector<double>& mask,
@@ -34,23 +35,25 @@ QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn
   filtered.layout = layout;
   filtered.fps = fpsIn;
   filtered.values.resize(static_cast<Eigen::Index>(frames.size()), layout.width());
-  std::vector<Eigen::Quaterniond> q(static_cast<size_t>(n));
-  std::vector<Eigen::Vector3d> omega(static_cast<size_t>(count));
+  QuatSeries q, smoothed;
+  VectorSeries omega, sum;
+  for (std::vector<double>& v : sum) v.resize(frames.size());
   for (int r = 0; r < layout.rotationCount(); ++r) {
     quatsOf(r, q);
-    for (int f = 0; f < count; ++f)
-      omega[static_cast<size_t>(f)] = logMap(q[static_cast<size_t>(f)].conjugate() * q[static_cast<size_t>(f + 1)]);
+    displacementLogs(q, omega);
     for (size_t row = 0; row < frames.size(); ++row) {
       const int f = frames[row];
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      if (f >= k && f + k <= count) {  // interior: no reflection
-        for (int j = -k; j < k; ++j) sum += b[static_cast<size_t>(j + k)] * omega[static_cast<size_t>(f + j)];
-      } else {
+      const bool interior = f >= k && f + k <= count;  // no reflection
+      for (size_t i = 0; i < 3; ++i) {
+        const double* o = omega[i].data();
+        double s = 0.0;
         for (int j = -k; j < k; ++j)
-          sum += b[static_cast<size_t>(j + k)] * omega[static_cast<size_t>(detail::reflectDisplacement(f + j, count))];
+          s += b[static_cast<size_t>(j + k)] * o[interior ? f + j : detail::reflectDisplacement(f + j, count)];
+        sum[i][row] = s;
       }
-      filtered.setQuat(static_cast<int>(row), r, (q[static_cast<size_t>(f)] * expMap(sum)).normalized());
     }
+    applyDisplacements(q, frames, sum, smoothed);
+    for (size_t row = 0; row < frames.size(); ++row) filtered.setQuat(static_cast<int>(row), r, smoothed.at(static_cast<int>(row)));
   }
   std::vector<double> diff(static_cast<size_t>(count));
   for (int c = 0; c < layout.channelCount(); ++c) {
@@ -101,8 +104,9 @@ Result<QuatMotion> filterLeeShinResampled(QuatMotion clip, const LeeShinOptions&
   alignHemispheres(clip);
   QuatMotion out = filterAtResampledFrames(
       clip.layout, clip.frameCount(), clip.fps, *mask, fps,
-      [&](int r, std::vector<Eigen::Quaterniond>& q) {
-        for (int f = 0; f < clip.frameCount(); ++f) q[static_cast<size_t>(f)] = clip.quat(f, r);
+      [&](int r, QuatSeries& q) {
+        q.resize(clip.frameCount());
+        for (int f = 0; f < clip.frameCount(); ++f) q.set(f, clip.quat(f, r));
       },
       [&](int f, int c) { return clip.values(f, c); });
   out.name = clip.name;
@@ -127,13 +131,9 @@ Result<QuatMotion> filterLeeShinResampled(const Skeleton& skeleton, const Motion
   const QuatLayout& l = *layout;
   QuatMotion out = filterAtResampledFrames(
       l, motion.frameCount(), motion.fps, *mask, fps,
-      [&](int r, std::vector<Eigen::Quaterniond>& q) {  // as toQuatMotion makes them
-        const RotationLayout& rl = l.rotations[static_cast<size_t>(r)];
-        for (int f = 0; f < motion.frameCount(); ++f) {
-          Eigen::Quaterniond qr = eulerToQuaternion(rl, motion.values.row(f).data());
-          if (f > 0 && qr.dot(q[static_cast<size_t>(f - 1)]) < 0.0) qr.coeffs() = -qr.coeffs();
-          q[static_cast<size_t>(f)] = qr;
-        }
+      [&](int r, QuatSeries& q) {  // as toQuatMotion makes them
+        eulerToQuaternions(l.rotations[static_cast<size_t>(r)], motion.values.data(), motion.values.cols(),
+                           motion.frameCount(), q);
       },
       [&](int f, int c) { return motion.values(f, l.channelColumns[static_cast<size_t>(c)]); });
   out.name = motion.name;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/rotation_batch.h"
+
 namespace mm {
 
 int QuatLayout::rotationIndex(int joint) const {
@@ -51,15 +53,13 @@ Result<QuatMotion> toQuatMotion(const Skeleton& skeleton, const Motion& motion) 
   const int frames = motion.frameCount();
   q.values.resize(frames, q.layout.width());
   const int nc = q.layout.channelCount();
-  for (int f = 0; f < frames; ++f) {
-    const double* row = motion.values.row(f).data();
-    double* out = q.values.row(f).data();
-    for (int c = 0; c < nc; ++c) out[c] = row[q.layout.channelColumns[static_cast<size_t>(c)]];
-    for (int r = 0; r < q.layout.rotationCount(); ++r) {
-      Eigen::Quaterniond qr = eulerToQuaternion(q.layout.rotations[static_cast<size_t>(r)], row);
-      if (f > 0 && qr.dot(q.quat(f - 1, r)) < 0.0) qr.coeffs() = -qr.coeffs();
-      q.setQuat(f, r, qr);
-    }
+  for (int f = 0; f < frames; ++f)
+    for (int c = 0; c < nc; ++c) q.values(f, c) = motion.values(f, q.layout.channelColumns[static_cast<size_t>(c)]);
+  QuatSeries series;
+  for (int r = 0; r < q.layout.rotationCount(); ++r) {
+    eulerToQuaternions(q.layout.rotations[static_cast<size_t>(r)], motion.values.data(), motion.values.cols(), frames,
+                       series);
+    for (int f = 0; f < frames; ++f) q.setQuat(f, r, series.at(f));
   }
   return q;
 }

@@ -1,5 +1,7 @@
 #include "core/rotations.h"
 
+#include "core/rotation_kernels.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -100,26 +102,7 @@ void sinCos(double x, double& s, double& c) {
     s = std::sin(x), c = std::cos(x);
     return;
   }
-  // x = k pi/2 + r, |r| <= pi/4, pi/2 split in a 33-bit head (k * head is exact) and a tail (fdlibm's pio2_1, _1t).
-  constexpr double kTwoOverPi = 0.63661977236758134308;
-  constexpr double kPio2Head = 1.57079632673412561417e+00;
-  constexpr double kPio2Tail = 6.07710050650619224932e-11;
-  const double k = std::nearbyint(x * kTwoOverPi);
-  const double r = (x - k * kPio2Head) - k * kPio2Tail;
-  const double r2 = r * r;
-  // Taylor series to r^17 (sin) and r^16 (cos): remainders below 1e-17 for |r| <= pi/4.
-  const double sr = r + r * r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
-                    r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000 +
-                    r2 * (1.0 / 355687428096000))))))));
-  const double cr = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
-                    r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 +
-                    r2 * (1.0 / 20922789888000))))))));
-  switch (static_cast<long long>(k) & 3) {
-    case 0: s = sr, c = cr; return;
-    case 1: s = cr, c = -sr; return;
-    case 2: s = -sr, c = -cr; return;
-    default: s = -cr, c = sr; return;
-  }
+  detail::sinCosKernel<double>(x, s, c);
 }
 
 Result<RotationLayout> rotationLayout(const Skeleton& skeleton, int joint) {
@@ -178,31 +161,24 @@ void quaternionToEuler(const RotationLayout& l, const Eigen::Quaterniond& q, con
 }
 
 Eigen::Vector3d logMap(const Eigen::Quaterniond& qIn) {
-  const Eigen::Quaterniond q = qIn.w() < 0.0 ? Eigen::Quaterniond(-qIn.coeffs()) : qIn;
-  const double s2 = q.vec().squaredNorm();
-  if (q.w() > 0.9 && s2 < 0.01 * q.w() * q.w()) {
-    // atan(x)/x = sum (-1)^n x^2n / (2n+1) for x = s/w < 0.1: 9 terms leave < 1e-19.
-    const double x2 = s2 / (q.w() * q.w());
-    double f = 1.0 / 17.0;
-    for (int n = 7; n >= 0; --n) f = 1.0 / (2 * n + 1) - x2 * f;
-    return q.vec() * (f / q.w());
+  const double in[4] = {qIn.w(), qIn.x(), qIn.y(), qIn.z()};
+  if (detail::logSeriesApplies<double>(in)) {
+    Eigen::Vector3d v;
+    detail::logSeriesKernel<double>(in, v.data());
+    return v;
   }
-  const double s = std::sqrt(s2);
+  const Eigen::Quaterniond q = qIn.w() < 0.0 ? Eigen::Quaterniond(-qIn.coeffs()) : qIn;
+  const double s = std::sqrt(q.vec().squaredNorm());
   return q.vec() * (std::atan2(s, q.w()) / s);
 }
 
 Eigen::Quaterniond expMap(const Eigen::Vector3d& v) {
-  const double t2 = v.squaredNorm();
-  if (t2 < 0.01) {
-    // |v| < 0.1: Taylor series of cos t and sin(t)/t to t^12 (remainder < 1e-21).
-    // (Products with the reciprocals rather than divisions: the same series to rounding, several times cheaper.)
-    const double c = 1 - t2 * (1.0 / 2) * (1 - t2 * (1.0 / 12) * (1 - t2 * (1.0 / 30) * (1 - t2 * (1.0 / 56) *
-                     (1 - t2 * (1.0 / 90) * (1 - t2 * (1.0 / 132))))));
-    const double sc = 1 - t2 * (1.0 / 6) * (1 - t2 * (1.0 / 20) * (1 - t2 * (1.0 / 42) * (1 - t2 * (1.0 / 72) *
-                      (1 - t2 * (1.0 / 110) * (1 - t2 * (1.0 / 156))))));
-    return Eigen::Quaterniond(c, sc * v.x(), sc * v.y(), sc * v.z());
+  if (detail::expSeriesApplies<double>(v.data())) {
+    double q[4];
+    detail::expSeriesKernel<double>(v.data(), q);
+    return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
   }
-  const double t = std::sqrt(t2);
+  const double t = std::sqrt(v.squaredNorm());
   const Eigen::Vector3d s = v * (std::sin(t) / t);
   return Eigen::Quaterniond(std::cos(t), s.x(), s.y(), s.z());
 }

@@ -1,0 +1,47 @@
+// The rotation conversions and maps of rotations.h over many frames of one joint at once, two frames per step
+// (rotation_kernels.h), with exactly the results of the one-frame functions. The hot loops of the preprocessing
+// (toQuatMotion, the Lee-Shin filter) use them.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "core/rotations.h"
+
+namespace mm {
+
+// One joint's quaternions over frames, one array per component: w[f], x[f], y[f], z[f].
+struct QuatSeries {
+  std::array<std::vector<double>, 4> c;  // w, x, y, z
+
+  int size() const { return static_cast<int>(c[0].size()); }
+  void resize(int n) {
+    for (std::vector<double>& v : c) v.resize(static_cast<size_t>(n));
+  }
+  Eigen::Quaterniond at(int f) const {
+    const size_t i = static_cast<size_t>(f);
+    return Eigen::Quaterniond(c[0][i], c[1][i], c[2][i], c[3][i]);
+  }
+  void set(int f, const Eigen::Quaterniond& q) {
+    const size_t i = static_cast<size_t>(f);
+    c[0][i] = q.w(), c[1][i] = q.x(), c[2][i] = q.y(), c[3][i] = q.z();
+  }
+};
+
+// Three arrays of rotation vectors (x, y, z components).
+using VectorSeries = std::array<std::vector<double>, 3>;
+
+// q[f] = eulerToQuaternion(layout, values + f * stride) for f in [0, n), each sign then flipped where needed so
+// that q[f] . q[f - 1] >= 0 (as toQuatMotion does).
+void eulerToQuaternions(const RotationLayout& layout, const double* values, std::ptrdiff_t stride, int n,
+                        QuatSeries& q);
+
+// omega[f] = logMap(q[f].conjugate() * q[f + 1]) for f in [0, q.size() - 1).
+void displacementLogs(const QuatSeries& q, VectorSeries& omega);
+
+// out[i] = (q[frames[i]] * expMap(v[i])).normalized() for i in [0, frames.size()).
+void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& v, QuatSeries& out);
+
+}  // namespace mm
