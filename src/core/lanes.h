@@ -48,6 +48,13 @@ inline double negateWhere(bool m, double x) { return m ? -x : x; }
 inline Lanes flipSigns(Lanes x, LaneMask bits) {
   return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(x) ^ bits);
 }
+inline double flipSigns(double x, bool negate) { return negate ? -x : x; }
+
+// The sign bits of x (for flipSigns).
+inline LaneMask signBits(Lanes x) {
+  return reinterpret_cast<LaneMask>(x) & static_cast<std::int64_t>(std::uint64_t{1} << 63);
+}
+inline bool signBits(double x) { return std::signbit(x); }
 
 inline Lanes sqrt(Lanes x) {
 #if defined(__SSE2__)

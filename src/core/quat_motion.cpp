@@ -71,13 +71,16 @@ Motion toMotion(const QuatMotion& q, const double* seed) {
   const int frames = q.frameCount();
   m.values = RowMatrix::Zero(frames, q.layout.motionWidth);
   const int nc = q.layout.channelCount();
-  for (int f = 0; f < frames; ++f) {
-    const double* in = q.values.row(f).data();
-    double* row = m.values.row(f).data();
-    const double* previous = f > 0 ? m.values.row(f - 1).data() : seed;
-    for (int c = 0; c < nc; ++c) row[q.layout.channelColumns[static_cast<size_t>(c)]] = in[c];
-    for (int r = 0; r < q.layout.rotationCount(); ++r)
-      quaternionToEuler(q.layout.rotations[static_cast<size_t>(r)], q.quat(f, r), previous, row);
+  for (int f = 0; f < frames; ++f)
+    for (int c = 0; c < nc; ++c) m.values(f, q.layout.channelColumns[static_cast<size_t>(c)]) = q.values(f, c);
+  QuatSeries series;
+  series.resize(frames);
+  for (int r = 0; r < q.layout.rotationCount(); ++r) {
+    for (int f = 0; f < frames; ++f) {
+      const double* p = q.values.row(f).data() + q.layout.quatColumn(r);
+      for (size_t k = 0; k < 4; ++k) series.c[k][static_cast<size_t>(f)] = p[k];
+    }
+    quaternionsToEuler(q.layout.rotations[static_cast<size_t>(r)], series, seed, m.values.data(), m.values.cols());
   }
   return m;
 }

@@ -115,4 +115,47 @@ void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, con
   }
 }
 
+void quaternionsToEuler(const RotationLayout& l, const QuatSeries& q, const double* seed, double* values,
+                        std::ptrdiff_t stride) {
+  const int n = q.size();
+  const auto rowOf = [&](int f) { return values + f * stride; };
+  const auto previousOf = [&](int f) { return f > 0 ? rowOf(f - 1) : seed; };
+  if (l.count != 3) {
+    for (int f = 0; f < n; ++f) quaternionToEuler(l, q.at(f), previousOf(f), rowOf(f));
+    return;
+  }
+  // The candidates of every frame at once (they do not depend on the previous frame), then the choices in order.
+  std::array<std::vector<double>, 6> candidates;
+  for (std::vector<double>& c : candidates) c.resize(static_cast<size_t>(n));
+  std::vector<unsigned char> held(static_cast<size_t>(n), 0);
+  int f = 0;
+  for (; f + kLaneCount <= n; f += kLaneCount) {
+    Lanes in[4], first[3], second[3];
+    for (int i = 0; i < 4; ++i) in[i] = detail::load(q.c[static_cast<size_t>(i)].data() + f);
+    const auto ok = detail::threeDofCandidates<Lanes>(l, in, first, second);
+    for (int s = 0; s < 3; ++s) {
+      detail::store(candidates[static_cast<size_t>(s)].data() + f, first[s]);
+      detail::store(candidates[static_cast<size_t>(s + 3)].data() + f, second[s]);
+    }
+    for (int lane = 0; lane < kLaneCount; ++lane) held[static_cast<size_t>(f + lane)] = ok[lane] != 0;
+  }
+  for (; f < n; ++f) {
+    const size_t i = static_cast<size_t>(f);
+    const double in[4] = {q.c[0][i], q.c[1][i], q.c[2][i], q.c[3][i]};
+    double first[3], second[3];
+    held[i] = detail::threeDofCandidates<double>(l, in, first, second);
+    for (int s = 0; s < 3; ++s) candidates[static_cast<size_t>(s)][i] = first[s], candidates[static_cast<size_t>(s + 3)][i] = second[s];
+  }
+  for (f = 0; f < n; ++f) {
+    const size_t i = static_cast<size_t>(f);
+    if (!held[i]) {
+      quaternionToEuler(l, q.at(f), previousOf(f), rowOf(f));
+      continue;
+    }
+    double first[3], second[3];
+    for (int s = 0; s < 3; ++s) first[s] = candidates[static_cast<size_t>(s)][i], second[s] = candidates[static_cast<size_t>(s + 3)][i];
+    detail::chooseNearest(l, first, second, previousOf(f), rowOf(f));
+  }
+}
+
 }  // namespace mm

@@ -44,4 +44,9 @@ void displacementLogs(const QuatSeries& q, VectorSeries& omega);
 // out[i] = (q[frames[i]] * expMap(v[i])).normalized() for i in [0, frames.size()).
 void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& v, QuatSeries& out);
 
+// For f in [0, q.size()): quaternionToEuler(layout, q[f], previous, values + f * stride), where previous is the
+// row before (values + (f - 1) * stride) or, for f = 0, `seed` (may be nullptr).
+void quaternionsToEuler(const RotationLayout& layout, const QuatSeries& q, const double* seed, double* values,
+                        std::ptrdiff_t stride);
+
 }  // namespace mm

@@ -130,4 +130,107 @@ inline void normalizeKernel(T q[4]) {
   for (int i = 0; i < 4; ++i) q[i] = q[i] / n;
 }
 
+// atan2(y, x) as fdlibm computes it (e_atan2.c, s_atan.c: the reduction of |y/x| to [0, 7/16) through four
+// breakpoints, a degree-22 odd polynomial, error below one unit in the last place), for the usual case: x and y
+// finite and not both zero (atan2Regular). Without branches, so that four frames take it at once.
+template <class T>
+inline auto atan2Regular(T y, T x) {
+  const T t = y / x;
+  return (t == t) & ((x - x) == 0.0) & ((y - y) == 0.0);
+}
+
+template <class T>
+inline T atan2Kernel(T y, T x) {
+  constexpr double kAt[] = {3.33333333333329318027e-01,  -1.99999999998764832476e-01, 1.42857142725034663711e-01,
+                            -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
+                            6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
+                            -3.65315727442169155270e-02, 1.62858201153657823623e-02};
+  constexpr double kAtanHi[] = {4.63647609000806093515e-01, 7.85398163397448278999e-01, 9.82793723247329054082e-01,
+                                1.57079632679489655800e+00};
+  constexpr double kAtanLo[] = {2.26987774529616870924e-17, 3.06161699786838301793e-17, 1.39033110312309984516e-17,
+                                6.12323399573676603587e-17};
+  constexpr double kPi = 3.1415926535897931160E+00, kPiLo = 1.2246467991473531772E-16;
+  const auto xNegative = x < 0.0;
+  const auto ySign = signBits(y);  // -0.0 included, so that atan2(-0, x) = -0 or -pi
+  const T ax = flipSigns(x, signBits(x)), ay = flipSigns(y, ySign);  // |x| (also for -0.0), |y|
+  const T a = ay / ax;  // |y / x|, in [0, inf]
+  // The interval of a: below 7/16 (a itself), 11/16, 19/16, 39/16, beyond; the reduced argument r = num / den.
+  const auto i0 = a < 0.4375, i1 = a < 0.6875, i2 = a < 1.1875, i3 = a < 2.4375;
+  const T num = select(i0, a, select(i1, 2.0 * a - 1.0, select(i2, a - 1.0, select(i3, a - 1.5, T{} - 1.0))));
+  const T den = select(i0, T{} + 1.0, select(i1, 2.0 + a, select(i2, a + 1.0, select(i3, 1.0 + 1.5 * a, a))));
+  const T r = num / den;
+  const T z = r * r, w = z * z;
+  const T s1 = z * (kAt[0] + w * (kAt[2] + w * (kAt[4] + w * (kAt[6] + w * (kAt[8] + w * kAt[10])))));
+  const T s2 = w * (kAt[1] + w * (kAt[3] + w * (kAt[5] + w * (kAt[7] + w * kAt[9]))));
+  const T hi = select(i1, T{} + kAtanHi[0], select(i2, T{} + kAtanHi[1], select(i3, T{} + kAtanHi[2], T{} + kAtanHi[3])));
+  const T lo = select(i1, T{} + kAtanLo[0], select(i2, T{} + kAtanLo[1], select(i3, T{} + kAtanLo[2], T{} + kAtanLo[3])));
+  const T at = select(i0, r - r * (s1 + s2), hi - ((r * (s1 + s2) - lo) - r));  // atan(|y / x|)
+  // x < 0: pi - atan; then the sign of y (pi - (z - pi_lo) and (z - pi_lo) - pi are negatives of each other).
+  return flipSigns(select(xNegative, kPi - (at - kPiLo), at), ySign);
+}
+
+// The rotation matrix of a unit quaternion, in the order of operations of Eigen's toRotationMatrix; m[row][col].
+template <class T>
+inline void rotationMatrixKernel(const T q[4], T m[3][3]) {
+  const T tx = 2.0 * q[1], ty = 2.0 * q[2], tz = 2.0 * q[3];
+  const T twx = tx * q[0], twy = ty * q[0], twz = tz * q[0];
+  const T txx = tx * q[1], txy = ty * q[1], txz = tz * q[1];
+  const T tyy = ty * q[2], tyz = tz * q[2], tzz = tz * q[3];
+  m[0][0] = 1.0 - (tyy + tzz), m[0][1] = txy - twz, m[0][2] = txz + twy;
+  m[1][0] = txy + twz, m[1][1] = 1.0 - (txx + tzz), m[1][2] = tyz - twx;
+  m[2][0] = txz - twy, m[2][1] = tyz + twx, m[2][2] = 1.0 - (txx + tyy);
+}
+
+// Of the two angle triples of threeDofCandidates, the one nearest the previous frame's angles (`previous`, a frame
+// row, or nullptr: then the one nearest zero), each angle moved next to the previous one or wrapped into
+// [-pi, pi]; written to out[l.column[s]]. Changes first and second. (rotations.cpp)
+void chooseNearest(const RotationLayout& l, double* first, double* second, const double* previous, double* out);
+
+// e_a x e_b = crossSign(a, b) e_(3-a-b) for a != b.
+inline double crossSign(int a, int b) { return (b - a + 3) % 3 == 1 ? 1.0 : -1.0; }
+
+// v <- R_axis(-angle) v, given the angle's cosine and sine.
+template <class T>
+inline void rotateBack(int axis, T c, T s, T v[3]) {
+  const int p = (axis + 1) % 3, q = (axis + 2) % 3;
+  const T vp = v[p], vq = v[q];
+  v[p] = c * vp + s * vq;
+  v[q] = -s * vp + c * vq;
+}
+
+inline constexpr double kGimbalLock = 1e-12;  // M e_k this close to e_i: a is free (any a then errs by <= this)
+
+// The two Euler angle triples of a 3-dof joint's quaternion q (see quaternionToEuler). M = R_i(a) R_j(b) R_k(c):
+// a from (M e_k) . (R_i(a) e_j) = 0; then R_i(a)^T M e_k = R_j(b) e_k gives b, and R_j(b)^T R_i(a)^T M e_p =
+// R_k(c) e_p (p the axis after k) gives c. The other solution is (a + pi, pi - b, c + pi) when i != k and
+// (a + pi, -b, c + pi) when i == k. Returns where the result holds: M e_k not within kGimbalLock of the axis e_i
+// (there a is free and the caller picks it) and q finite.
+template <class T>
+inline auto threeDofCandidates(const RotationLayout& l, const T qIn[4], T first[3], T second[3]) {
+  constexpr double kPi = 3.14159265358979323846;
+  T q[4] = {qIn[0], qIn[1], qIn[2], qIn[3]};
+  normalizeKernel<T>(q);
+  T m[3][3];
+  rotationMatrixKernel<T>(q, m);
+  const int i = l.axis[0], j = l.axis[1], k = l.axis[2];
+  T v[3] = {m[0][k], m[1][k], m[2][k]};
+  const T y = -v[j], x = crossSign(i, j) * v[3 - i - j];
+  const T h = sqrt(x * x + y * y);  // components of a unit vector: no overflow
+  const T ca = x / h, sa = y / h;
+  first[0] = atan2Kernel<T>(y, x);
+  rotateBack<T>(i, ca, sa, v);
+  const T bs = crossSign(j, k) * v[3 - j - k], bc = v[k];
+  first[1] = atan2Kernel<T>(bs, bc);
+  const T bn = sqrt(bs * bs + bc * bc);
+  const int p = (k + 1) % 3, pq = (k + 2) % 3;
+  T e[3] = {m[0][p], m[1][p], m[2][p]};
+  rotateBack<T>(i, ca, sa, e);
+  rotateBack<T>(j, bc / bn, bs / bn, e);
+  first[2] = atan2Kernel<T>(e[pq], e[p]);
+  second[0] = first[0] + kPi;
+  second[1] = i == k ? -first[1] : kPi - first[1];
+  second[2] = first[2] + kPi;
+  return h >= kGimbalLock;
+}
+
 }  // namespace mm::detail

@@ -11,23 +11,16 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kGimbalLock = 1e-12;  // M e_k this close to e_i: a is free (any a then errs by <= this)
 
 double wrapPi(double x) {
   x = std::remainder(x, kTwoPi);  // [-pi, pi]
   return x <= -kPi ? x + kTwoPi : x;
 }
 
-// e_a x e_b = crossSign(a, b) e_(3-a-b) for a != b.
-double crossSign(int a, int b) { return (b - a + 3) % 3 == 1 ? 1.0 : -1.0; }
+using detail::crossSign;
+using detail::kGimbalLock;
 
-// v <- R_axis(-angle) v, given the angle's cosine and sine.
-void rotateBack(int axis, double c, double s, Eigen::Vector3d& v) {
-  const int p = (axis + 1) % 3, q = (axis + 2) % 3;
-  const double vp = v[p], vq = v[q];
-  v[p] = c * vp + s * vq;
-  v[q] = -s * vp + c * vq;
-}
+void rotateBack(int axis, double c, double s, Eigen::Vector3d& v) { detail::rotateBack<double>(axis, c, s, v.data()); }
 
 Eigen::Quaterniond axisQuaternion(int axis, double angle) {
   double s, c;
@@ -48,15 +41,26 @@ double settle(const RotationLayout& l, double* angles, const double* previous) {
   return d;
 }
 
-// M = R_i(a) R_j(b) R_k(c). a from (M e_k) . (R_i(a) e_j) = 0; then R_i(a)^T M e_k = R_j(b) e_k gives b and
-// R_j(b)^T R_i(a)^T M e_p = R_k(c) e_p (p the axis after k) gives c. The other solution is
-// (a + pi, pi - b, c + pi) when i != k and (a + pi, -b, c + pi) when i == k.
-void threeDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
+}  // namespace
+
+void detail::chooseNearest(const RotationLayout& l, double* first, double* second, const double* previous,
+                           double* out) {
+  const double d1 = settle(l, first, previous);
+  const double d2 = settle(l, second, previous);
+  const double* best = d2 < d1 ? second : first;
+  for (int s = 0; s < 3; ++s) out[l.column[static_cast<size_t>(s)]] = best[s];
+}
+
+namespace {
+
+// threeDof where threeDofCandidates does not hold: a is free near gimbal lock (the previous frame's, or 0), or q
+// is not finite (then NaN out, as std::atan2 gives).
+void threeDofAtLock(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
   const Eigen::Matrix3d m = q.normalized().toRotationMatrix();
   const int i = l.axis[0], j = l.axis[1], k = l.axis[2];
   const Eigen::Vector3d v = m.col(k);
   const double y = -v[j], x = crossSign(i, j) * v[3 - i - j];
-  const double h = std::sqrt(x * x + y * y);  // components of a unit vector: no overflow, hypot's care not needed
+  const double h = std::sqrt(x * x + y * y);
   double a, ca, sa;
   if (h < kGimbalLock) {
     a = previous ? previous[l.column[0]] : 0.0;
@@ -75,10 +79,14 @@ void threeDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double
   const double c = std::atan2(e[pq], e[p]);
   double first[3] = {a, b, c};
   double second[3] = {a + kPi, i == k ? -b : kPi - b, c + kPi};
-  const double d1 = settle(l, first, previous);
-  const double d2 = settle(l, second, previous);
-  const double* best = d2 < d1 ? second : first;
-  for (int s = 0; s < 3; ++s) out[l.column[static_cast<size_t>(s)]] = best[s];
+  detail::chooseNearest(l, first, second, previous, out);
+}
+
+void threeDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
+  const double in[4] = {q.w(), q.x(), q.y(), q.z()};
+  double first[3], second[3];
+  if (detail::threeDofCandidates<double>(l, in, first, second)) detail::chooseNearest(l, first, second, previous, out);
+  else threeDofAtLock(l, q, previous, out);
 }
 
 // Top singular pair of B = [[w, q_j], [q_i, s q_u]]: y the top eigenvector of B^T B (angle phi), x ~ B y.

@@ -5,11 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
+#include <numbers>
 #include <string>
 
 #include "core/clip_io.h"
 #include "core/quat_motion.h"
 #include "core/rotation_batch.h"
+#include "core/rotation_kernels.h"
 #include "support/test_data.h"
 
 namespace mm {
@@ -99,6 +103,70 @@ TEST(RotationBatch, DisplacementsAndTheirApplicationEqualEigen) {
         for (int k = 0; k < 4; ++k)
           expectSame(e.coeffs()[k], out.at(i).coeffs()[k], std::string(rel) + " apply " + std::to_string(i));
       }
+    }
+  }
+}
+
+// fdlibm's atan2 without branches: within one unit in the last place of the library's (glibc's is correctly
+// rounded in practice), at every sign and magnitude, and the same bits for two lanes as for one.
+TEST(RotationBatch, Atan2KernelIsWithinAnUlpOfTheLibrary) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-40, 40);
+  int worst = 0;
+  const auto ulps = [](double a, double b) {
+    const auto ia = static_cast<long long>(std::bit_cast<std::uint64_t>(a)), ib = static_cast<long long>(std::bit_cast<std::uint64_t>(b));
+    return std::signbit(a) != std::signbit(b) ? (a == b ? 0LL : 1LL << 62) : std::llabs(ia - ib);
+  };
+  for (int i = 0; i < 400000; ++i) {
+    const double y = unit(rng) * std::ldexp(1.0, i % 2 ? 0 : exponent(rng)), x = unit(rng);
+    const double got = detail::atan2Kernel<double>(y, x);
+    worst = std::max(worst, static_cast<int>(std::min(ulps(got, std::atan2(y, x)), 1000LL)));
+    const detail::Lanes two = detail::atan2Kernel<detail::Lanes>(detail::Lanes{y, -y}, detail::Lanes{x, x});
+    ASSERT_EQ(two[0], got);
+    ASSERT_EQ(two[1], detail::atan2Kernel<double>(-y, x));
+  }
+  EXPECT_LE(worst, 1);
+  // Zeros and infinities of either sign, where the library has its own rules.
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double y : {0.0, -0.0, 1.0, -1.0, 1e300, -1e-300})
+    for (double x : {0.0, -0.0, 1.0, -1.0, 1e-300, -1e300, inf, -inf}) {
+      if (x == 0.0 && y == 0.0) continue;  // atan2Regular refuses these: the callers never pass them
+      if (std::isinf(x)) continue;
+      EXPECT_LE(ulps(detail::atan2Kernel<double>(y, x), std::atan2(y, x)), 1) << y << ", " << x;
+    }
+  EXPECT_FALSE(detail::atan2Regular<double>(0.0, 0.0));
+  EXPECT_FALSE(detail::atan2Regular<double>(1.0, inf));
+  EXPECT_TRUE(detail::atan2Regular<double>(1.0, 0.0));
+}
+
+TEST(RotationBatch, QuaternionsToEulerEqualsOneFrameAtATime) {
+  MM_REQUIRE_DATA();
+  for (const char* rel : kClips) {
+    const Clip c = load(rel);
+    auto q = toQuatMotion(c.skeleton, c.motion);
+    ASSERT_TRUE(q.ok());
+    // A gimbal-locked frame (the middle rotation at 90 degrees) takes the one-frame path inside the batch.
+    for (int r = 0; r < q->layout.rotationCount(); ++r) {
+      const RotationLayout& l = q->layout.rotations[static_cast<size_t>(r)];
+      const int n = q->frameCount() - (r % 2);
+      QuatSeries s;
+      s.resize(n);
+      for (int f = 0; f < n; ++f) s.set(f, q->quat(f, r));
+      if (l.count == 3 && n > 5) {
+        double angles[62] = {};
+        angles[l.column[1]] = std::numbers::pi / 2;
+        angles[l.column[0]] = 0.3;
+        s.set(5, eulerToQuaternion(l, angles));
+      }
+      const double* seed = c.motion.values.row(0).data();
+      RowMatrix batch = RowMatrix::Zero(n, c.motion.values.cols()), single = batch;
+      quaternionsToEuler(l, s, seed, batch.data(), batch.cols());
+      for (int f = 0; f < n; ++f)
+        quaternionToEuler(l, s.at(f), f > 0 ? single.row(f - 1).data() : seed, single.row(f).data());
+      for (int f = 0; f < n; ++f)
+        for (int k = 0; k < l.count; ++k)
+          ASSERT_EQ(batch(f, l.column[static_cast<size_t>(k)]), single(f, l.column[static_cast<size_t>(k)])) << rel << " joint " << r << " frame " << f;
     }
   }
 }
