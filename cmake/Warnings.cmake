@@ -1,6 +1,9 @@
 # Warnings and sanitizers for every modemorph target, applied through one interface target.
 add_library(modemorph_flags INTERFACE)
 target_compile_options(modemorph_flags INTERFACE -Wall -Wextra -Wpedantic)
+# No fused multiply-adds formed by the compiler: the lane kernels compiled for AVX-512 (which has FMA) must give
+# the bits of the SSE2 baseline (src/core/lanes.h).
+target_compile_options(modemorph_flags INTERFACE -ffp-contract=off)
 if(MODEMORPH_WERROR)
   target_compile_options(modemorph_flags INTERFACE -Werror)
 endif()

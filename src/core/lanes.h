@@ -1,91 +1,168 @@
-// Two doubles as one value (one SSE2 register) (GCC/Clang vector extension), for kernels written once as templates over T = double
-// or T = Lanes: every lane does exactly the IEEE operations the scalar instance does, in the same order, so a
-// batch over frames gives the same bits as a loop of the scalar function. No FMA is ever formed (the project
-// builds without -mfma and with ISO C++, where GCC does not contract). Internal to the core (mm::detail).
+// Doubles as one value (GCC/Clang vector extension), for kernels written once as templates over T = double or T =
+// a lane vector: every lane does exactly the IEEE operations the scalar instance does, in the same order, so a
+// batch over frames gives the same bits as a loop of the scalar function, at any lane width. No FMA is ever
+// formed (the project builds without -mfma and with ISO C++, where GCC does not contract). Internal to the core.
 #pragma once
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__)
+#include <immintrin.h>  // declares every intrinsic, each with its own target
+#endif
+
+// Each translation unit that includes this compiles it for one instruction set, named by MODEMORPH_LANES_ISA
+// (default sse2; rotation_batch_avx2.cpp and _avx512.cpp define avx2 and avx512 and compile these functions for
+// those): an inline namespace of that name keeps the copies apart, so that the linker never mixes them.
+#ifndef MODEMORPH_LANES_ISA
+#define MODEMORPH_LANES_ISA sse2
+#endif
+// The target attribute of every function here, e.g. __attribute__((target("avx2"))); none for the baseline.
+#ifndef MODEMORPH_LANES_TARGET
+#define MODEMORPH_LANES_TARGET
+#endif
 
 namespace mm::detail {
+inline namespace MODEMORPH_LANES_ISA {
 
+// Lanes: two doubles (one SSE2 register), the x86-64 baseline. Lanes4 and Lanes8 (AVX2 and AVX-512 registers) are
+// only used in translation units compiled for those (rotation_batch_avx2.cpp, _avx512.cpp), behind a CPU check.
 using Lanes = double __attribute__((vector_size(16)));
+using Lanes4 = double __attribute__((vector_size(32)));
+using Lanes8 = double __attribute__((vector_size(64)));
 using LaneMask = decltype(Lanes{} < Lanes{});  // 64-bit integer lanes: all bits set (true) or none
 inline constexpr int kLaneCount = 2;
 
-inline Lanes splat(double x) { return Lanes{x, x}; }
-inline double splat(double x, double) { return x; }
+template <class V>
+inline constexpr bool kIsLanes = std::is_same_v<V, Lanes> || std::is_same_v<V, Lanes4> || std::is_same_v<V, Lanes8>;
+template <class V>
+concept LaneVector = kIsLanes<V>;
+template <class V>
+using MaskOf = decltype(V{} < V{});
+template <class V>
+inline constexpr int kLanesOf = static_cast<int>(sizeof(V) / sizeof(double));
+
+inline constexpr auto kSignBit = static_cast<std::int64_t>(std::uint64_t{1} << 63);
 
 // `m ? a : b` per lane.
-inline Lanes select(LaneMask m, Lanes a, Lanes b) {
-  return reinterpret_cast<Lanes>((reinterpret_cast<LaneMask>(a) & m) | (reinterpret_cast<LaneMask>(b) & ~m));
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline V select(MaskOf<V> m, V a, V b) {
+  return reinterpret_cast<V>((reinterpret_cast<MaskOf<V>>(a) & m) | (reinterpret_cast<MaskOf<V>>(b) & ~m));
 }
-inline double select(bool m, double a, double b) { return m ? a : b; }
+MODEMORPH_LANES_TARGET inline double select(bool m, double a, double b) { return m ? a : b; }
 
-inline bool all(LaneMask m) {
+template <class M>
+  requires(!std::is_same_v<M, bool>)
+MODEMORPH_LANES_TARGET inline bool all(M m) {
+  bool out = true;
+  for (int i = 0; i < static_cast<int>(sizeof(M) / 8); ++i) out &= m[i] != 0;
+  return out;
+}
+MODEMORPH_LANES_TARGET inline bool all(LaneMask m) {
 #if defined(__SSE2__)
   return _mm_movemask_pd(reinterpret_cast<__m128d>(m)) == 3;
 #else
   return (m[0] & m[1]) != 0;
 #endif
 }
-inline bool all(bool m) { return m; }
+MODEMORPH_LANES_TARGET inline bool all(bool m) { return m; }
 
 // x with its sign bit flipped where m holds (exactly -x there, -0.0 for 0.0).
-inline Lanes negateWhere(LaneMask m, Lanes x) {
-  constexpr auto kSign = static_cast<std::int64_t>(std::uint64_t{1} << 63);
-  return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(x) ^ (m & kSign));
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline V negateWhere(MaskOf<V> m, V x) {
+  return reinterpret_cast<V>(reinterpret_cast<MaskOf<V>>(x) ^ (m & kSignBit));
 }
-inline double negateWhere(bool m, double x) { return m ? -x : x; }
+MODEMORPH_LANES_TARGET inline double negateWhere(bool m, double x) { return m ? -x : x; }
 
 // x with the sign bits of `bits` (only bit 63 of each lane may be set) flipped.
-inline Lanes flipSigns(Lanes x, LaneMask bits) {
-  return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(x) ^ bits);
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline V flipSigns(V x, MaskOf<V> bits) {
+  return reinterpret_cast<V>(reinterpret_cast<MaskOf<V>>(x) ^ bits);
 }
-inline double flipSigns(double x, bool negate) { return negate ? -x : x; }
+MODEMORPH_LANES_TARGET inline double flipSigns(double x, bool negate) { return negate ? -x : x; }
 
 // The sign bits of x (for flipSigns).
-inline LaneMask signBits(Lanes x) {
-  return reinterpret_cast<LaneMask>(x) & static_cast<std::int64_t>(std::uint64_t{1} << 63);
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline MaskOf<V> signBits(V x) {
+  return reinterpret_cast<MaskOf<V>>(x) & kSignBit;
 }
-inline bool signBits(double x) { return std::signbit(x); }
+MODEMORPH_LANES_TARGET inline bool signBits(double x) { return std::signbit(x); }
 
-inline Lanes sqrt(Lanes x) {
+MODEMORPH_LANES_TARGET inline Lanes sqrt(Lanes x) {
 #if defined(__SSE2__)
   return _mm_sqrt_pd(x);
 #else
   return Lanes{std::sqrt(x[0]), std::sqrt(x[1])};
 #endif
 }
-inline double sqrt(double x) { return std::sqrt(x); }
+#if defined(MODEMORPH_LANES_AVX2)
+MODEMORPH_LANES_TARGET inline Lanes4 sqrt(Lanes4 x) { return _mm256_sqrt_pd(x); }
+#endif
+#if defined(MODEMORPH_LANES_AVX512)
+// As two AVX halves: GCC 12's _mm512_sqrt_pd trips -Wmaybe-uninitialized in its own header.
+MODEMORPH_LANES_TARGET inline Lanes8 sqrt(Lanes8 x) {
+  __m256d half[2];
+  std::memcpy(half, &x, sizeof x);
+  half[0] = _mm256_sqrt_pd(half[0]);
+  half[1] = _mm256_sqrt_pd(half[1]);
+  std::memcpy(&x, half, sizeof x);
+  return x;
+}
+#endif
+MODEMORPH_LANES_TARGET inline double sqrt(double x) { return std::sqrt(x); }
 
 // Round to the nearest integer, ties to even (= std::nearbyint in the default rounding mode), for |x| < 2^51,
 // and that integer's two lowest bits (two's complement).
 inline constexpr double kRoundMagic = 6755399441055744.0;  // 1.5 * 2^52
-inline Lanes roundNearest(Lanes x, LaneMask& low2) {
-  const Lanes t = x + kRoundMagic;
-  low2 = reinterpret_cast<LaneMask>(t) & 3;
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline V roundNearest(V x, MaskOf<V>& low2) {
+  const V t = x + kRoundMagic;
+  low2 = reinterpret_cast<MaskOf<V>>(t) & 3;
   return t - kRoundMagic;
 }
-inline double roundNearest(double x, long long& low2) {
+MODEMORPH_LANES_TARGET inline double roundNearest(double x, long long& low2) {
   const double k = std::nearbyint(x);  // the same integer
   low2 = static_cast<long long>(k) & 3;
   return k;
 }
 
-// Loads and stores of two consecutive doubles, or of two doubles `stride` apart.
-inline Lanes load(const double* p) {
-  Lanes v;
+// Loads and stores of consecutive doubles, or of doubles `stride` apart or at given indices.
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline V load(const double* p) {
+  V v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void store(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
-inline Lanes gather(const double* p, std::ptrdiff_t stride) { return Lanes{p[0], p[stride]}; }
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline void store(double* p, V v) {
+  std::memcpy(p, &v, sizeof v);
+}
+// (Built as one initializer, which compilers turn into a tree of independent loads and shuffles; a loop of lane
+// stores makes a chain of dependent inserts, several times slower.)
+template <LaneVector V, std::size_t... I>
+MODEMORPH_LANES_TARGET inline V gatherStrided(const double* p, std::ptrdiff_t stride, std::index_sequence<I...>) {
+  return V{p[static_cast<std::ptrdiff_t>(I) * stride]...};
+}
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline V gather(const double* p, std::ptrdiff_t stride) {
+  return gatherStrided<V>(p, stride, std::make_index_sequence<kLanesOf<V>>{});
+}
 
+template <LaneVector V, std::size_t... I>
+MODEMORPH_LANES_TARGET inline V gatherIndexed(const double* p, const int* index, std::index_sequence<I...>) {
+  return V{p[index[I]]...};
+}
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline V gather(const double* p, const int* index) {
+  return gatherIndexed<V>(p, index, std::make_index_sequence<kLanesOf<V>>{});
+}
+
+}  // namespace MODEMORPH_LANES_ISA
 }  // namespace mm::detail

@@ -129,12 +129,11 @@ Result<QuatMotion> filterLeeShinResampled(const Skeleton& skeleton, const Motion
   header.name = motion.name;
   if (Status st = checkResampleRates(header, fps); !st) return st.error();
   const QuatLayout& l = *layout;
+  std::vector<QuatSeries> all;  // every joint's quaternions, made in one pass over the rows
+  eulerToQuaternions(l.rotations, motion.values.data(), motion.values.cols(), motion.frameCount(), all);
   QuatMotion out = filterAtResampledFrames(
       l, motion.frameCount(), motion.fps, *mask, fps,
-      [&](int r, QuatSeries& q) {  // as toQuatMotion makes them
-        eulerToQuaternions(l.rotations[static_cast<size_t>(r)], motion.values.data(), motion.values.cols(),
-                           motion.frameCount(), q);
-      },
+      [&](int r, QuatSeries& q) { std::swap(q, all[static_cast<size_t>(r)]); },  // as toQuatMotion makes them
       [&](int f, int c) { return motion.values(f, l.channelColumns[static_cast<size_t>(c)]); });
   out.name = motion.name;
   return out;

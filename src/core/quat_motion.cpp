@@ -55,12 +55,10 @@ Result<QuatMotion> toQuatMotion(const Skeleton& skeleton, const Motion& motion) 
   const int nc = q.layout.channelCount();
   for (int f = 0; f < frames; ++f)
     for (int c = 0; c < nc; ++c) q.values(f, c) = motion.values(f, q.layout.channelColumns[static_cast<size_t>(c)]);
-  QuatSeries series;
-  for (int r = 0; r < q.layout.rotationCount(); ++r) {
-    eulerToQuaternions(q.layout.rotations[static_cast<size_t>(r)], motion.values.data(), motion.values.cols(), frames,
-                       series);
-    for (int f = 0; f < frames; ++f) q.setQuat(f, r, series.at(f));
-  }
+  std::vector<QuatSeries> series;
+  eulerToQuaternions(q.layout.rotations, motion.values.data(), motion.values.cols(), frames, series);
+  for (int r = 0; r < q.layout.rotationCount(); ++r)
+    for (int f = 0; f < frames; ++f) q.setQuat(f, r, series[static_cast<size_t>(r)].at(f));
   return q;
 }
 

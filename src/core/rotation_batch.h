@@ -37,6 +37,10 @@ using VectorSeries = std::array<std::vector<double>, 3>;
 // that q[f] . q[f - 1] >= 0 (as toQuatMotion does).
 void eulerToQuaternions(const RotationLayout& layout, const double* values, std::ptrdiff_t stride, int n,
                         QuatSeries& q);
+// The same for several joints at once (series[r] from layouts[r]), the frames taken in chunks so that each row is
+// read from memory once for all joints rather than once per joint.
+void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double* values, std::ptrdiff_t stride,
+                        int n, std::vector<QuatSeries>& series);
 
 // omega[f] = logMap(q[f].conjugate() * q[f + 1]) for f in [0, q.size() - 1).
 void displacementLogs(const QuatSeries& q, VectorSeries& omega);

@@ -1,5 +1,5 @@
-// The arithmetic of the rotation conversions and maps, written once over T = double (one frame) or T = Lanes (two
-// frames): rotations.cpp uses the scalar instances, rotation_batch.cpp the two-frame ones, with the same bits.
+// The arithmetic of the rotation conversions and maps, written once over T = double (one frame) or T = a lane vector
+// (2, 4 or 8 frames, lanes.h): rotations.cpp uses the scalar instances, rotation_batch*.cpp the lane ones, same bits.
 // Quaternions are (w, x, y, z) in q[0..3]. Internal to the core (mm::detail).
 #pragma once
 
@@ -10,14 +10,23 @@
 
 namespace mm::detail {
 
+// Of the two angle triples of threeDofCandidates, the one nearest the previous frame's angles (`previous`, a frame
+// row, or nullptr: then the one nearest zero), each angle moved next to the previous one or wrapped into
+// [-pi, pi]; written to out[l.column[s]]. Changes first and second. (rotations.cpp)
+void chooseNearest(const RotationLayout& l, double* first, double* second, const double* previous, double* out);
+// The angles of fewDofAngles moved next to the previous frame's (or wrapped), written to out[l.column[s]].
+void settleInto(const RotationLayout& l, double* angles, const double* previous, double* out);
+
+inline namespace MODEMORPH_LANES_ISA {  // see lanes.h
+
 // sin x and cos x for |x| < 1e6: x = k pi/2 + r, |r| <= pi/4, pi/2 split in a 33-bit head (k * head is exact)
 // and a tail (fdlibm's pio2_1, _1t); Taylor series to r^17 (sin) and r^16 (cos): remainders below 1e-17.
 template <class T>
-inline void sinCosKernel(T x, T& s, T& c) {
+MODEMORPH_LANES_TARGET inline void sinCosKernel(T x, T& s, T& c) {
   constexpr double kTwoOverPi = 0.63661977236758134308;
   constexpr double kPio2Head = 1.57079632673412561417e+00;
   constexpr double kPio2Tail = 6.07710050650619224932e-11;
-  std::conditional_t<std::is_same_v<T, double>, long long, LaneMask> quadrant{};
+  std::conditional_t<std::is_same_v<T, double>, long long, MaskOf<T>> quadrant{};
   const T k = roundNearest(x * kTwoOverPi, quadrant);
   const T r = (x - k * kPio2Head) - k * kPio2Tail;
   const T r2 = r * r;
@@ -36,7 +45,7 @@ inline void sinCosKernel(T x, T& s, T& c) {
       default: s = -cr, c = sr; return;
     }
   } else {  // the same with SSE2 integer operations only (no 64-bit compares): masks and sign bits from the bits
-    const LaneMask odd = LaneMask{} - (quadrant & 1);
+    const MaskOf<T> odd = MaskOf<T>{} - (quadrant & 1);
     s = flipSigns(select(odd, cr, sr), (quadrant & 2) << 62);
     c = flipSigns(select(odd, sr, cr), ((quadrant + 1) & 2) << 62);
   }
@@ -44,7 +53,7 @@ inline void sinCosKernel(T x, T& s, T& c) {
 
 // M as a quaternion from the angles a[s] of the layout's rotations (outermost first), as eulerToQuaternion.
 template <class T>
-inline void eulerQuaternionKernel(const RotationLayout& l, const T* a, T q[4]) {
+MODEMORPH_LANES_TARGET inline void eulerQuaternionKernel(const RotationLayout& l, const T* a, T q[4]) {
   T s, c;
   sinCosKernel<T>(0.5 * a[0], s, c);
   const T zero{};
@@ -67,7 +76,7 @@ inline void eulerQuaternionKernel(const RotationLayout& l, const T* a, T q[4]) {
 // a * b in the order of operations of Eigen's SSE2 quaternion product (Geometry_SIMD.h), so that the results are
 // those of Eigen::Quaterniond's operator* on x86-64.
 template <class T>
-inline void productKernel(const T a[4], const T b[4], T out[4]) {
+MODEMORPH_LANES_TARGET inline void productKernel(const T a[4], const T b[4], T out[4]) {
   const T aw = a[0], ax = a[1], ay = a[2], az = a[3], bw = b[0], bx = b[1], by = b[2], bz = b[3];
   out[1] = (aw * bx + ay * bz) - (az * by - ax * bw);
   out[2] = (aw * by + ay * bw) + (az * bx - ax * bz);
@@ -77,7 +86,7 @@ inline void productKernel(const T a[4], const T b[4], T out[4]) {
 
 // Whether logSeriesKernel applies: the shorter arc's w > 0.9 and |v| < 0.1 w.
 template <class T>
-inline auto logSeriesApplies(const T q[4]) {
+MODEMORPH_LANES_TARGET inline auto logSeriesApplies(const T q[4]) {
   const auto flip = q[0] < 0.0;
   const T w = negateWhere(flip, q[0]);
   const T s2 = (q[1] * q[1] + q[2] * q[2]) + q[3] * q[3];
@@ -86,7 +95,7 @@ inline auto logSeriesApplies(const T q[4]) {
 
 // logMap(q) where logSeriesApplies(q): atan(x)/x = sum (-1)^n x^2n / (2n+1) for x = |v|/w < 0.1, 9 terms.
 template <class T>
-inline void logSeriesKernel(const T q[4], T v[3]) {
+MODEMORPH_LANES_TARGET inline void logSeriesKernel(const T q[4], T v[3]) {
   const auto flip = q[0] < 0.0;
   const T w = negateWhere(flip, q[0]);
   const T x = negateWhere(flip, q[1]), y = negateWhere(flip, q[2]), z = negateWhere(flip, q[3]);
@@ -107,13 +116,13 @@ inline void logSeriesKernel(const T q[4], T v[3]) {
 
 // Whether expSeriesKernel applies: |v| < 0.1.
 template <class T>
-inline auto expSeriesApplies(const T v[3]) {
+MODEMORPH_LANES_TARGET inline auto expSeriesApplies(const T v[3]) {
   return ((v[0] * v[0] + v[1] * v[1]) + v[2] * v[2]) < 0.01;
 }
 
 // expMap(v) where expSeriesApplies(v): Taylor series of cos t and sin(t)/t to t^12.
 template <class T>
-inline void expSeriesKernel(const T v[3], T q[4]) {
+MODEMORPH_LANES_TARGET inline void expSeriesKernel(const T v[3], T q[4]) {
   const T t2 = (v[0] * v[0] + v[1] * v[1]) + v[2] * v[2];
   q[0] = 1.0 - t2 * (1.0 / 2) * (1.0 - t2 * (1.0 / 12) * (1.0 - t2 * (1.0 / 30) * (1.0 - t2 * (1.0 / 56) *
          (1.0 - t2 * (1.0 / 90) * (1.0 - t2 * (1.0 / 132))))));
@@ -125,7 +134,7 @@ inline void expSeriesKernel(const T v[3], T q[4]) {
 // q / |q| in the order of Eigen's SSE2 Vector4d normalized() over the coefficients (x, y, z, w): the squared norm
 // as (x^2 + z^2) + (y^2 + w^2), then each coefficient divided by its square root. q must not be zero.
 template <class T>
-inline void normalizeKernel(T q[4]) {
+MODEMORPH_LANES_TARGET inline void normalizeKernel(T q[4]) {
   const T n = sqrt((q[1] * q[1] + q[3] * q[3]) + (q[2] * q[2] + q[0] * q[0]));
   for (int i = 0; i < 4; ++i) q[i] = q[i] / n;
 }
@@ -134,13 +143,13 @@ inline void normalizeKernel(T q[4]) {
 // breakpoints, a degree-22 odd polynomial, error below one unit in the last place), for the usual case: x and y
 // finite and not both zero (atan2Regular). Without branches, so that four frames take it at once.
 template <class T>
-inline auto atan2Regular(T y, T x) {
+MODEMORPH_LANES_TARGET inline auto atan2Regular(T y, T x) {
   const T t = y / x;
   return (t == t) & ((x - x) == 0.0) & ((y - y) == 0.0);
 }
 
 template <class T>
-inline T atan2Kernel(T y, T x) {
+MODEMORPH_LANES_TARGET inline T atan2Kernel(T y, T x) {
   constexpr double kAt[] = {3.33333333333329318027e-01,  -1.99999999998764832476e-01, 1.42857142725034663711e-01,
                             -1.11111104054623557880e-01, 9.09088713343650656196e-02,  -7.69187620504482999495e-02,
                             6.66107313738753120669e-02,  -5.83357013379057348645e-02, 4.97687799461593236017e-02,
@@ -171,7 +180,7 @@ inline T atan2Kernel(T y, T x) {
 
 // The rotation matrix of a unit quaternion, in the order of operations of Eigen's toRotationMatrix; m[row][col].
 template <class T>
-inline void rotationMatrixKernel(const T q[4], T m[3][3]) {
+MODEMORPH_LANES_TARGET inline void rotationMatrixKernel(const T q[4], T m[3][3]) {
   const T tx = 2.0 * q[1], ty = 2.0 * q[2], tz = 2.0 * q[3];
   const T twx = tx * q[0], twy = ty * q[0], twz = tz * q[0];
   const T txx = tx * q[1], txy = ty * q[1], txz = tz * q[1];
@@ -181,17 +190,12 @@ inline void rotationMatrixKernel(const T q[4], T m[3][3]) {
   m[2][0] = txz - twy, m[2][1] = tyz + twx, m[2][2] = 1.0 - (txx + tyy);
 }
 
-// Of the two angle triples of threeDofCandidates, the one nearest the previous frame's angles (`previous`, a frame
-// row, or nullptr: then the one nearest zero), each angle moved next to the previous one or wrapped into
-// [-pi, pi]; written to out[l.column[s]]. Changes first and second. (rotations.cpp)
-void chooseNearest(const RotationLayout& l, double* first, double* second, const double* previous, double* out);
-
 // e_a x e_b = crossSign(a, b) e_(3-a-b) for a != b.
-inline double crossSign(int a, int b) { return (b - a + 3) % 3 == 1 ? 1.0 : -1.0; }
+MODEMORPH_LANES_TARGET inline double crossSign(int a, int b) { return (b - a + 3) % 3 == 1 ? 1.0 : -1.0; }
 
 // v <- R_axis(-angle) v, given the angle's cosine and sine.
 template <class T>
-inline void rotateBack(int axis, T c, T s, T v[3]) {
+MODEMORPH_LANES_TARGET inline void rotateBack(int axis, T c, T s, T v[3]) {
   const int p = (axis + 1) % 3, q = (axis + 2) % 3;
   const T vp = v[p], vq = v[q];
   v[p] = c * vp + s * vq;
@@ -206,7 +210,7 @@ inline constexpr double kGimbalLock = 1e-12;  // M e_k this close to e_i: a is f
 // (a + pi, -b, c + pi) when i == k. Returns where the result holds: M e_k not within kGimbalLock of the axis e_i
 // (there a is free and the caller picks it) and q finite.
 template <class T>
-inline auto threeDofCandidates(const RotationLayout& l, const T qIn[4], T first[3], T second[3]) {
+MODEMORPH_LANES_TARGET inline auto threeDofCandidates(const RotationLayout& l, const T qIn[4], T first[3], T second[3]) {
   constexpr double kPi = 3.14159265358979323846;
   T q[4] = {qIn[0], qIn[1], qIn[2], qIn[3]};
   normalizeKernel<T>(q);
@@ -233,4 +237,29 @@ inline auto threeDofCandidates(const RotationLayout& l, const T qIn[4], T first[
   return h >= kGimbalLock;
 }
 
+// The angles of a 1- or 2-dof joint's quaternion (see quaternionToEuler): for 1 dof, twice the angle of (w, q_axis);
+// for 2, the top singular pair of B = [[w, q_j], [q_i, s q_u]]: y the top eigenvector of B^T B (angle phi), x ~ B y.
+// Returns where the result holds (every atan2 of a usual pair; otherwise the caller takes the library's).
+template <class T>
+MODEMORPH_LANES_TARGET inline auto fewDofAngles(const RotationLayout& l, const T q[4], T ang[2]) {
+  if (l.count == 1) {
+    ang[0] = 2.0 * atan2Kernel<T>(q[1 + l.axis[0]], q[0]);
+    ang[1] = T{};
+    return atan2Regular<T>(q[1 + l.axis[0]], q[0]);
+  }
+  const int i = l.axis[0], j = l.axis[1], u = 3 - i - j;
+  const double sign = crossSign(i, j);
+  const T b00 = q[0], b01 = q[1 + j], b10 = q[1 + i], b11 = sign * q[1 + u];
+  const T p = b00 * b00 + b10 * b10, r = b00 * b01 + b10 * b11, t = b01 * b01 + b11 * b11;
+  const T y1 = 2.0 * r, x1 = p - t;
+  const T phi = 0.5 * atan2Kernel<T>(y1, x1);
+  T sp, cp;
+  sinCosKernel<T>(phi, sp, cp);  // |phi| <= pi / 2
+  const T y2 = b10 * cp + b11 * sp, x2 = b00 * cp + b01 * sp;
+  ang[0] = 2.0 * atan2Kernel<T>(y2, x2);
+  ang[1] = 2.0 * phi;
+  return atan2Regular<T>(y1, x1) & atan2Regular<T>(y2, x2);
+}
+
+}  // namespace MODEMORPH_LANES_ISA
 }  // namespace mm::detail

@@ -12,6 +12,14 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
+// std::round (halves away from zero) without the library call: exact, since x - trunc(x) is exact.
+double roundHalfAway(double x) {
+  if (!(std::abs(x) < 4503599627370496.0)) return x;  // 2^52: already an integer (or not finite)
+  const double t = std::copysign(static_cast<double>(static_cast<long long>(x)), x);  // -0.0 kept
+  const double f = x - t;
+  return f >= 0.5 ? t + 1.0 : f <= -0.5 ? t - 1.0 : t;
+}
+
 double wrapPi(double x) {
   x = std::remainder(x, kTwoPi);  // [-pi, pi]
   return x <= -kPi ? x + kTwoPi : x;
@@ -49,6 +57,11 @@ void detail::chooseNearest(const RotationLayout& l, double* first, double* secon
   const double d2 = settle(l, second, previous);
   const double* best = d2 < d1 ? second : first;
   for (int s = 0; s < 3; ++s) out[l.column[static_cast<size_t>(s)]] = best[s];
+}
+
+void detail::settleInto(const RotationLayout& l, double* angles, const double* previous, double* out) {
+  settle(l, angles, previous);
+  for (int s = 0; s < l.count; ++s) out[l.column[static_cast<size_t>(s)]] = angles[s];
 }
 
 namespace {
@@ -89,18 +102,28 @@ void threeDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double
   else threeDofAtLock(l, q, previous, out);
 }
 
-// Top singular pair of B = [[w, q_j], [q_i, s q_u]]: y the top eigenvector of B^T B (angle phi), x ~ B y.
-void twoDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
-  const int i = l.axis[0], j = l.axis[1], u = 3 - i - j;
-  const double s = crossSign(i, j);
-  const double b00 = q.w(), b01 = q.vec()[j], b10 = q.vec()[i], b11 = s * q.vec()[u];
-  const double p = b00 * b00 + b10 * b10, r = b00 * b01 + b10 * b11, t = b01 * b01 + b11 * b11;
-  const double phi = 0.5 * std::atan2(2.0 * r, p - t);
-  const double cp = std::cos(phi), sp = std::sin(phi);
-  double ang[3] = {2.0 * std::atan2(b10 * cp + b11 * sp, b00 * cp + b01 * sp), 2.0 * phi, 0.0};
-  settle(l, ang, previous);
-  out[l.column[0]] = ang[0];
-  out[l.column[1]] = ang[1];
+// The library's angles where fewDofAngles does not hold (an atan2 of two zeros: the library's 0).
+void fewDofByLibrary(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
+  double ang[3] = {0.0, 0.0, 0.0};
+  if (l.count == 1) {
+    ang[0] = 2.0 * std::atan2(q.vec()[l.axis[0]], q.w());
+  } else {
+    const int i = l.axis[0], j = l.axis[1], u = 3 - i - j;
+    const double s = crossSign(i, j);
+    const double b00 = q.w(), b01 = q.vec()[j], b10 = q.vec()[i], b11 = s * q.vec()[u];
+    const double p = b00 * b00 + b10 * b10, r = b00 * b01 + b10 * b11, t = b01 * b01 + b11 * b11;
+    const double phi = 0.5 * std::atan2(2.0 * r, p - t);
+    const double cp = std::cos(phi), sp = std::sin(phi);
+    ang[0] = 2.0 * std::atan2(b10 * cp + b11 * sp, b00 * cp + b01 * sp), ang[1] = 2.0 * phi;
+  }
+  detail::settleInto(l, ang, previous, out);
+}
+
+void fewDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
+  const double in[4] = {q.w(), q.x(), q.y(), q.z()};
+  double ang[3] = {0.0, 0.0, 0.0};
+  if (detail::fewDofAngles<double>(l, in, ang)) detail::settleInto(l, ang, previous, out);
+  else fewDofByLibrary(l, q, previous, out);
 }
 
 }  // namespace
@@ -157,13 +180,8 @@ void quaternionToEuler(const RotationLayout& l, const Eigen::Quaterniond& q, con
                        double* frame) {
   switch (l.count) {
     case 3: threeDof(l, q, previous, frame); return;
-    case 2: twoDof(l, q, previous, frame); return;
-    case 1: {
-      double a[3] = {2.0 * std::atan2(q.vec()[l.axis[0]], q.w()), 0.0, 0.0};
-      settle(l, a, previous);
-      frame[l.column[0]] = a[0];
-      return;
-    }
+    case 2:
+    case 1: fewDof(l, q, previous, frame); return;
     default: return;
   }
 }
@@ -205,7 +223,7 @@ double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
 
 double unwrapNear(double x, double reference) {
   constexpr double kInvTwoPi = 1.0 / kTwoPi;  // a product, not a division: it only picks the multiple of 2 pi
-  return x + kTwoPi * std::round((reference - x) * kInvTwoPi);
+  return x + kTwoPi * roundHalfAway((reference - x) * kInvTwoPi);
 }
 
 }  // namespace mm
