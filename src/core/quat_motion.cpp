@@ -71,15 +71,17 @@ Motion toMotion(const QuatMotion& q, const double* seed) {
   const int nc = q.layout.channelCount();
   for (int f = 0; f < frames; ++f)
     for (int c = 0; c < nc; ++c) m.values(f, q.layout.channelColumns[static_cast<size_t>(c)]) = q.values(f, c);
-  QuatSeries series;
-  series.resize(frames);
+  std::vector<QuatSeries> series(static_cast<size_t>(q.layout.rotationCount()));
   for (int r = 0; r < q.layout.rotationCount(); ++r) {
+    QuatSeries& s = series[static_cast<size_t>(r)];
+    s.resize(frames);
     for (int f = 0; f < frames; ++f) {
       const double* p = q.values.row(f).data() + q.layout.quatColumn(r);
-      for (size_t k = 0; k < 4; ++k) series.c[k][static_cast<size_t>(f)] = p[k];
+      for (size_t k = 0; k < 4; ++k) s.c[k][static_cast<size_t>(f)] = p[k];
     }
-    quaternionsToEuler(q.layout.rotations[static_cast<size_t>(r)], series, seed, m.values.data(), m.values.cols());
   }
+  EulerScratch scratch;
+  quaternionsToEuler(q.layout.rotations, series, seed, m.values.data(), m.values.cols(), scratch);
   return m;
 }
 

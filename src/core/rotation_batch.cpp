@@ -26,15 +26,25 @@ const WideBlocks& laneBlocks() {
 
 namespace {
 
-// The sign flips of toQuatMotion: q[f] . q[f - 1] >= 0, in the order of Eigen's SSE2 dot over (x, y, z, w).
+// The sign flips of toQuatMotion: q[f] . q[f - 1] >= 0, in the order of Eigen's SSE2 dot over (x, y, z, w). The
+// dot is taken with the unflipped neighbour (flipping it only negates the dot, exactly), so that the arithmetic
+// of one frame does not wait for the previous frame's flip.
 void alignOverTime(QuatSeries& q) {
+  const int n = q.size();
+  if (n < 2) return;
   double* w = q.c[0].data();
   double* x = q.c[1].data();
   double* y = q.c[2].data();
   double* z = q.c[3].data();
-  for (int f = 1; f < q.size(); ++f)
-    if ((x[f] * x[f - 1] + z[f] * z[f - 1]) + (y[f] * y[f - 1] + w[f] * w[f - 1]) < 0.0)
-      w[f] = -w[f], x[f] = -x[f], y[f] = -y[f], z[f] = -z[f];
+  double pw = w[0], px = x[0], py = y[0], pz = z[0];  // q[f - 1] as it came
+  bool flipped = false;                                // whether q[f - 1] was flipped
+  for (int f = 1; f < n; ++f) {
+    const double cw = w[f], cx = x[f], cy = y[f], cz = z[f];
+    const double d = (cx * px + cz * pz) + (cy * py + cw * pw);
+    flipped = flipped ? d > 0.0 : d < 0.0;
+    if (flipped) w[f] = -cw, x[f] = -cx, y[f] = -cy, z[f] = -cz;
+    pw = cw, px = cx, py = cy, pz = cz;
+  }
 }
 
 }  // namespace
@@ -100,35 +110,66 @@ void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, con
   }
 }
 
-void quaternionsToEuler(const RotationLayout& l, const QuatSeries& q, const double* seed, double* values,
-                        std::ptrdiff_t stride) {
+namespace {
+
+// The candidates of every frame of one joint (they do not depend on the previous frame): angles in six rows of
+// q.size(), held one per frame.
+void fillCandidates(const RotationLayout& l, const QuatSeries& q, double* angles, unsigned char* held) {
   const int n = q.size();
-  const auto rowOf = [&](int f) { return values + f * stride; };
-  const auto previousOf = [&](int f) { return f > 0 ? rowOf(f - 1) : seed; };
-  if (l.count == 0) return;
-  // The candidates of every frame at once (they do not depend on the previous frame), then the choices in order.
-  detail::EulerCandidates c;
-  for (std::vector<double>& a : c.angles) a.resize(static_cast<size_t>(n));
-  c.held.assign(static_cast<size_t>(n), 0);
-  int f = detail::laneBlocks().candidates(l, q, c);
-  for (; f < n; ++f) {
+  for (int f = l.count > 0 ? detail::laneBlocks().candidates(l, q, angles, held) : n; f < n; ++f) {
     const size_t i = static_cast<size_t>(f);
     const double in[4] = {q.c[0][i], q.c[1][i], q.c[2][i], q.c[3][i]};
     double first[3] = {}, second[3] = {};
-    c.held[i] = l.count == 3 ? detail::threeDofCandidates<double>(l, in, first, second)
-                             : detail::fewDofAngles<double>(l, in, first);
-    for (int s = 0; s < 3; ++s) c.angles[static_cast<size_t>(s)][i] = first[s], c.angles[static_cast<size_t>(s + 3)][i] = second[s];
+    held[f] = l.count == 3 ? detail::threeDofCandidates<double>(l, in, first, second)
+                           : detail::fewDofAngles<double>(l, in, first);
+    for (int s = 0; s < 3; ++s) angles[s * n + f] = first[s], angles[(s + 3) * n + f] = second[s];
   }
-  for (f = 0; f < n; ++f) {
-    const size_t i = static_cast<size_t>(f);
-    if (!c.held[i]) {
-      quaternionToEuler(l, q.at(f), previousOf(f), rowOf(f));
-      continue;
-    }
-    double first[3] = {}, second[3] = {};
-    for (int s = 0; s < 3; ++s) first[s] = c.angles[static_cast<size_t>(s)][i], second[s] = c.angles[static_cast<size_t>(s + 3)][i];
-    if (l.count == 3) detail::chooseNearest(l, first, second, previousOf(f), rowOf(f));
-    else detail::settleInto(l, first, previousOf(f), rowOf(f));
+}
+
+// Frame f's angles from its candidates and the previous frame's angles.
+void chooseFrame(const RotationLayout& l, const QuatSeries& q, const double* angles, const unsigned char* held, int f,
+                 const double* previous, double* row) {
+  if (!held[f]) return quaternionToEuler(l, q.at(f), previous, row);
+  const int n = q.size();
+  double first[3], second[3];
+  for (int s = 0; s < 3; ++s) first[s] = angles[s * n + f], second[s] = angles[(s + 3) * n + f];
+  if (l.count == 3) detail::chooseNearest(l, first, second, previous, row);
+  else detail::settleInto(l, first, previous, row);
+}
+
+}  // namespace
+
+void quaternionsToEuler(const RotationLayout& l, const QuatSeries& q, const double* seed, double* values,
+                        std::ptrdiff_t stride) {
+  EulerScratch scratch;
+  quaternionsToEuler(l, q, seed, values, stride, scratch);
+}
+
+void quaternionsToEuler(const RotationLayout& l, const QuatSeries& q, const double* seed, double* values,
+                        std::ptrdiff_t stride, EulerScratch& c) {
+  if (l.count == 0) return;
+  const int n = q.size();
+  c.angles.resize(6 * static_cast<size_t>(n));  // every entry read below is written first
+  c.held.resize(static_cast<size_t>(n));
+  fillCandidates(l, q, c.angles.data(), c.held.data());
+  for (int f = 0; f < n; ++f)
+    chooseFrame(l, q, c.angles.data(), c.held.data(), f, f > 0 ? values + (f - 1) * stride : seed, values + f * stride);
+}
+
+void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::vector<QuatSeries>& series,
+                        const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& c) {
+  if (series.empty()) return;
+  const int n = series[0].size();
+  const size_t per = static_cast<size_t>(n);
+  c.angles.resize(6 * per * layouts.size());
+  c.held.resize(per * layouts.size());
+  for (size_t r = 0; r < layouts.size(); ++r) fillCandidates(layouts[r], series[r], c.angles.data() + 6 * per * r, c.held.data() + per * r);
+  for (int f = 0; f < n; ++f) {
+    const double* previous = f > 0 ? values + (f - 1) * stride : seed;
+    for (size_t r = 0; r < layouts.size(); ++r)
+      if (layouts[r].count > 0)
+        chooseFrame(layouts[r], series[r], c.angles.data() + 6 * per * r, c.held.data() + per * r, f, previous,
+                    values + f * stride);
   }
 }
 

@@ -48,9 +48,22 @@ void displacementLogs(const QuatSeries& q, VectorSeries& omega);
 // out[i] = (q[frames[i]] * expMap(v[i])).normalized() for i in [0, frames.size()).
 void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& v, QuatSeries& out);
 
+// Working memory of quaternionsToEuler, kept between calls: candidates of the joints' angles per frame and where
+// they hold (for 3 dofs those of threeDofCandidates, first then second; for 1 or 2 dofs those of fewDofAngles).
+struct EulerScratch {
+  std::vector<double> angles;        // per joint six rows of one value per frame
+  std::vector<unsigned char> held;   // per joint one per frame
+};
+
 // For f in [0, q.size()): quaternionToEuler(layout, q[f], previous, values + f * stride), where previous is the
 // row before (values + (f - 1) * stride) or, for f = 0, `seed` (may be nullptr).
 void quaternionsToEuler(const RotationLayout& layout, const QuatSeries& q, const double* seed, double* values,
+                        std::ptrdiff_t stride, EulerScratch& scratch);
+void quaternionsToEuler(const RotationLayout& layout, const QuatSeries& q, const double* seed, double* values,
                         std::ptrdiff_t stride);
+// The same for several joints (series[r] in layouts[r]), frame by frame across the joints, so that the
+// frame-to-frame chains of different joints overlap. Every series has the same frame count.
+void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::vector<QuatSeries>& series,
+                        const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& scratch);
 
 }  // namespace mm

@@ -9,19 +9,12 @@
 
 namespace mm::detail {
 
-// Candidates of a joint's angles per frame and where they hold: for 3 dofs those of threeDofCandidates (first in
-// angles[0..3), second in angles[3..6)), for 1 or 2 those of fewDofAngles in angles[0..2).
-struct EulerCandidates {
-  std::array<std::vector<double>, 6> angles;
-  std::vector<unsigned char> held;
-};
-
 // The same four loops compiled for AVX2 and AVX-512 (false where this build or CPU has none: then nothing is done).
 struct WideBlocks {
   int (*euler)(const RotationLayout&, const double*, std::ptrdiff_t, int, double* const[4]);
   int (*displacements)(const QuatSeries&, VectorSeries&, int);
   int (*apply)(const QuatSeries&, const std::vector<int>&, const VectorSeries&, QuatSeries&);
-  int (*candidates)(const RotationLayout&, const QuatSeries&, EulerCandidates&);
+  int (*candidates)(const RotationLayout&, const QuatSeries&, double*, unsigned char*);
 };
 bool avx2Blocks(WideBlocks& out);
 bool avx512Blocks(WideBlocks& out);
@@ -101,7 +94,9 @@ MODEMORPH_LANES_TARGET int applyBlocks(const QuatSeries& q, const std::vector<in
 }
 
 template <LaneVector V>
-MODEMORPH_LANES_TARGET int candidateBlocks(const RotationLayout& l, const QuatSeries& q, EulerCandidates& c) {
+// angles: six rows of q.size() (candidate s of frame f at s * q.size() + f); held: one per frame.
+MODEMORPH_LANES_TARGET int candidateBlocks(const RotationLayout& l, const QuatSeries& q, double* angles,
+                                           unsigned char* held) {
   constexpr int N = kLanesOf<V>;
   const int n = q.size();
   int f = 0;
@@ -110,16 +105,16 @@ MODEMORPH_LANES_TARGET int candidateBlocks(const RotationLayout& l, const QuatSe
     for (int i = 0; i < 4; ++i) in[i] = load<V>(q.c[static_cast<size_t>(i)].data() + f);
     if (l.count < 3) {
       const auto ok = fewDofAngles<V>(l, in, first);
-      for (int s = 0; s < 2; ++s) store<V>(c.angles[static_cast<size_t>(s)].data() + f, first[s]);
-      for (int lane = 0; lane < N; ++lane) c.held[static_cast<size_t>(f + lane)] = ok[lane] != 0;
+      for (int s = 0; s < 2; ++s) store<V>(angles + s * n + f, first[s]);
+      for (int lane = 0; lane < N; ++lane) held[f + lane] = ok[lane] != 0;
       continue;
     }
     const auto ok = threeDofCandidates<V>(l, in, first, second);
     for (int s = 0; s < 3; ++s) {
-      store<V>(c.angles[static_cast<size_t>(s)].data() + f, first[s]);
-      store<V>(c.angles[static_cast<size_t>(s + 3)].data() + f, second[s]);
+      store<V>(angles + s * n + f, first[s]);
+      store<V>(angles + (s + 3) * n + f, second[s]);
     }
-    for (int lane = 0; lane < N; ++lane) c.held[static_cast<size_t>(f + lane)] = ok[lane] != 0;
+    for (int lane = 0; lane < N; ++lane) held[f + lane] = ok[lane] != 0;
   }
   return f;
 }

@@ -20,22 +20,27 @@ void settleInto(const RotationLayout& l, double* angles, const double* previous,
 inline namespace MODEMORPH_LANES_ISA {  // see lanes.h
 
 // sin x and cos x for |x| < 1e6: x = k pi/2 + r, |r| <= pi/4, pi/2 split in a 33-bit head (k * head is exact)
-// and a tail (fdlibm's pio2_1, _1t); Taylor series to r^17 (sin) and r^16 (cos): remainders below 1e-17.
+// and a tail (fdlibm's pio2_1, _1t); then fdlibm's minimax kernels (k_sin.c, k_cos.c: degree 13 and 14, errors
+// below one unit in the last place on [-pi/4, pi/4]).
 template <class T>
 MODEMORPH_LANES_TARGET inline void sinCosKernel(T x, T& s, T& c) {
   constexpr double kTwoOverPi = 0.63661977236758134308;
   constexpr double kPio2Head = 1.57079632673412561417e+00;
   constexpr double kPio2Tail = 6.07710050650619224932e-11;
+  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
+                   S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
+                   S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
+                   C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
+                   C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
   std::conditional_t<std::is_same_v<T, double>, long long, MaskOf<T>> quadrant{};
   const T k = roundNearest(x * kTwoOverPi, quadrant);
   const T r = (x - k * kPio2Head) - k * kPio2Tail;
-  const T r2 = r * r;
-  const T sr = r + r * r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
-               r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000 +
-               r2 * (1.0 / 355687428096000))))))));
-  const T cr = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
-               r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 +
-               r2 * (1.0 / 20922789888000))))))));
+  const T z = r * r, w = z * z;
+  const T sr = r + (z * r) * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+  const T cz = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+  const T hz = 0.5 * z, one = 1.0 - hz;
+  const T cr = one + (((1.0 - one) - hz) + z * cz);
   // Quadrant 0: (sr, cr); 1: (cr, -sr); 2: (-sr, -cr); 3: (-cr, sr).
   if constexpr (std::is_same_v<T, double>) {
     switch (quadrant) {
