@@ -77,7 +77,7 @@ Motion toMotion(const QuatMotion& q, const double* seed) {
     s.resize(frames);
     for (int f = 0; f < frames; ++f) {
       const double* p = q.values.row(f).data() + q.layout.quatColumn(r);
-      for (size_t k = 0; k < 4; ++k) s.c[k][static_cast<size_t>(f)] = p[k];
+      for (int k = 0; k < 4; ++k) s.c(k)[f] = p[k];
     }
   }
   EulerScratch scratch;

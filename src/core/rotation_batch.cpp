@@ -32,10 +32,10 @@ namespace {
 void alignOverTime(QuatSeries& q) {
   const int n = q.size();
   if (n < 2) return;
-  double* w = q.c[0].data();
-  double* x = q.c[1].data();
-  double* y = q.c[2].data();
-  double* z = q.c[3].data();
+  double* w = q.c(0);
+  double* x = q.c(1);
+  double* y = q.c(2);
+  double* z = q.c(3);
   double pw = w[0], px = x[0], py = y[0], pz = z[0];  // q[f - 1] as it came
   bool flipped = false;                                // whether q[f - 1] was flipped
   for (int f = 1; f < n; ++f) {
@@ -53,7 +53,7 @@ namespace {
 
 // Frames [from, to) of one joint, without the sign alignment.
 void eulerRange(const RotationLayout& l, const double* values, std::ptrdiff_t stride, int from, int to, QuatSeries& q) {
-  double* const out[4] = {q.c[0].data() + from, q.c[1].data() + from, q.c[2].data() + from, q.c[3].data() + from};
+  double* const out[4] = {q.c(0) + from, q.c(1) + from, q.c(2) + from, q.c(3) + from};
   const double* rows = values + from * stride;
   const int done = l.count > 0 ? detail::laneBlocks().euler(l, rows, stride, to - from, out) : 0;
   for (int f = from + done; f < to; ++f) q.set(f, eulerToQuaternion(l, values + f * stride));
@@ -85,8 +85,8 @@ void displacementLogs(const QuatSeries& q, VectorSeries& omega) {
   for (; f < count; ++f) {
     double a[4], b[4], d[4];
     for (int i = 0; i < 4; ++i) {
-      a[i] = (i == 0 ? 1.0 : -1.0) * q.c[static_cast<size_t>(i)][static_cast<size_t>(f)];
-      b[i] = q.c[static_cast<size_t>(i)][static_cast<size_t>(f + 1)];
+      a[i] = (i == 0 ? 1.0 : -1.0) * q.c(i)[static_cast<size_t>(f)];
+      b[i] = q.c(i)[static_cast<size_t>(f + 1)];
     }
     detail::productKernel<double>(a, b, d);
     const Eigen::Vector3d o = logMap(Eigen::Quaterniond(d[0], d[1], d[2], d[3]));
@@ -103,10 +103,10 @@ void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, con
     const Eigen::Quaterniond x = expMap(Eigen::Vector3d(v[0][s], v[1][s], v[2][s]));
     const double e[4] = {x.w(), x.x(), x.y(), x.z()};
     double a[4], r[4];
-    for (int k = 0; k < 4; ++k) a[k] = q.c[static_cast<size_t>(k)][static_cast<size_t>(frames[s])];
+    for (int k = 0; k < 4; ++k) a[k] = q.c(k)[static_cast<size_t>(frames[s])];
     detail::productKernel<double>(a, e, r);
     detail::normalizeKernel<double>(r);
-    for (int k = 0; k < 4; ++k) out.c[static_cast<size_t>(k)][s] = r[k];
+    for (int k = 0; k < 4; ++k) out.c(k)[s] = r[k];
   }
 }
 
@@ -118,7 +118,7 @@ void fillCandidates(const RotationLayout& l, const QuatSeries& q, double* angles
   const int n = q.size();
   for (int f = l.count > 0 ? detail::laneBlocks().candidates(l, q, angles, held) : n; f < n; ++f) {
     const size_t i = static_cast<size_t>(f);
-    const double in[4] = {q.c[0][i], q.c[1][i], q.c[2][i], q.c[3][i]};
+    const double in[4] = {q.c(0)[i], q.c(1)[i], q.c(2)[i], q.c(3)[i]};
     double first[3] = {}, second[3] = {};
     held[f] = l.count == 3 ? detail::threeDofCandidates<double>(l, in, first, second)
                            : detail::fewDofAngles<double>(l, in, first);

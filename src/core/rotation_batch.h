@@ -12,22 +12,21 @@
 
 namespace mm {
 
-// One joint's quaternions over frames, one array per component: w[f], x[f], y[f], z[f].
+// One joint's quaternions over frames, one row per component in one buffer: c(0)[f] = w, c(1) x, c(2) y, c(3) z.
 struct QuatSeries {
-  std::array<std::vector<double>, 4> c;  // w, x, y, z
+  std::vector<double> values;  // 4 x size()
+  int frames = 0;
 
-  int size() const { return static_cast<int>(c[0].size()); }
+  int size() const { return frames; }
+  // Contents are unspecified afterwards: callers write every frame.
   void resize(int n) {
-    for (std::vector<double>& v : c) v.resize(static_cast<size_t>(n));
+    frames = n;
+    values.resize(4 * static_cast<size_t>(n));
   }
-  Eigen::Quaterniond at(int f) const {
-    const size_t i = static_cast<size_t>(f);
-    return Eigen::Quaterniond(c[0][i], c[1][i], c[2][i], c[3][i]);
-  }
-  void set(int f, const Eigen::Quaterniond& q) {
-    const size_t i = static_cast<size_t>(f);
-    c[0][i] = q.w(), c[1][i] = q.x(), c[2][i] = q.y(), c[3][i] = q.z();
-  }
+  double* c(int i) { return values.data() + static_cast<size_t>(i) * static_cast<size_t>(frames); }
+  const double* c(int i) const { return values.data() + static_cast<size_t>(i) * static_cast<size_t>(frames); }
+  Eigen::Quaterniond at(int f) const { return Eigen::Quaterniond(c(0)[f], c(1)[f], c(2)[f], c(3)[f]); }
+  void set(int f, const Eigen::Quaterniond& q) { c(0)[f] = q.w(), c(1)[f] = q.x(), c(2)[f] = q.y(), c(3)[f] = q.z(); }
 };
 
 // Three arrays of rotation vectors (x, y, z components).

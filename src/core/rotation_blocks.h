@@ -51,8 +51,8 @@ MODEMORPH_LANES_TARGET int displacementBlocks(const QuatSeries& q, VectorSeries&
   for (; f + N <= count; f += N) {
     V a[4], b[4], d[4], v[3];
     for (int i = 0; i < 4; ++i) {
-      a[i] = load<V>(q.c[static_cast<size_t>(i)].data() + f);
-      b[i] = load<V>(q.c[static_cast<size_t>(i)].data() + f + 1);
+      a[i] = load<V>(q.c(i) + f);
+      b[i] = load<V>(q.c(i) + f + 1);
     }
     for (int i = 1; i < 4; ++i) a[i] = -a[i];  // the conjugate
     productKernel<V>(a, b, d);
@@ -76,7 +76,7 @@ MODEMORPH_LANES_TARGET int applyBlocks(const QuatSeries& q, const std::vector<in
   int i = 0;
   for (; i + N <= m; i += N) {
     V a[4], e[4] = {}, r[4], t[3];
-    for (int k = 0; k < 4; ++k) a[k] = gather<V>(q.c[static_cast<size_t>(k)].data(), frames.data() + i);
+    for (int k = 0; k < 4; ++k) a[k] = gather<V>(q.c(k), frames.data() + i);
     for (int k = 0; k < 3; ++k) t[k] = load<V>(v[static_cast<size_t>(k)].data() + i);
     if (all(expSeriesApplies<V>(t))) {
       expSeriesKernel<V>(t, e);
@@ -88,7 +88,7 @@ MODEMORPH_LANES_TARGET int applyBlocks(const QuatSeries& q, const std::vector<in
     }
     productKernel<V>(a, e, r);
     normalizeKernel<V>(r);
-    for (int k = 0; k < 4; ++k) store<V>(out.c[static_cast<size_t>(k)].data() + i, r[k]);
+    for (int k = 0; k < 4; ++k) store<V>(out.c(k) + i, r[k]);
   }
   return i;
 }
@@ -102,7 +102,7 @@ MODEMORPH_LANES_TARGET int candidateBlocks(const RotationLayout& l, const QuatSe
   int f = 0;
   for (; f + N <= n; f += N) {
     V in[4], first[3], second[3];
-    for (int i = 0; i < 4; ++i) in[i] = load<V>(q.c[static_cast<size_t>(i)].data() + f);
+    for (int i = 0; i < 4; ++i) in[i] = load<V>(q.c(i) + f);
     if (l.count < 3) {
       const auto ok = fewDofAngles<V>(l, in, first);
       for (int s = 0; s < 2; ++s) store<V>(angles + s * n + f, first[s]);

@@ -223,7 +223,9 @@ double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
 
 double unwrapNear(double x, double reference) {
   constexpr double kInvTwoPi = 1.0 / kTwoPi;  // a product, not a division: it only picks the multiple of 2 pi
-  return x + kTwoPi * roundHalfAway((reference - x) * kInvTwoPi);
+  const double v = (reference - x) * kInvTwoPi;
+  if (std::abs(v) < 0.5) return x + std::copysign(0.0, v);  // the usual case: round(v) = +-0, 2 pi * +-0 = +-0
+  return x + kTwoPi * roundHalfAway(v);
 }
 
 }  // namespace mm
