@@ -12,12 +12,15 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-// std::round (halves away from zero) without the library call: exact, since x - trunc(x) is exact.
+// std::round (halves away from zero) without the library call or a data-dependent branch: the round-to-even of
+// the 1.5 * 2^52 sum, moved away from zero at exact halves, with the sign of x (-0.0 for (-0.5, 0]).
 double roundHalfAway(double x) {
-  if (!(std::abs(x) < 4503599627370496.0)) return x;  // 2^52: already an integer (or not finite)
-  const double t = std::copysign(static_cast<double>(static_cast<long long>(x)), x);  // -0.0 kept
-  const double f = x - t;
-  return f >= 0.5 ? t + 1.0 : f <= -0.5 ? t - 1.0 : t;
+  constexpr double kMagic = 6755399441055744.0;       // 1.5 * 2^52
+  if (!(std::abs(x) < 2251799813685248.0)) return std::round(x);  // 2^51 and up, NaN: the sum would not do
+  double t = std::copysign((x + kMagic) - kMagic, x);
+  const double d = x - t;  // exact
+  t += static_cast<double>((d == 0.5) & (x > 0.0)) - static_cast<double>((d == -0.5) & (x < 0.0));
+  return t;
 }
 
 double wrapPi(double x) {
@@ -223,9 +226,7 @@ double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
 
 double unwrapNear(double x, double reference) {
   constexpr double kInvTwoPi = 1.0 / kTwoPi;  // a product, not a division: it only picks the multiple of 2 pi
-  const double v = (reference - x) * kInvTwoPi;
-  if (std::abs(v) < 0.5) return x + std::copysign(0.0, v);  // the usual case: round(v) = +-0, 2 pi * +-0 = +-0
-  return x + kTwoPi * roundHalfAway(v);
+  return x + kTwoPi * roundHalfAway((reference - x) * kInvTwoPi);
 }
 
 }  // namespace mm

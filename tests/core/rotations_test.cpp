@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -190,6 +192,24 @@ TEST(Rotations, SinCosMatchesTheLibrary) {
   EXPECT_EQ(c, 1.0);
   sinCos(std::numeric_limits<double>::quiet_NaN(), s, c);
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+}
+
+// unwrapNear rounds without the library: the same bits as x + 2 pi round((reference - x) / 2 pi), exact halves,
+// signed zeros and huge values included.
+TEST(Rotations, UnwrapNearEqualsTheLibraryRound) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi, kInv = 1.0 / kTwoPi;
+  const auto expected = [&](double x, double ref) { return x + kTwoPi * std::round((ref - x) * kInv); };
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-40.0, 40.0);
+  for (int i = 0; i < 200000; ++i) {
+    const double x = u(rng), ref = i % 4 == 0 ? x + kTwoPi * (0.5 * static_cast<double>(i % 7) - 1.5) : u(rng);
+    const double got = unwrapNear(x, ref), want = expected(x, ref);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want)) << x << " " << ref;
+  }
+  for (double x : {0.0, -0.0, 1e-300, -1e-300, 3e15, -3e15, 1e300})
+    for (double ref : {0.0, -0.0, kTwoPi * 0.5, -kTwoPi * 2.5, 7e15, -1e300})
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(unwrapNear(x, ref)), std::bit_cast<std::uint64_t>(expected(x, ref)))
+          << x << " " << ref;
 }
 
 TEST(Rotations, LogExpSlerp) {
