@@ -13,14 +13,23 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // std::round (halves away from zero) without the library call or a data-dependent branch: the round-to-even of
-// the 1.5 * 2^52 sum, moved away from zero at exact halves, with the sign of x (-0.0 for (-0.5, 0]).
+// the 1.5 * 2^52 sum, moved away from zero at exact halves, then given the sign of x (-0.0 for (-0.5, -0]).
+// Over T = double or detail::Lanes, for |x| < 2^51 (roundHalfAwayApplies).
+constexpr double kMagic = 6755399441055744.0;  // 1.5 * 2^52
+constexpr double kTwoTo51 = 2251799813685248.0;
+template <class T>
+T roundHalfAwayKernel(T x) {
+  const T t = (x + kMagic) - kMagic;
+  const T d = x - t;  // exact
+  const T up = detail::select((d == 0.5) & (x > 0.0), T{} + 1.0, T{});
+  const T down = detail::select((d == -0.5) & (x < 0.0), T{} + 1.0, T{});
+  const T r = t + (up - down);
+  return detail::flipSigns(detail::flipSigns(r, detail::signBits(r)), detail::signBits(x));  // |r| with x's sign
+}
+
 double roundHalfAway(double x) {
-  constexpr double kMagic = 6755399441055744.0;       // 1.5 * 2^52
-  if (!(std::abs(x) < 2251799813685248.0)) return std::round(x);  // 2^51 and up, NaN: the sum would not do
-  double t = std::copysign((x + kMagic) - kMagic, x);
-  const double d = x - t;  // exact
-  t += static_cast<double>((d == 0.5) & (x > 0.0)) - static_cast<double>((d == -0.5) & (x < 0.0));
-  return t;
+  if (!(std::abs(x) < kTwoTo51)) return std::round(x);  // 2^51 and up, NaN: the sum would not do
+  return roundHalfAwayKernel<double>(x);
 }
 
 double wrapPi(double x) {
@@ -29,6 +38,7 @@ double wrapPi(double x) {
 }
 
 using detail::crossSign;
+using detail::Lanes;
 using detail::kGimbalLock;
 
 void rotateBack(int axis, double c, double s, Eigen::Vector3d& v) { detail::rotateBack<double>(axis, c, s, v.data()); }
@@ -56,6 +66,25 @@ double settle(const RotationLayout& l, double* angles, const double* previous) {
 
 void detail::chooseNearest(const RotationLayout& l, double* first, double* second, const double* previous,
                            double* out) {
+  if (previous) {  // both triples at once, (first[s], second[s]) side by side: settle's operations in each lane
+    constexpr double kInvTwoPi = 1.0 / kTwoPi;
+    Lanes d{}, moved[3];
+    bool usual = true;
+    for (int s = 0; s < 3; ++s) {
+      const double ref = previous[l.column[static_cast<size_t>(s)]];
+      const Lanes a = {first[s], second[s]};
+      const Lanes v = (ref - a) * kInvTwoPi;
+      usual &= all((v < kTwoTo51) & (v > -kTwoTo51));
+      moved[s] = a + kTwoPi * roundHalfAwayKernel<Lanes>(v);
+      const Lanes e = moved[s] - ref;
+      d = d + e * e;
+    }
+    if (usual) {
+      const int best = d[1] < d[0] ? 1 : 0;
+      for (int s = 0; s < 3; ++s) out[l.column[static_cast<size_t>(s)]] = moved[s][best];
+      return;
+    }
+  }
   const double d1 = settle(l, first, previous);
   const double d2 = settle(l, second, previous);
   const double* best = d2 < d1 ? second : first;
