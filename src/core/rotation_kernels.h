@@ -12,9 +12,10 @@ namespace mm::detail {
 
 // Of the two angle triples of threeDofCandidates, the one nearest the previous frame's angles (`previous`, a frame
 // row, or nullptr: then the one nearest zero), each angle moved next to the previous one or wrapped into
-// [-pi, pi]; written to out[l.column[s]]. Changes first and second. (rotations.cpp)
+// [-pi, pi]; written to out[l.column[s]]. May change first and second. (rotations.cpp)
 void chooseNearest(const RotationLayout& l, double* first, double* second, const double* previous, double* out);
-// The angles of fewDofAngles moved next to the previous frame's (or wrapped), written to out[l.column[s]].
+// The angles of fewDofAngles moved next to the previous frame's (or wrapped), written to out[l.column[s]]. May
+// change angles.
 void settleInto(const RotationLayout& l, double* angles, const double* previous, double* out);
 
 inline namespace MODEMORPH_LANES_ISA {  // see lanes.h

@@ -92,6 +92,16 @@ void detail::chooseNearest(const RotationLayout& l, double* first, double* secon
 }
 
 void detail::settleInto(const RotationLayout& l, double* angles, const double* previous, double* out) {
+  if (previous && l.count == 2) {  // both angles at once: settle's operations in each lane
+    constexpr double kInvTwoPi = 1.0 / kTwoPi;
+    const Lanes a = {angles[0], angles[1]}, ref = {previous[l.column[0]], previous[l.column[1]]};
+    const Lanes v = (ref - a) * kInvTwoPi;
+    if (all((v < kTwoTo51) & (v > -kTwoTo51))) {
+      const Lanes moved = a + kTwoPi * roundHalfAwayKernel<Lanes>(v);
+      out[l.column[0]] = moved[0], out[l.column[1]] = moved[1];
+      return;
+    }
+  }
   settle(l, angles, previous);
   for (int s = 0; s < l.count; ++s) out[l.column[static_cast<size_t>(s)]] = angles[s];
 }
