@@ -6,15 +6,39 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstddef>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/rotations.h"
 
 namespace mm {
 
+// A std::vector element type allocator that leaves new doubles uninitialised (resize does not zero them): for
+// buffers whose every entry is written before it is read.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+using ScratchDoubles = std::vector<double, UninitializedAllocator<double>>;
+
 // One joint's quaternions over frames, one row per component in one buffer: c(0)[f] = w, c(1) x, c(2) y, c(3) z.
 struct QuatSeries {
-  std::vector<double> values;  // 4 x size()
+  ScratchDoubles values;  // 4 x size()
   int frames = 0;
 
   int size() const { return frames; }
@@ -50,7 +74,7 @@ void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, con
 // Working memory of quaternionsToEuler, kept between calls: candidates of the joints' angles per frame and where
 // they hold (for 3 dofs those of threeDofCandidates, first then second; for 1 or 2 dofs those of fewDofAngles).
 struct EulerScratch {
-  std::vector<double> angles;        // per joint six rows of one value per frame
+  ScratchDoubles angles;             // per joint six rows of one value per frame
   std::vector<unsigned char> held;   // per joint one per frame
 };
 
