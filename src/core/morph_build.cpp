@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "core/clip_io.h"
+#include "core/euler_branch.h"
 #include "core/feature_distance.h"
 #include "core/imdtw.h"
 #include "core/morph_completion.h"
@@ -203,12 +204,11 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
     }
     auto a = alignToReference(manifest, *byIndex[i], ref, clips[i], extractor, features, refBlocks);
     if (!a) return void(failed[i] = a.error());
-    auto q = toQuatMotion(clips[i].skeleton, *a);
-    if (!q) return void(failed[i] = cellError(manifest, *byIndex[i], q.error().what()));
-    Motion m = toMotion(*q, d.seed.data());
-    m.fps = a->fps;
-    m.name = a->name;
-    d.aligned[i] = std::move(m);
+    // The branch chosen in the channels themselves (euler_branch.h): what a round trip through quaternions
+    // (toMotion(toQuatMotion(a), seed)) gives, without its trigonometry and round-off.
+    if (Status s = rebranchMotion(clips[i].skeleton, *a, d.seed.data()); !s)
+      return void(failed[i] = cellError(manifest, *byIndex[i], s.error().what()));
+    d.aligned[i] = std::move(*a);
   });
   if (auto e = firstFailure()) return *e;
 

@@ -71,4 +71,7 @@ inline constexpr double kCompletionRecovery = 1e-6;  // hidden cells of an exact
 // against 6.95 for averaging the actor's other takes, 1.3 % worse; it may not be more than 5 % worse.
 inline constexpr double kHoldoutBaselineSlack = 1.05;
 
+// --- build speed (build5): work removed from the model build ---
+inline constexpr double kRebranchRadians = 1e-9;  // Euler branch chosen in the channels vs the quaternion round trip
+
 }  // namespace mm::test

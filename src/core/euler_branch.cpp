@@ -1,0 +1,66 @@
+#include "core/euler_branch.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "core/rotations.h"
+
+namespace mm {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// As rotations.cpp: each angle next to the previous frame's (or wrapped to (-pi, pi]); the squared distance.
+double settle(const RotationLayout& l, double* angles, const double* previous) {
+  double d = 0.0;
+  for (int s = 0; s < l.count; ++s) {
+    const double ref = previous ? previous[l.column[static_cast<size_t>(s)]] : 0.0;
+    if (previous) {
+      angles[s] = unwrapNear(angles[s], ref);
+    } else {
+      angles[s] = std::remainder(angles[s], kTwoPi);
+      if (angles[s] <= -kPi) angles[s] += kTwoPi;
+    }
+    d += (angles[s] - ref) * (angles[s] - ref);
+  }
+  return d;
+}
+
+}  // namespace
+
+Status rebranchMotion(const Skeleton& skeleton, Motion& motion, const double* seed) {
+  if (motion.values.cols() != skeleton.dofCount())
+    return makeError("motion '" + motion.name + "' has " + std::to_string(motion.values.cols()) +
+                     " values per frame, skeleton '" + skeleton.name + "' expects " +
+                     std::to_string(skeleton.dofCount()));
+  std::vector<RotationLayout> layouts;
+  for (int j = 0; j < skeleton.jointCount(); ++j) {
+    Result<RotationLayout> l = rotationLayout(skeleton, j);
+    if (!l) return l.error();
+    if (l->count > 0) layouts.push_back(*l);
+  }
+  for (int f = 0; f < motion.frameCount(); ++f) {
+    double* row = motion.values.row(f).data();
+    const double* previous = f > 0 ? motion.values.row(f - 1).data() : seed;
+    for (const RotationLayout& l : layouts) {
+      double first[3], second[3];
+      for (int s = 0; s < l.count; ++s) first[s] = row[l.column[static_cast<size_t>(s)]];
+      const double d1 = settle(l, first, previous);
+      const double* best = first;
+      if (l.count == 3) {
+        second[0] = first[0] + kPi;
+        second[1] = l.axis[0] == l.axis[2] ? -first[1] : kPi - first[1];
+        second[2] = first[2] + kPi;
+        if (settle(l, second, previous) < d1) best = second;
+      }
+      for (int s = 0; s < l.count; ++s) row[l.column[static_cast<size_t>(s)]] = best[s];
+    }
+  }
+  return okStatus();
+}
+
+}  // namespace mm
