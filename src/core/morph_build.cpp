@@ -259,7 +259,10 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
   // 4. Lossless N-mode SVD in the manifest's arrangement.
   report(0.95, "N-mode SVD");
   if (cancelled()) return makeError("model build cancelled");
-  const Tensor x = d.arranged(manifest.arrangement);
+  // The frame-dof arrangement is the data tensor itself: decomposed in place, not copied.
+  const bool reshape = manifest.arrangement != Arrangement::kFrameDof;
+  const Tensor reshaped = reshape ? d.arranged(manifest.arrangement) : Tensor();
+  const Tensor& x = reshape ? reshaped : d.data;
   HosvdOptions h;
   h.ranks = losslessRanks(x.dims());
   auto full = computeHosvd(x, h);

@@ -44,12 +44,8 @@ Status MorphModel::setRanks(const std::vector<int>& ranks) {
   for (size_t k = 0; k < ranks.size(); ++k) r.push_back(std::clamp(ranks[k], 1, full[k]));
   auto t = truncateModel(d_->full, r);
   if (!t) return t.error();
-  std::vector<bool> natural(full.size(), false);
-  for (size_t k = static_cast<size_t>(d_->technicalModes()); k < natural.size(); ++k) natural[k] = true;
-  auto s = Synthesizer::make(*t, natural);
-  if (!s) return s.error();
   d_->truncated = std::move(*t);
-  d_->synthesizer.emplace(std::move(*s));
+  d_->synthesizer.reset();  // made from `truncated` by the next synthesis: a build or a table row needs none
   d_->ranks.clear();
   for (Eigen::Index x : r) d_->ranks.push_back(static_cast<int>(x));
   return okStatus();
@@ -66,6 +62,13 @@ Result<Motion> MorphModel::synthesize(const std::vector<Eigen::VectorXd>& weight
       return makeError("mode '" + d_->manifest.modes[k].name + "' needs " +
                        std::to_string(d_->manifest.modes[k].labels.size()) + " weights");
     all.push_back(weights[k]);
+  }
+  if (!d_->synthesizer) {
+    std::vector<bool> kinds(static_cast<size_t>(d_->truncated.order()), false);
+    for (size_t k = static_cast<size_t>(t); k < kinds.size(); ++k) kinds[k] = true;
+    auto s = Synthesizer::make(d_->truncated, std::move(kinds));
+    if (!s) return s.error();
+    d_->synthesizer.emplace(std::move(*s));
   }
   Eigen::VectorXd out(d_->synthesizer->outputSize());
   if (Status s = d_->synthesizer->run(all, out); !s) return s.error();

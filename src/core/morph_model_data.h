@@ -30,7 +30,7 @@ struct MorphModelData {
   std::string decomposition;             // empty: `full` is lossless; else how it was truncated ("hooi", ...)
   TuckerModel truncated;                 // the current truncation
   std::vector<int> ranks;
-  std::optional<Synthesizer> synthesizer;
+  std::optional<Synthesizer> synthesizer;  // of `truncated`: made by the first synthesis after setRanks
   std::vector<std::string> modeNames;
   Eigen::VectorXd seed;                  // the reference's first Motion row: guides decoded Euler angles
   std::vector<bool> estimated;           // per linear cell: filled by completion (empty: none)

@@ -21,22 +21,24 @@ VectorXd oneHotWeights(Index size, Index index) {
 
 VectorXd meanWeights(Index size) { return VectorXd::Constant(size, 1.0 / static_cast<double>(size)); }
 
-Result<Synthesizer> Synthesizer::make(const TuckerModel& model, std::vector<bool> natural) {
-  const int n = model.order();
+Result<Synthesizer> Synthesizer::make(TuckerModel modelIn, std::vector<bool> natural) {
+  const int n = modelIn.order();
   if (static_cast<int>(natural.size()) != n)
     return makeError("synthesis: " + std::to_string(natural.size()) + " mode kinds given for a model of " +
                      std::to_string(n) + " modes");
   Synthesizer s;
-  s.model_ = model;
+  s.model_ = std::move(modelIn);
+  const TuckerModel& model = s.model_;
   s.natural_ = std::move(natural);
   TensorDims cur = model.ranks();
-  Index largest = model.core.size();
+  Index largest = 1;  // the buffers hold the intermediates only: the first step reads the core in place
   s.rows_.resize(static_cast<size_t>(n));
   for (int k = n - 1; k >= 0; --k) {
     if (!s.natural_[static_cast<size_t>(k)]) continue;
     s.contractOrder_.push_back(k);
     s.rows_[static_cast<size_t>(k)].resize(cur[static_cast<size_t>(k)]);
     cur[static_cast<size_t>(k)] = 1;
+    largest = std::max(largest, dimsProduct(cur));
   }
   std::vector<int> technical;
   for (int k = 0; k < n; ++k)

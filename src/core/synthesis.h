@@ -32,8 +32,8 @@ Eigen::VectorXd meanWeights(Eigen::Index size);
 class Synthesizer {
  public:
   // natural[n]: mode n is natural (weighted); false: technical (expanded). natural.size() == model.order().
-  // The model is copied (its core and factors are small after truncation).
-  static Result<Synthesizer> make(const TuckerModel& model, std::vector<bool> natural);
+  // The model is copied (its core and factors are small after truncation), or moved in when given as an rvalue.
+  static Result<Synthesizer> make(TuckerModel model, std::vector<bool> natural);
 
   // weights.size() == order; weights[n] (length I_n, finite) is read for natural modes, ignored otherwise.
   // out.size() == outputSize(). Bad sizes or non-finite weights are an Error, out untouched.
