@@ -160,19 +160,29 @@ Result<TuckerModel> computeHosvd(const Tensor& x, const HosvdOptions& options) {
   model.factors.resize(static_cast<size_t>(n));
   model.singularValues.resize(static_cast<size_t>(n));
   if (options.kind == HosvdKind::Sequential) {
-    Tensor work[2];              // ping-pong workspaces: equal-size steps reuse storage
-    const Tensor* current = &x;  // the input is read in place by the first mode, never copied
-    int next = 0;
+    // Y in work[cur]; cur < 0: Y is still the input, read in place (a first mode that shrinks it never copies
+    // it). A square factor (a mode kept at full rank, every mode of the lossless model) projects Y in place;
+    // a truncating one writes the smaller Y into the other workspace. Lossless: one tensor-sized buffer, the
+    // core, is touched in all.
+    Tensor work[2];
+    int cur = -1;
+    Eigen::VectorXd scratch;
     for (int m : order) {
+      const Tensor& y = cur < 0 ? x : work[cur];
       detail::ModeFactor f =
-          detail::leadingSubspace(*current, m, ranks.empty() ? 0 : ranks[static_cast<size_t>(m)], budget);
-      modeProductInto(*current, m, f.vectors, true, work[next]);
-      current = &work[next];
-      next ^= 1;
+          detail::leadingSubspace(y, m, ranks.empty() ? 0 : ranks[static_cast<size_t>(m)], budget);
+      if (f.vectors.cols() == y.dim(m)) {
+        if (cur < 0) work[cur = 0] = x;
+        modeProductInPlace(work[cur], m, f.vectors, true, scratch);
+      } else {
+        const int out = cur == 0 ? 1 : 0;
+        modeProductInto(y, m, f.vectors, true, work[out]);
+        cur = out;
+      }
       model.factors[static_cast<size_t>(m)] = std::move(f.vectors);
       model.singularValues[static_cast<size_t>(m)] = std::move(f.singularValues);
     }
-    model.core = std::move(work[next ^ 1]);
+    model.core = std::move(work[cur]);
   } else {
     for (int m = 0; m < n; ++m) {
       detail::ModeFactor f = detail::leadingSubspace(x, m, ranks.empty() ? 0 : ranks[static_cast<size_t>(m)], budget);

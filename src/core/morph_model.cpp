@@ -26,7 +26,7 @@ const Motion& MorphModel::alignedClip(int cell) const { return d_->aligned[stati
 std::vector<std::string> MorphModel::modeNames() const { return d_->modeNames; }
 int MorphModel::firstNaturalMode() const { return d_->technicalModes(); }
 const std::vector<int>& MorphModel::ranks() const { return d_->ranks; }
-size_t MorphModel::storedNumbers() const { return static_cast<size_t>(d_->truncated.storedNumbers()); }
+size_t MorphModel::storedNumbers() const { return static_cast<size_t>(d_->truncated().storedNumbers()); }
 MorphModelData& MorphModel::data() { return *d_; }
 const MorphModelData& MorphModel::data() const { return *d_; }
 
@@ -42,9 +42,13 @@ Status MorphModel::setRanks(const std::vector<int>& ranks) {
     return makeError("expected " + std::to_string(full.size()) + " ranks, one per mode, got " + std::to_string(ranks.size()));
   TensorDims r;
   for (size_t k = 0; k < ranks.size(); ++k) r.push_back(std::clamp(ranks[k], 1, full[k]));
-  auto t = truncateModel(d_->full, r);
-  if (!t) return t.error();
-  d_->truncated = std::move(*t);
+  if (r == d_->full.ranks()) {
+    d_->truncation.reset();
+  } else {
+    auto t = truncateModel(d_->full, r);
+    if (!t) return t.error();
+    d_->truncation = std::move(*t);
+  }
   d_->synthesizer.reset();  // made from `truncated` by the next synthesis: a build or a table row needs none
   d_->ranks.clear();
   for (Eigen::Index x : r) d_->ranks.push_back(static_cast<int>(x));
@@ -64,9 +68,9 @@ Result<Motion> MorphModel::synthesize(const std::vector<Eigen::VectorXd>& weight
     all.push_back(weights[k]);
   }
   if (!d_->synthesizer) {
-    std::vector<bool> kinds(static_cast<size_t>(d_->truncated.order()), false);
+    std::vector<bool> kinds(static_cast<size_t>(d_->truncated().order()), false);
     for (size_t k = static_cast<size_t>(t); k < kinds.size(); ++k) kinds[k] = true;
-    auto s = Synthesizer::make(d_->truncated, std::move(kinds));
+    auto s = Synthesizer::make(d_->truncated(), std::move(kinds));
     if (!s) return s.error();
     d_->synthesizer.emplace(std::move(*s));
   }
@@ -91,7 +95,7 @@ Motion MorphModel::reconstructCell(int cell) const {
   return m ? std::move(*m) : Motion{};
 }
 
-ModelErrors MorphModel::errors() const { return modelErrors(*d_, d_->truncated); }
+ModelErrors MorphModel::errors() const { return modelErrors(*d_, d_->truncated()); }
 
 Tensor MorphModelData::arranged(Arrangement a) const {
   if (a == Arrangement::kFrameDof) return data;

@@ -28,7 +28,7 @@ struct MorphModelData {
   TuckerModel full;                      // lossless N-mode SVD of the tensor in the manifest's arrangement, or
                                          // the truncated model of decomposition (morph_decomposition.h)
   std::string decomposition;             // empty: `full` is lossless; else how it was truncated ("hooi", ...)
-  TuckerModel truncated;                 // the current truncation
+  std::optional<TuckerModel> truncation; // the current truncation when below the full ranks (setRanks)
   std::vector<int> ranks;
   std::optional<Synthesizer> synthesizer;  // of `truncated`: made by the first synthesis after setRanks
   std::vector<std::string> modeNames;
@@ -36,6 +36,9 @@ struct MorphModelData {
   std::vector<bool> estimated;           // per linear cell: filled by completion (empty: none)
   CompletionReport completion;
 
+  // The current truncation: `full` itself at the full ranks (not copied: a tensor-sized copy costs a page
+  // fault per 4 KB), else the leading block kept in `truncation`.
+  const TuckerModel& truncated() const { return truncation ? *truncation : full; }
   int technicalModes() const { return manifest.arrangement == Arrangement::kData ? 1 : 2; }
   // The data tensor in the given arrangement (same values).
   Tensor arranged(Arrangement a) const;

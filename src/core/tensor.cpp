@@ -1,5 +1,6 @@
 #include "core/tensor.h"
 
+#include <algorithm>
 #include <cassert>
 #include <limits>
 #include <string>
@@ -160,14 +161,65 @@ Tensor modeProductTransposed(const Tensor& x, int mode, const MatrixXd& m) {
   return y;
 }
 
+namespace {
+
+// Entries per block of a blocked Gram or in-place product (64 KB): small enough for Eigen's packed copies of
+// a block to stay on its stack (EIGEN_STACK_ALLOCATION_LIMIT, 128 KB) and in cache.
+constexpr Index kBlockEntries = 8192;
+
+// Columns (or rows) per block of a matrix with `other` rows (or columns).
+Index blockStep(Index other) { return std::max<Index>(1, kBlockEntries / std::max<Index>(1, other)); }
+
+template <class Mat>
+void modeProductInPlaceImpl(Tensor& x, int mode, const Mat& a, Eigen::VectorXd& scratch) {
+  const Index left = dimsBefore(x.dims(), mode), in = x.dim(mode), right = dimsAfter(x.dims(), mode);
+  assert(a.rows() == in && a.cols() == in);
+  const Index step = blockStep(in);
+  if (scratch.size() < step * in) scratch.resize(step * in);
+  if (left == 1) {
+    // X_(0) is the storage: column blocks of it, A * block.
+    MutMap xn(x.data(), in, right);
+    for (Index c = 0; c < right; c += step) {
+      const Index w = std::min(step, right - c);
+      MutMap block(scratch.data(), in, w);
+      block.noalias() = a * xn.middleCols(c, w);
+      xn.middleCols(c, w) = block;
+    }
+    return;
+  }
+  // Storage slice r is a left x I_n matrix S_r; the result is S_r * A^T, computed in row blocks.
+  for (Index r = 0; r < right; ++r) {
+    MutMap slice(x.data() + r * left * in, left, in);
+    for (Index l = 0; l < left; l += step) {
+      const Index h = std::min(step, left - l);
+      MutMap block(scratch.data(), h, in);
+      block.noalias() = slice.middleRows(l, h) * a.transpose();
+      slice.middleRows(l, h) = block;
+    }
+  }
+}
+
+}  // namespace
+
+void modeProductInPlace(Tensor& x, int mode, const MatrixXd& m, bool transposeM, Eigen::VectorXd& scratch) {
+  if (transposeM) modeProductInPlaceImpl(x, mode, m.transpose(), scratch);
+  else modeProductInPlaceImpl(x, mode, m, scratch);
+}
+
 MatrixXd gram(const Tensor& x, int mode) {
   const Index left = dimsBefore(x.dims(), mode), in = x.dim(mode), right = dimsAfter(x.dims(), mode);
   MatrixXd g = MatrixXd::Zero(in, in);
+  auto lower = g.selfadjointView<Eigen::Lower>();
+  const Index step = blockStep(in);
   if (left == 1) {
-    g.selfadjointView<Eigen::Lower>().rankUpdate(ConstMap(x.data(), in, right));
+    const ConstMap xn(x.data(), in, right);
+    for (Index c = 0; c < right; c += step) lower.rankUpdate(xn.middleCols(c, std::min(step, right - c)));
   } else {
-    for (Index r = 0; r < right; ++r)
-      g.selfadjointView<Eigen::Lower>().rankUpdate(ConstMap(x.data() + r * left * in, left, in).transpose());
+    for (Index r = 0; r < right; ++r) {
+      const ConstMap slice(x.data() + r * left * in, left, in);  // its rows are columns of X_(n)
+      for (Index l = 0; l < left; l += step)
+        lower.rankUpdate(slice.middleRows(l, std::min(step, left - l)).transpose());
+    }
   }
   g.triangularView<Eigen::StrictlyUpper>() = g.transpose();
   return g;

@@ -86,7 +86,13 @@ Tensor modeProductTransposed(const Tensor& x, int mode, const Eigen::MatrixXd& m
 // (fresh large buffers cost page faults comparable to the arithmetic). &out == &x is asserted.
 void modeProductInto(const Tensor& x, int mode, const Eigen::MatrixXd& m, bool transposeM, Tensor& out);
 
-// Gram matrix of the mode-n unfolding, X_(n) * X_(n)^T (I_n x I_n), accumulated over storage slices.
+// x <- X x_n M (transposeM false) or X x_n M^T (true) for a square M (I_n x I_n, asserted), in place: blocks
+// of a few 10 KB of the unfolding are multiplied into `scratch` and copied back, so no tensor-sized workspace
+// is touched (the lossless ST-HOSVD: every factor square). `scratch` is resized as needed and reused.
+void modeProductInPlace(Tensor& x, int mode, const Eigen::MatrixXd& m, bool transposeM, Eigen::VectorXd& scratch);
+
+// Gram matrix of the mode-n unfolding, X_(n) * X_(n)^T (I_n x I_n), accumulated over storage slices in
+// blocks of a few 10 KB (Eigen then packs them on the stack, not in fresh heap pages on every call).
 Eigen::MatrixXd gram(const Tensor& x, int mode);
 
 // The leading sub-block x(0..r0-1, 0..r1-1, ...): ranks[n] <= dims[n] (asserted).

@@ -106,7 +106,7 @@ TEST_F(MorphDecompositionTest, HooiModelIsSavedAndSynthesisesAsBefore) {
   // The plain truncation at the same ranks, for comparison.
   ASSERT_TRUE(model->setRanks(ranks).ok());
   const size_t stored = model->storedNumbers();
-  const double hosvdError = projectedRelativeError(model->data().truncated);
+  const double hosvdError = projectedRelativeError(model->data().truncated());
   DecompositionOptions o;
   o.method = DecompositionMethod::kHooi;
   HooiReport rep;
@@ -114,7 +114,7 @@ TEST_F(MorphDecompositionTest, HooiModelIsSavedAndSynthesisesAsBefore) {
   EXPECT_GE(rep.iterations, 1);
   EXPECT_EQ(model->fullRanks(), ranks);
   EXPECT_EQ(model->storedNumbers(), stored);  // equal stored size
-  EXPECT_LE(projectedRelativeError(model->data().truncated), hosvdError + test::kProjectedError);
+  EXPECT_LE(projectedRelativeError(model->data().truncated()), hosvdError + test::kProjectedError);
   EXPECT_EQ(model->data().decomposition, "hooi");
   const ModelErrors e = model->errors();
   EXPECT_GT(e.meanDegrees, 0.0);

@@ -102,6 +102,32 @@ TEST(Tensor, GramEqualsUnfoldingProduct) {
   }
 }
 
+// Dims large enough for several blocks (and a partial last one) in every mode of the blocked routines.
+TEST(Tensor, InPlaceProductMatchesModeProduct) {
+  const Tensor t = test::randomTensor({70, 9, 3, 40}, 13);
+  std::mt19937_64 rng(5);
+  Eigen::VectorXd scratch;
+  for (int mode = 0; mode < t.order(); ++mode)
+    for (bool transposeM : {false, true}) {
+      const MatrixXd m = test::randomMatrix(t.dim(mode), t.dim(mode), rng);
+      Tensor y = t;
+      modeProductInPlace(y, mode, m, transposeM, scratch);
+      const Tensor expected = transposeM ? modeProductTransposed(t, mode, m) : modeProduct(t, mode, m);
+      ASSERT_EQ(y.dims(), t.dims());
+      EXPECT_LT(relativeError(expected, y), test::kTensorProduct) << "mode " << mode << " transposed " << transposeM;
+    }
+}
+
+TEST(Tensor, BlockedGramEqualsUnfoldingProduct) {
+  const Tensor t = test::randomTensor({70, 9, 3, 40}, 17);
+  for (int mode = 0; mode < t.order(); ++mode) {
+    const MatrixXd u = unfold(t, mode);
+    const MatrixXd g = gram(t, mode);
+    EXPECT_LT((g - u * u.transpose()).norm(), test::kTensorProduct * g.norm()) << "mode " << mode;
+    EXPECT_EQ(g, g.transpose());
+  }
+}
+
 TEST(Tensor, LeadingBlockAndNorms) {
   const Tensor t = test::randomTensor({4, 3, 5}, 9);
   const Tensor b = leadingBlock(t, {2, 3, 1});
