@@ -65,17 +65,40 @@ Eigen::Vector3d unitOrZero(const Eigen::Vector3d& v) {
 }
 }  // namespace
 
+namespace {
+// w <- w * R_axis(radians): the product with an axis rotation changes two columns (see channelRotation).
+void rotateColumns(Eigen::Matrix3d& w, int axis, double radians) {
+  const int p = (axis + 1) % 3, q = (axis + 2) % 3;
+  double sn, cs;
+  sinCos(radians, sn, cs);
+  const Eigen::Vector3d cp = w.col(p), cq = w.col(q);
+  w.col(p) = cs * cp + sn * cq;
+  w.col(q) = cs * cq - sn * cp;
+}
+}  // namespace
+
+// World rotation parent * rest * C * M * C^-1 evaluated as ((parent * rest * C) * M) * C^T with M applied as
+// axis rotations on the columns: two 3x3 products a joint, no matrix built for M (it is channelRotation).
 void computePose(const Skeleton& skeleton, const double* frame, Pose& pose) {
   const size_t n = skeleton.joints.size();
   pose.rotation.resize(n);
   pose.origin.resize(n);
   pose.tip.resize(n);
+  const bool firstInnermost = skeleton.convention == EulerConvention::kFirstInnermost;
   for (size_t i = 0; i < n; ++i) {
     const Joint& j = skeleton.joints[i];
-    const int ji = static_cast<int>(i);
-    Eigen::Vector3d local = j.offset + j.axis * channelTranslation(skeleton, ji, frame);
+    const double* v = frame + j.firstDof;
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    double l = 0.0;
+    for (size_t k = 0; k < j.channels.size(); ++k) {
+      const Channel c = j.channels[k];
+      if (isTranslation(c)) t[channelAxis(c)] = v[k];
+      else if (c == Channel::kL) l = v[k];
+    }
+    Eigen::Vector3d local = j.offset + j.axis * t;
+    Eigen::Matrix3d w;
     if (j.parent < 0) {
-      pose.rotation[i] = localRotation(skeleton, ji, frame);
+      w = j.rest * j.axis;
       pose.origin[i] = local;
     } else {
       const size_t p = static_cast<size_t>(j.parent);
@@ -83,10 +106,16 @@ void computePose(const Skeleton& skeleton, const double* frame, Pose& pose) {
       // A parent's `l` dof lengthens its segment and moves the children that sit at its tip.
       const double pl = channelLength(skeleton, j.parent, frame);
       if (pl != 0.0) local += unitOrZero(pj.tip) * pl;
-      pose.rotation[i] = pose.rotation[p] * localRotation(skeleton, ji, frame);
+      w = pose.rotation[p] * j.rest * j.axis;
       pose.origin[i] = pose.origin[p] + pose.rotation[p] * local;
     }
-    const double l = channelLength(skeleton, ji, frame);
+    // M = R_last ... R_first (first channel innermost, ASF) or R_first ... R_last (BVH).
+    const size_t nc = j.channels.size();
+    for (size_t s = 0; s < nc; ++s) {
+      const size_t k = firstInnermost ? nc - 1 - s : s;
+      if (isRotation(j.channels[k])) rotateColumns(w, channelAxis(j.channels[k]), v[k]);
+    }
+    pose.rotation[i].noalias() = w * j.axis.transpose();
     pose.tip[i] = pose.origin[i] + pose.rotation[i] * (l != 0.0 ? Eigen::Vector3d(j.tip + unitOrZero(j.tip) * l) : j.tip);
   }
 }
