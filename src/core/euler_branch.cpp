@@ -13,6 +13,11 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kSecondCannotWin = 2.4;  // < (pi/2)^2
+
+// unwrapNear(x, ref) without its library call when x is already within 3 radians of ref (the multiple of
+// 2 pi it would add is then 0: the same value, bit for bit).
+double nearest(double x, double ref) { return std::abs(ref - x) < 3.0 ? x : unwrapNear(x, ref); }
 
 // As rotations.cpp: each angle next to the previous frame's (or wrapped to (-pi, pi]); the squared distance.
 double settle(const RotationLayout& l, double* angles, const double* previous) {
@@ -20,7 +25,7 @@ double settle(const RotationLayout& l, double* angles, const double* previous) {
   for (int s = 0; s < l.count; ++s) {
     const double ref = previous ? previous[l.column[static_cast<size_t>(s)]] : 0.0;
     if (previous) {
-      angles[s] = unwrapNear(angles[s], ref);
+      angles[s] = nearest(angles[s], ref);
     } else {
       angles[s] = std::remainder(angles[s], kTwoPi);
       if (angles[s] <= -kPi) angles[s] += kTwoPi;
@@ -51,7 +56,9 @@ Status rebranchMotion(const Skeleton& skeleton, Motion& motion, const double* se
       for (int s = 0; s < l.count; ++s) first[s] = row[l.column[static_cast<size_t>(s)]];
       const double d1 = settle(l, first, previous);
       const double* best = first;
-      if (l.count == 3) {
+      // The other solution moves the outer and inner angles by pi: each then differs from the previous frame
+      // by at least pi - |its difference before|, so it cannot be nearer when d1 < (pi/2)^2.
+      if (l.count == 3 && !(previous && d1 < kSecondCannotWin)) {
         second[0] = first[0] + kPi;
         second[1] = l.axis[0] == l.axis[2] ? -first[1] : kPi - first[1];
         second[2] = first[2] + kPi;
