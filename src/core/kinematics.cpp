@@ -1,6 +1,7 @@
 #include "core/kinematics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/rotations.h"
@@ -66,6 +67,7 @@ Eigen::Vector3d unitOrZero(const Eigen::Vector3d& v) {
 }  // namespace
 
 namespace {
+
 // w <- w * R_axis(radians): the product with an axis rotation changes two columns (see channelRotation).
 void rotateColumns(Eigen::Matrix3d& w, int axis, double radians) {
   const int p = (axis + 1) % 3, q = (axis + 2) % 3;
@@ -75,54 +77,125 @@ void rotateColumns(Eigen::Matrix3d& w, int axis, double radians) {
   w.col(p) = cs * cp + sn * cq;
   w.col(q) = cs * cq - sn * cp;
 }
-}  // namespace
 
-// World rotation parent * rest * C * M * C^-1 evaluated as ((parent * rest * C) * M) * C^T with M applied as
-// axis rotations on the columns: two 3x3 products a joint, no matrix built for M (it is channelRotation).
-void computePose(const Skeleton& skeleton, const double* frame, Pose& pose) {
-  const size_t n = skeleton.joints.size();
+// What a joint's pose needs besides the frame: rest * C, and the columns of its channels.
+constexpr int kPlannedRotations = 6;  // more rotation channels on one joint (a strange file): read from the joint
+
+struct JointPlan {
+  Eigen::Matrix3d restAxis;
+  int rotations = 0;                                    // -1: more than kPlannedRotations
+  std::array<int, kPlannedRotations> rotationAxis{}, rotationColumn{};  // in the order they multiply (poseJoint)
+  std::array<int, 3> translationColumn{-1, -1, -1};    // per axis x, y, z (the last such channel), or -1
+  int lengthColumn = -1;                                // the first `l` channel, or -1
+};
+
+JointPlan planJoint(const Skeleton& skeleton, const Joint& j) {
+  JointPlan plan;
+  plan.restAxis.noalias() = j.rest * j.axis;
+  const int nc = static_cast<int>(j.channels.size());
+  for (int k = 0; k < nc; ++k) {
+    const Channel c = j.channels[static_cast<size_t>(k)];
+    if (isTranslation(c)) plan.translationColumn[static_cast<size_t>(channelAxis(c))] = j.firstDof + k;
+    else if (c == Channel::kL && plan.lengthColumn < 0) plan.lengthColumn = j.firstDof + k;
+  }
+  // M = R_last ... R_first (first channel innermost, ASF) or R_first ... R_last (BVH), applied left to right.
+  const bool firstInnermost = skeleton.convention == EulerConvention::kFirstInnermost;
+  for (int s = 0; s < nc; ++s) {
+    const int k = firstInnermost ? nc - 1 - s : s;
+    const Channel c = j.channels[static_cast<size_t>(k)];
+    if (!isRotation(c) || plan.rotations < 0) continue;
+    if (plan.rotations == kPlannedRotations) {
+      plan.rotations = -1;
+      continue;
+    }
+    plan.rotationAxis[static_cast<size_t>(plan.rotations)] = channelAxis(c);
+    plan.rotationColumn[static_cast<size_t>(plan.rotations)] = j.firstDof + k;
+    ++plan.rotations;
+  }
+  return plan;
+}
+
+double valueAt(const double* frame, int column) { return column >= 0 ? frame[column] : 0.0; }
+
+// Joint i of a pose whose parents are done; `parentLength` is the parent's `l` value (0 without). The world
+// rotation parent * rest * C * M * C^-1 is evaluated as ((parent * (rest * C)) * M) * C^T with M applied as
+// axis rotations on the columns: no matrix is built for M (it is channelRotation).
+void poseJoint(const Skeleton& skeleton, size_t i, const JointPlan& plan, const double* frame, double parentLength,
+               Pose& pose) {
+  const Joint& j = skeleton.joints[i];
+  const Eigen::Vector3d t(valueAt(frame, plan.translationColumn[0]), valueAt(frame, plan.translationColumn[1]),
+                          valueAt(frame, plan.translationColumn[2]));
+  const double l = valueAt(frame, plan.lengthColumn);
+  Eigen::Vector3d local = j.offset + j.axis * t;
+  Eigen::Matrix3d w;
+  if (j.parent < 0) {
+    w = plan.restAxis;
+    pose.origin[i] = local;
+  } else {
+    const size_t p = static_cast<size_t>(j.parent);
+    // A parent's `l` dof lengthens its segment and moves the children that sit at its tip.
+    if (parentLength != 0.0) local += unitOrZero(skeleton.joints[p].tip) * parentLength;
+    w.noalias() = pose.rotation[p] * plan.restAxis;
+    pose.origin[i] = pose.origin[p] + pose.rotation[p] * local;
+  }
+  for (int r = 0; r < plan.rotations; ++r)
+    rotateColumns(w, plan.rotationAxis[static_cast<size_t>(r)], frame[plan.rotationColumn[static_cast<size_t>(r)]]);
+  if (plan.rotations < 0) {
+    const int nc = static_cast<int>(j.channels.size());
+    const bool firstInnermost = skeleton.convention == EulerConvention::kFirstInnermost;
+    for (int s = 0; s < nc; ++s) {
+      const int k = firstInnermost ? nc - 1 - s : s;
+      const Channel c = j.channels[static_cast<size_t>(k)];
+      if (isRotation(c)) rotateColumns(w, channelAxis(c), frame[j.firstDof + k]);
+    }
+  }
+  pose.rotation[i].noalias() = w * j.axis.transpose();
+  pose.tip[i] = pose.origin[i] + pose.rotation[i] * (l != 0.0 ? Eigen::Vector3d(j.tip + unitOrZero(j.tip) * l) : j.tip);
+}
+
+void resizePose(size_t n, Pose& pose) {
   pose.rotation.resize(n);
   pose.origin.resize(n);
   pose.tip.resize(n);
-  const bool firstInnermost = skeleton.convention == EulerConvention::kFirstInnermost;
+}
+
+// Plans of every joint, made once for all frames of a clip: the same arithmetic as computePose, bit for bit.
+class PosePlan {
+ public:
+  explicit PosePlan(const Skeleton& skeleton) : skeleton_(skeleton) {
+    for (const Joint& j : skeleton.joints) plans_.push_back(planJoint(skeleton, j));
+  }
+  void compute(const double* frame, Pose& pose) const {
+    const size_t n = plans_.size();
+    resizePose(n, pose);
+    for (size_t i = 0; i < n; ++i) {
+      const int parent = skeleton_.joints[i].parent;
+      const double pl = parent < 0 ? 0.0 : valueAt(frame, plans_[static_cast<size_t>(parent)].lengthColumn);
+      poseJoint(skeleton_, i, plans_[i], frame, pl, pose);
+    }
+  }
+
+ private:
+  const Skeleton& skeleton_;
+  std::vector<JointPlan> plans_;
+};
+
+}  // namespace
+
+void computePose(const Skeleton& skeleton, const double* frame, Pose& pose) {
+  const size_t n = skeleton.joints.size();
+  resizePose(n, pose);
   for (size_t i = 0; i < n; ++i) {
-    const Joint& j = skeleton.joints[i];
-    const double* v = frame + j.firstDof;
-    Eigen::Vector3d t = Eigen::Vector3d::Zero();
-    double l = 0.0;
-    for (size_t k = 0; k < j.channels.size(); ++k) {
-      const Channel c = j.channels[k];
-      if (isTranslation(c)) t[channelAxis(c)] = v[k];
-      else if (c == Channel::kL) l = v[k];
-    }
-    Eigen::Vector3d local = j.offset + j.axis * t;
-    Eigen::Matrix3d w;
-    if (j.parent < 0) {
-      w = j.rest * j.axis;
-      pose.origin[i] = local;
-    } else {
-      const size_t p = static_cast<size_t>(j.parent);
-      const Joint& pj = skeleton.joints[p];
-      // A parent's `l` dof lengthens its segment and moves the children that sit at its tip.
-      const double pl = channelLength(skeleton, j.parent, frame);
-      if (pl != 0.0) local += unitOrZero(pj.tip) * pl;
-      w = pose.rotation[p] * j.rest * j.axis;
-      pose.origin[i] = pose.origin[p] + pose.rotation[p] * local;
-    }
-    // M = R_last ... R_first (first channel innermost, ASF) or R_first ... R_last (BVH).
-    const size_t nc = j.channels.size();
-    for (size_t s = 0; s < nc; ++s) {
-      const size_t k = firstInnermost ? nc - 1 - s : s;
-      if (isRotation(j.channels[k])) rotateColumns(w, channelAxis(j.channels[k]), v[k]);
-    }
-    pose.rotation[i].noalias() = w * j.axis.transpose();
-    pose.tip[i] = pose.origin[i] + pose.rotation[i] * (l != 0.0 ? Eigen::Vector3d(j.tip + unitOrZero(j.tip) * l) : j.tip);
+    const int parent = skeleton.joints[i].parent;
+    poseJoint(skeleton, i, planJoint(skeleton, skeleton.joints[i]), frame,
+              parent < 0 ? 0.0 : channelLength(skeleton, parent, frame), pose);
   }
 }
 
 std::vector<Pose> poseTrack(const Skeleton& skeleton, const Motion& motion) {
+  const PosePlan plan(skeleton);
   std::vector<Pose> poses(static_cast<size_t>(motion.frameCount()));
-  for (int f = 0; f < motion.frameCount(); ++f) computePose(skeleton, motion.values.row(f).data(), poses[static_cast<size_t>(f)]);
+  for (int f = 0; f < motion.frameCount(); ++f) plan.compute(motion.values.row(f).data(), poses[static_cast<size_t>(f)]);
   return poses;
 }
 
@@ -137,9 +210,10 @@ template <class Pick>
 Eigen::MatrixXd collect(const Skeleton& skeleton, const Motion& motion, Pick pick) {
   const int n = skeleton.jointCount();
   Eigen::MatrixXd out(motion.frameCount(), 3 * n);
+  const PosePlan plan(skeleton);
   Pose pose;
   for (int f = 0; f < motion.frameCount(); ++f) {
-    computePose(skeleton, motion.values.row(f).data(), pose);
+    plan.compute(motion.values.row(f).data(), pose);
     for (int j = 0; j < n; ++j) out.block<1, 3>(f, 3 * j) = pick(pose, j).transpose();
   }
   return out;

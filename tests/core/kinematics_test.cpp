@@ -108,5 +108,38 @@ TEST(Kinematics, AllFramesMatchSingleFrame) {
   EXPECT_NEAR(o(2, 4), -std::cos(60 * kDeg), test::kExact);
 }
 
+// The world rotations are the chain of localRotation (rest * C * M * C^-1), whatever the channels: a tilted
+// axis frame, an `l` dof, both Euler conventions and a joint with more rotation channels than usual.
+TEST(Kinematics, PoseIsTheChainOfLocalRotations) {
+  for (EulerConvention convention : {EulerConvention::kFirstInnermost, EulerConvention::kFirstOutermost}) {
+    Skeleton s = twoBone();
+    s.convention = convention;
+    s.joints[1].axis = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    s.joints[1].rest = Eigen::AngleAxisd(-0.3, Eigen::Vector3d(0, 1, 1).normalized()).toRotationMatrix();
+    s.joints[1].channels = {Channel::kRz, Channel::kL};
+    s.joints[2].channels = {Channel::kRx, Channel::kRy, Channel::kRz, Channel::kRx, Channel::kRy, Channel::kRz,
+                            Channel::kRx, Channel::kTy};
+    s.assignDofIndices();
+    Motion m;
+    m.values = RowMatrix::Zero(4, s.dofCount());
+    for (int f = 0; f < 4; ++f)
+      for (int c = 0; c < s.dofCount(); ++c) m.values(f, c) = 0.1 * (f + 1) + 0.37 * c;
+    const std::vector<Pose> track = poseTrack(s, m);
+    for (int f = 0; f < 4; ++f) {
+      const double* row = m.values.row(f).data();
+      const Pose p = computePose(s, row);
+      Eigen::Matrix3d world = Eigen::Matrix3d::Identity();
+      for (int j = 0; j < s.jointCount(); ++j) {
+        world = world * localRotation(s, j, row);
+        EXPECT_LT((p.rotation[static_cast<size_t>(j)] - world).norm(), test::kExact) << "joint " << j;
+        // poseTrack is computePose frame by frame, bit for bit.
+        EXPECT_EQ(track[static_cast<size_t>(f)].rotation[static_cast<size_t>(j)], p.rotation[static_cast<size_t>(j)]);
+        EXPECT_EQ(track[static_cast<size_t>(f)].origin[static_cast<size_t>(j)], p.origin[static_cast<size_t>(j)]);
+        EXPECT_EQ(track[static_cast<size_t>(f)].tip[static_cast<size_t>(j)], p.tip[static_cast<size_t>(j)]);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mm
