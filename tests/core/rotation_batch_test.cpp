@@ -9,10 +9,13 @@
 #include <random>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/clip_io.h"
 #include "core/quat_motion.h"
 #include "core/rotation_batch.h"
+#include "core/rotation_blocks.h"
 #include "core/rotation_kernels.h"
 #include "support/test_data.h"
 
@@ -167,6 +170,65 @@ TEST(RotationBatch, QuaternionsToEulerEqualsOneFrameAtATime) {
       for (int f = 0; f < n; ++f)
         for (int k = 0; k < l.count; ++k)
           ASSERT_EQ(batch(f, l.column[static_cast<size_t>(k)]), single(f, l.column[static_cast<size_t>(k)])) << rel << " joint " << r << " frame " << f;
+    }
+  }
+}
+
+// The AVX2 and AVX-512 lane loops (where this CPU has them) give the bits of the SSE2 ones, every block of frames.
+TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
+  MM_REQUIRE_DATA();
+  std::vector<std::pair<std::string, detail::WideBlocks>> widths;
+  detail::WideBlocks w{};
+#if defined(__x86_64__)
+  if (__builtin_cpu_supports("avx2") && detail::avx2Blocks(w)) widths.emplace_back("AVX2", w);
+  if (__builtin_cpu_supports("avx512f") && detail::avx512Blocks(w)) widths.emplace_back("AVX-512", w);
+#endif
+  if (widths.empty()) GTEST_SKIP() << "this CPU (or build) has neither AVX2 nor AVX-512";
+  const detail::WideBlocks sse2{&detail::eulerBlocks<detail::Lanes>, &detail::displacementBlocks<detail::Lanes>,
+                                &detail::applyBlocks<detail::Lanes>, &detail::candidateBlocks<detail::Lanes>};
+  const Clip c = load(kClips[0]);
+  auto layout = quatLayout(c.skeleton, c.motion);
+  ASSERT_TRUE(layout.ok());
+  const int n = 8 * (c.motion.frameCount() / 8);  // whole blocks at every width
+  for (const auto& [name, wide] : widths) {
+    for (int r = 0; r < layout->rotationCount(); ++r) {
+      const RotationLayout& l = layout->rotations[static_cast<size_t>(r)];
+      QuatSeries a, b;
+      a.resize(n);
+      b.resize(n);
+      double* const outA[4] = {a.c(0), a.c(1), a.c(2), a.c(3)};
+      double* const outB[4] = {b.c(0), b.c(1), b.c(2), b.c(3)};
+      ASSERT_EQ(sse2.euler(l, c.motion.values.data(), c.motion.values.cols(), n, outA), n);
+      ASSERT_EQ(wide.euler(l, c.motion.values.data(), c.motion.values.cols(), n, outB), n) << name;
+      ASSERT_EQ(a.values, b.values) << name << " euler, joint " << r;
+      VectorSeries oa, ob;
+      for (size_t i = 0; i < 3; ++i) oa[i].assign(static_cast<size_t>(n), 0.0), ob[i].assign(static_cast<size_t>(n), 0.0);
+      const int count = n - 8;
+      EXPECT_EQ(sse2.displacements(a, oa, count), count);
+      EXPECT_EQ(wide.displacements(a, ob, count), count) << name;
+      EXPECT_EQ(oa, ob) << name << " displacements, joint " << r;
+      std::vector<int> frames;
+      VectorSeries v;
+      for (int i = 0; i < count; ++i) {
+        frames.push_back((i * 5) % n);
+        for (size_t k = 0; k < 3; ++k) v[k].push_back((i % 3 == 0 ? 4.0 : 0.1) * std::cos(0.3 * i + static_cast<double>(k)));
+      }
+      QuatSeries pa, pb;
+      pa.resize(count);
+      pb.resize(count);
+      EXPECT_EQ(sse2.apply(a, frames, v, pa), count);
+      EXPECT_EQ(wide.apply(a, frames, v, pb), count) << name;
+      EXPECT_EQ(pa.values, pb.values) << name << " apply, joint " << r;
+      std::vector<double> ca(6 * static_cast<size_t>(n)), cb(ca.size());
+      std::vector<unsigned char> ha(static_cast<size_t>(n)), hb(ha.size());
+      EXPECT_EQ(sse2.candidates(l, a, ca.data(), ha.data()), n);
+      EXPECT_EQ(wide.candidates(l, a, cb.data(), hb.data()), n) << name;
+      EXPECT_EQ(ha, hb) << name << " held, joint " << r;
+      for (size_t i = 0; i < ca.size(); ++i) {
+        if (ha[i % static_cast<size_t>(n)] && (l.count == 3 || i < 2 * static_cast<size_t>(n))) {
+          ASSERT_EQ(ca[i], cb[i]) << name << " candidates, joint " << r << " entry " << i;
+        }
+      }
     }
   }
 }
