@@ -119,14 +119,13 @@ ModelErrors clipErrors(const MorphModelData& d, int cell, const Eigen::MatrixXd&
       ++degCount;
     }
   e.meanDegrees = degCount ? degSum / static_cast<double>(degCount) : 0.0;
-  Pose a, b;
+  // Segment ends of every frame, each clip's joints planned once (jointTips: the same values as computePose).
+  const Eigen::MatrixXd a = jointTips(sk, orig), b = jointTips(sk, rec);
   double cmSum = 0.0;
   size_t cmCount = 0;
-  for (Eigen::Index f = 0; f < orig.values.rows(); ++f) {
-    computePose(sk, orig.values.row(f).data(), a);
-    computePose(sk, rec.values.row(f).data(), b);
-    for (size_t j = 0; j < a.tip.size(); ++j) {
-      const double dist = (a.tip[j] - b.tip[j]).norm() * kCentimetresPerMetre;
+  for (Eigen::Index f = 0; f < a.rows(); ++f) {
+    for (Eigen::Index j = 0; j + 2 < a.cols(); j += 3) {
+      const double dist = (a.block<1, 3>(f, j) - b.block<1, 3>(f, j)).norm() * kCentimetresPerMetre;
       cmSum += dist;
       e.maxCm = std::max(e.maxCm, dist);
       ++cmCount;
