@@ -1,17 +1,19 @@
 // filterLeeShinResampled: the Lee-Shin filter evaluated only at the source frames a resampling reads, then the
 // resampling (see lee_shin_filter.h). One core over a source of per-joint quaternion sequences, fed either by a
 // QuatMotion or straight from a Motion's channel values.
+#include <algorithm>
 #include <string>
 
 #include "core/lee_shin_filter.h"
 #include "core/resample.h"
+#include "core/rotation_batch.h"
 #include "core/rotations.h"
 
 namespace mm {
 
 namespace {
 
-// `quatsOf(r, q)` fills q (n entries) with joint r's quaternions, hemispheres aligned over time; `channel(f, c)`
+// `quatsOf(r, q)` fills q (n frames) with joint r's quaternions, hemispheres aligned over time; `channel(f, c)`
 // is non-rotation channel c at frame f. Mask of at least 2 taps, n >= 2, one iteration.
 template <class Quats, class Channel>
 QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn, const std::vector<double>& mask,
@@ -34,23 +36,33 @@ QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn
   filtered.layout = layout;
   filtered.fps = fpsIn;
   filtered.values.resize(static_cast<Eigen::Index>(frames.size()), layout.width());
-  std::vector<Eigen::Quaterniond> q(static_cast<size_t>(n));
-  std::vector<Eigen::Vector3d> omega(static_cast<size_t>(count));
+  // tap[t][row]: the displacement that tap t of the mask reads for output row `row` (reflected at the ends),
+  // the same for every joint.
+  const size_t rows = frames.size();
+  std::vector<std::vector<int>> tap(static_cast<size_t>(2 * k), std::vector<int>(rows));
+  for (size_t row = 0; row < rows; ++row)
+    for (int j = -k; j < k; ++j)
+      tap[static_cast<size_t>(j + k)][row] = detail::reflectDisplacement(frames[row] + j, count);
+  QuatSeries q, smoothed;
+  VectorSeries omega, sum;
+  for (std::vector<double>& v : sum) v.resize(rows);
   for (int r = 0; r < layout.rotationCount(); ++r) {
     quatsOf(r, q);
-    for (int f = 0; f < count; ++f)
-      omega[static_cast<size_t>(f)] = logMap(q[static_cast<size_t>(f)].conjugate() * q[static_cast<size_t>(f + 1)]);
-    for (size_t row = 0; row < frames.size(); ++row) {
-      const int f = frames[row];
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      if (f >= k && f + k <= count) {  // interior: no reflection
-        for (int j = -k; j < k; ++j) sum += b[static_cast<size_t>(j + k)] * omega[static_cast<size_t>(f + j)];
-      } else {
-        for (int j = -k; j < k; ++j)
-          sum += b[static_cast<size_t>(j + k)] * omega[static_cast<size_t>(detail::reflectDisplacement(f + j, count))];
+    displacementLogs(q, omega);
+    // sum[row] = b[0] omega[tap 0] + b[1] omega[tap 1] + ..., added in that order; rows side by side, so that
+    // the additions of different rows overlap.
+    for (size_t i = 0; i < 3; ++i) {
+      const double* o = omega[i].data();
+      double* out = sum[i].data();
+      std::fill(out, out + rows, 0.0);
+      for (size_t t = 0; t < tap.size(); ++t) {
+        const double bt = b[t];
+        const int* at = tap[t].data();
+        for (size_t row = 0; row < rows; ++row) out[row] += bt * o[at[row]];
       }
-      filtered.setQuat(static_cast<int>(row), r, (q[static_cast<size_t>(f)] * expMap(sum)).normalized());
     }
+    applyDisplacements(q, frames, sum, smoothed);
+    for (size_t row = 0; row < frames.size(); ++row) filtered.setQuat(static_cast<int>(row), r, smoothed.at(static_cast<int>(row)));
   }
   std::vector<double> diff(static_cast<size_t>(count));
   for (int c = 0; c < layout.channelCount(); ++c) {
@@ -101,8 +113,9 @@ Result<QuatMotion> filterLeeShinResampled(QuatMotion clip, const LeeShinOptions&
   alignHemispheres(clip);
   QuatMotion out = filterAtResampledFrames(
       clip.layout, clip.frameCount(), clip.fps, *mask, fps,
-      [&](int r, std::vector<Eigen::Quaterniond>& q) {
-        for (int f = 0; f < clip.frameCount(); ++f) q[static_cast<size_t>(f)] = clip.quat(f, r);
+      [&](int r, QuatSeries& q) {
+        q.resize(clip.frameCount());
+        for (int f = 0; f < clip.frameCount(); ++f) q.set(f, clip.quat(f, r));
       },
       [&](int f, int c) { return clip.values(f, c); });
   out.name = clip.name;
@@ -125,16 +138,11 @@ Result<QuatMotion> filterLeeShinResampled(const Skeleton& skeleton, const Motion
   header.name = motion.name;
   if (Status st = checkResampleRates(header, fps); !st) return st.error();
   const QuatLayout& l = *layout;
+  std::vector<QuatSeries> all;  // every joint's quaternions, made in one pass over the rows
+  eulerToQuaternions(l.rotations, motion.values.data(), motion.values.cols(), motion.frameCount(), all);
   QuatMotion out = filterAtResampledFrames(
       l, motion.frameCount(), motion.fps, *mask, fps,
-      [&](int r, std::vector<Eigen::Quaterniond>& q) {  // as toQuatMotion makes them
-        const RotationLayout& rl = l.rotations[static_cast<size_t>(r)];
-        for (int f = 0; f < motion.frameCount(); ++f) {
-          Eigen::Quaterniond qr = eulerToQuaternion(rl, motion.values.row(f).data());
-          if (f > 0 && qr.dot(q[static_cast<size_t>(f - 1)]) < 0.0) qr.coeffs() = -qr.coeffs();
-          q[static_cast<size_t>(f)] = qr;
-        }
-      },
+      [&](int r, QuatSeries& q) { std::swap(q, all[static_cast<size_t>(r)]); },  // as toQuatMotion makes them
       [&](int f, int c) { return motion.values(f, l.channelColumns[static_cast<size_t>(c)]); });
   out.name = motion.name;
   return out;

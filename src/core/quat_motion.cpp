@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/rotation_batch.h"
+
 namespace mm {
 
 int QuatLayout::rotationIndex(int joint) const {
@@ -51,16 +53,12 @@ Result<QuatMotion> toQuatMotion(const Skeleton& skeleton, const Motion& motion) 
   const int frames = motion.frameCount();
   q.values.resize(frames, q.layout.width());
   const int nc = q.layout.channelCount();
-  for (int f = 0; f < frames; ++f) {
-    const double* row = motion.values.row(f).data();
-    double* out = q.values.row(f).data();
-    for (int c = 0; c < nc; ++c) out[c] = row[q.layout.channelColumns[static_cast<size_t>(c)]];
-    for (int r = 0; r < q.layout.rotationCount(); ++r) {
-      Eigen::Quaterniond qr = eulerToQuaternion(q.layout.rotations[static_cast<size_t>(r)], row);
-      if (f > 0 && qr.dot(q.quat(f - 1, r)) < 0.0) qr.coeffs() = -qr.coeffs();
-      q.setQuat(f, r, qr);
-    }
-  }
+  for (int f = 0; f < frames; ++f)
+    for (int c = 0; c < nc; ++c) q.values(f, c) = motion.values(f, q.layout.channelColumns[static_cast<size_t>(c)]);
+  std::vector<QuatSeries> series;
+  eulerToQuaternions(q.layout.rotations, motion.values.data(), motion.values.cols(), frames, series);
+  for (int r = 0; r < q.layout.rotationCount(); ++r)
+    for (int f = 0; f < frames; ++f) q.setQuat(f, r, series[static_cast<size_t>(r)].at(f));
   return q;
 }
 
@@ -71,14 +69,19 @@ Motion toMotion(const QuatMotion& q, const double* seed) {
   const int frames = q.frameCount();
   m.values = RowMatrix::Zero(frames, q.layout.motionWidth);
   const int nc = q.layout.channelCount();
-  for (int f = 0; f < frames; ++f) {
-    const double* in = q.values.row(f).data();
-    double* row = m.values.row(f).data();
-    const double* previous = f > 0 ? m.values.row(f - 1).data() : seed;
-    for (int c = 0; c < nc; ++c) row[q.layout.channelColumns[static_cast<size_t>(c)]] = in[c];
-    for (int r = 0; r < q.layout.rotationCount(); ++r)
-      quaternionToEuler(q.layout.rotations[static_cast<size_t>(r)], q.quat(f, r), previous, row);
+  for (int f = 0; f < frames; ++f)
+    for (int c = 0; c < nc; ++c) m.values(f, q.layout.channelColumns[static_cast<size_t>(c)]) = q.values(f, c);
+  std::vector<QuatSeries> series(static_cast<size_t>(q.layout.rotationCount()));
+  for (int r = 0; r < q.layout.rotationCount(); ++r) {
+    QuatSeries& s = series[static_cast<size_t>(r)];
+    s.resize(frames);
+    for (int f = 0; f < frames; ++f) {
+      const double* p = q.values.row(f).data() + q.layout.quatColumn(r);
+      for (int k = 0; k < 4; ++k) s.c(k)[f] = p[k];
+    }
   }
+  EulerScratch scratch;
+  quaternionsToEuler(q.layout.rotations, series, seed, m.values.data(), m.values.cols(), scratch);
   return m;
 }
 

@@ -1,5 +1,7 @@
 #include "core/rotations.h"
 
+#include "core/rotation_kernels.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -9,23 +11,37 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kGimbalLock = 1e-12;  // M e_k this close to e_i: a is free (any a then errs by <= this)
+
+// std::round (halves away from zero) without the library call or a data-dependent branch: the round-to-even of
+// the 1.5 * 2^52 sum, moved away from zero at exact halves, then given the sign of x (-0.0 for (-0.5, -0]).
+// Over T = double or detail::Lanes, for |x| < 2^51 (roundHalfAwayApplies).
+constexpr double kMagic = 6755399441055744.0;  // 1.5 * 2^52
+constexpr double kTwoTo51 = 2251799813685248.0;
+template <class T>
+T roundHalfAwayKernel(T x) {
+  const T t = (x + kMagic) - kMagic;
+  const T d = x - t;  // exact
+  const T up = detail::select((d == 0.5) & (x > 0.0), T{} + 1.0, T{});
+  const T down = detail::select((d == -0.5) & (x < 0.0), T{} + 1.0, T{});
+  const T r = t + (up - down);
+  return detail::flipSigns(detail::flipSigns(r, detail::signBits(r)), detail::signBits(x));  // |r| with x's sign
+}
+
+double roundHalfAway(double x) {
+  if (!(std::abs(x) < kTwoTo51)) return std::round(x);  // 2^51 and up, NaN: the sum would not do
+  return roundHalfAwayKernel<double>(x);
+}
 
 double wrapPi(double x) {
   x = std::remainder(x, kTwoPi);  // [-pi, pi]
   return x <= -kPi ? x + kTwoPi : x;
 }
 
-// e_a x e_b = crossSign(a, b) e_(3-a-b) for a != b.
-double crossSign(int a, int b) { return (b - a + 3) % 3 == 1 ? 1.0 : -1.0; }
+using detail::crossSign;
+using detail::Lanes;
+using detail::kGimbalLock;
 
-// v <- R_axis(-angle) v, given the angle's cosine and sine.
-void rotateBack(int axis, double c, double s, Eigen::Vector3d& v) {
-  const int p = (axis + 1) % 3, q = (axis + 2) % 3;
-  const double vp = v[p], vq = v[q];
-  v[p] = c * vp + s * vq;
-  v[q] = -s * vp + c * vq;
-}
+void rotateBack(int axis, double c, double s, Eigen::Vector3d& v) { detail::rotateBack<double>(axis, c, s, v.data()); }
 
 Eigen::Quaterniond axisQuaternion(int axis, double angle) {
   double s, c;
@@ -46,15 +62,60 @@ double settle(const RotationLayout& l, double* angles, const double* previous) {
   return d;
 }
 
-// M = R_i(a) R_j(b) R_k(c). a from (M e_k) . (R_i(a) e_j) = 0; then R_i(a)^T M e_k = R_j(b) e_k gives b and
-// R_j(b)^T R_i(a)^T M e_p = R_k(c) e_p (p the axis after k) gives c. The other solution is
-// (a + pi, pi - b, c + pi) when i != k and (a + pi, -b, c + pi) when i == k.
-void threeDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
+}  // namespace
+
+void detail::chooseNearest(const RotationLayout& l, double* first, double* second, const double* previous,
+                           double* out) {
+  if (previous) {  // both triples at once, (first[s], second[s]) side by side: settle's operations in each lane
+    constexpr double kInvTwoPi = 1.0 / kTwoPi;
+    Lanes d{}, moved[3];
+    bool usual = true;
+    for (int s = 0; s < 3; ++s) {
+      const double ref = previous[l.column[static_cast<size_t>(s)]];
+      const Lanes a = {first[s], second[s]};
+      const Lanes v = (ref - a) * kInvTwoPi;
+      usual &= all((v < kTwoTo51) & (v > -kTwoTo51));
+      moved[s] = a + kTwoPi * roundHalfAwayKernel<Lanes>(v);
+      const Lanes e = moved[s] - ref;
+      d = d + e * e;
+    }
+    if (usual) {
+      const int best = d[1] < d[0] ? 1 : 0;
+      for (int s = 0; s < 3; ++s) out[l.column[static_cast<size_t>(s)]] = moved[s][best];
+      return;
+    }
+  }
+  const double d1 = settle(l, first, previous);
+  const double d2 = settle(l, second, previous);
+  const double* best = d2 < d1 ? second : first;
+  for (int s = 0; s < 3; ++s) out[l.column[static_cast<size_t>(s)]] = best[s];
+}
+
+void detail::settleInto(const RotationLayout& l, double* angles, const double* previous, double* out) {
+  if (previous && l.count == 2) {  // both angles at once: settle's operations in each lane
+    constexpr double kInvTwoPi = 1.0 / kTwoPi;
+    const Lanes a = {angles[0], angles[1]}, ref = {previous[l.column[0]], previous[l.column[1]]};
+    const Lanes v = (ref - a) * kInvTwoPi;
+    if (all((v < kTwoTo51) & (v > -kTwoTo51))) {
+      const Lanes moved = a + kTwoPi * roundHalfAwayKernel<Lanes>(v);
+      out[l.column[0]] = moved[0], out[l.column[1]] = moved[1];
+      return;
+    }
+  }
+  settle(l, angles, previous);
+  for (int s = 0; s < l.count; ++s) out[l.column[static_cast<size_t>(s)]] = angles[s];
+}
+
+namespace {
+
+// threeDof where threeDofCandidates does not hold: a is free near gimbal lock (the previous frame's, or 0), or q
+// is not finite (then NaN out, as std::atan2 gives).
+void threeDofAtLock(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
   const Eigen::Matrix3d m = q.normalized().toRotationMatrix();
   const int i = l.axis[0], j = l.axis[1], k = l.axis[2];
   const Eigen::Vector3d v = m.col(k);
   const double y = -v[j], x = crossSign(i, j) * v[3 - i - j];
-  const double h = std::sqrt(x * x + y * y);  // components of a unit vector: no overflow, hypot's care not needed
+  const double h = std::sqrt(x * x + y * y);
   double a, ca, sa;
   if (h < kGimbalLock) {
     a = previous ? previous[l.column[0]] : 0.0;
@@ -73,24 +134,38 @@ void threeDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double
   const double c = std::atan2(e[pq], e[p]);
   double first[3] = {a, b, c};
   double second[3] = {a + kPi, i == k ? -b : kPi - b, c + kPi};
-  const double d1 = settle(l, first, previous);
-  const double d2 = settle(l, second, previous);
-  const double* best = d2 < d1 ? second : first;
-  for (int s = 0; s < 3; ++s) out[l.column[static_cast<size_t>(s)]] = best[s];
+  detail::chooseNearest(l, first, second, previous, out);
 }
 
-// Top singular pair of B = [[w, q_j], [q_i, s q_u]]: y the top eigenvector of B^T B (angle phi), x ~ B y.
-void twoDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
-  const int i = l.axis[0], j = l.axis[1], u = 3 - i - j;
-  const double s = crossSign(i, j);
-  const double b00 = q.w(), b01 = q.vec()[j], b10 = q.vec()[i], b11 = s * q.vec()[u];
-  const double p = b00 * b00 + b10 * b10, r = b00 * b01 + b10 * b11, t = b01 * b01 + b11 * b11;
-  const double phi = 0.5 * std::atan2(2.0 * r, p - t);
-  const double cp = std::cos(phi), sp = std::sin(phi);
-  double ang[3] = {2.0 * std::atan2(b10 * cp + b11 * sp, b00 * cp + b01 * sp), 2.0 * phi, 0.0};
-  settle(l, ang, previous);
-  out[l.column[0]] = ang[0];
-  out[l.column[1]] = ang[1];
+void threeDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
+  const double in[4] = {q.w(), q.x(), q.y(), q.z()};
+  double first[3], second[3];
+  if (detail::threeDofCandidates<double>(l, in, first, second)) detail::chooseNearest(l, first, second, previous, out);
+  else threeDofAtLock(l, q, previous, out);
+}
+
+// The library's angles where fewDofAngles does not hold (an atan2 of two zeros: the library's 0).
+void fewDofByLibrary(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
+  double ang[3] = {0.0, 0.0, 0.0};
+  if (l.count == 1) {
+    ang[0] = 2.0 * std::atan2(q.vec()[l.axis[0]], q.w());
+  } else {
+    const int i = l.axis[0], j = l.axis[1], u = 3 - i - j;
+    const double s = crossSign(i, j);
+    const double b00 = q.w(), b01 = q.vec()[j], b10 = q.vec()[i], b11 = s * q.vec()[u];
+    const double p = b00 * b00 + b10 * b10, r = b00 * b01 + b10 * b11, t = b01 * b01 + b11 * b11;
+    const double phi = 0.5 * std::atan2(2.0 * r, p - t);
+    const double cp = std::cos(phi), sp = std::sin(phi);
+    ang[0] = 2.0 * std::atan2(b10 * cp + b11 * sp, b00 * cp + b01 * sp), ang[1] = 2.0 * phi;
+  }
+  detail::settleInto(l, ang, previous, out);
+}
+
+void fewDof(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* out) {
+  const double in[4] = {q.w(), q.x(), q.y(), q.z()};
+  double ang[3] = {0.0, 0.0, 0.0};
+  if (detail::fewDofAngles<double>(l, in, ang)) detail::settleInto(l, ang, previous, out);
+  else fewDofByLibrary(l, q, previous, out);
 }
 
 }  // namespace
@@ -100,26 +175,7 @@ void sinCos(double x, double& s, double& c) {
     s = std::sin(x), c = std::cos(x);
     return;
   }
-  // x = k pi/2 + r, |r| <= pi/4, pi/2 split in a 33-bit head (k * head is exact) and a tail (fdlibm's pio2_1, _1t).
-  constexpr double kTwoOverPi = 0.63661977236758134308;
-  constexpr double kPio2Head = 1.57079632673412561417e+00;
-  constexpr double kPio2Tail = 6.07710050650619224932e-11;
-  const double k = std::nearbyint(x * kTwoOverPi);
-  const double r = (x - k * kPio2Head) - k * kPio2Tail;
-  const double r2 = r * r;
-  // Taylor series to r^17 (sin) and r^16 (cos): remainders below 1e-17 for |r| <= pi/4.
-  const double sr = r + r * r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
-                    r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000 +
-                    r2 * (1.0 / 355687428096000))))))));
-  const double cr = 1.0 + r2 * (-0.5 + r2 * (1.0 / 24 + r2 * (-1.0 / 720 + r2 * (1.0 / 40320 +
-                    r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 + r2 * (-1.0 / 87178291200 +
-                    r2 * (1.0 / 20922789888000))))))));
-  switch (static_cast<long long>(k) & 3) {
-    case 0: s = sr, c = cr; return;
-    case 1: s = cr, c = -sr; return;
-    case 2: s = -sr, c = -cr; return;
-    default: s = -cr, c = sr; return;
-  }
+  detail::sinCosKernel<double>(x, s, c);
 }
 
 Result<RotationLayout> rotationLayout(const Skeleton& skeleton, int joint) {
@@ -166,43 +222,31 @@ void quaternionToEuler(const RotationLayout& l, const Eigen::Quaterniond& q, con
                        double* frame) {
   switch (l.count) {
     case 3: threeDof(l, q, previous, frame); return;
-    case 2: twoDof(l, q, previous, frame); return;
-    case 1: {
-      double a[3] = {2.0 * std::atan2(q.vec()[l.axis[0]], q.w()), 0.0, 0.0};
-      settle(l, a, previous);
-      frame[l.column[0]] = a[0];
-      return;
-    }
+    case 2:
+    case 1: fewDof(l, q, previous, frame); return;
     default: return;
   }
 }
 
 Eigen::Vector3d logMap(const Eigen::Quaterniond& qIn) {
-  const Eigen::Quaterniond q = qIn.w() < 0.0 ? Eigen::Quaterniond(-qIn.coeffs()) : qIn;
-  const double s2 = q.vec().squaredNorm();
-  if (q.w() > 0.9 && s2 < 0.01 * q.w() * q.w()) {
-    // atan(x)/x = sum (-1)^n x^2n / (2n+1) for x = s/w < 0.1: 9 terms leave < 1e-19.
-    const double x2 = s2 / (q.w() * q.w());
-    double f = 1.0 / 17.0;
-    for (int n = 7; n >= 0; --n) f = 1.0 / (2 * n + 1) - x2 * f;
-    return q.vec() * (f / q.w());
+  const double in[4] = {qIn.w(), qIn.x(), qIn.y(), qIn.z()};
+  if (detail::logSeriesApplies<double>(in)) {
+    Eigen::Vector3d v;
+    detail::logSeriesKernel<double>(in, v.data());
+    return v;
   }
-  const double s = std::sqrt(s2);
+  const Eigen::Quaterniond q = qIn.w() < 0.0 ? Eigen::Quaterniond(-qIn.coeffs()) : qIn;
+  const double s = std::sqrt(q.vec().squaredNorm());
   return q.vec() * (std::atan2(s, q.w()) / s);
 }
 
 Eigen::Quaterniond expMap(const Eigen::Vector3d& v) {
-  const double t2 = v.squaredNorm();
-  if (t2 < 0.01) {
-    // |v| < 0.1: Taylor series of cos t and sin(t)/t to t^12 (remainder < 1e-21).
-    // (Products with the reciprocals rather than divisions: the same series to rounding, several times cheaper.)
-    const double c = 1 - t2 * (1.0 / 2) * (1 - t2 * (1.0 / 12) * (1 - t2 * (1.0 / 30) * (1 - t2 * (1.0 / 56) *
-                     (1 - t2 * (1.0 / 90) * (1 - t2 * (1.0 / 132))))));
-    const double sc = 1 - t2 * (1.0 / 6) * (1 - t2 * (1.0 / 20) * (1 - t2 * (1.0 / 42) * (1 - t2 * (1.0 / 72) *
-                      (1 - t2 * (1.0 / 110) * (1 - t2 * (1.0 / 156))))));
-    return Eigen::Quaterniond(c, sc * v.x(), sc * v.y(), sc * v.z());
+  if (detail::expSeriesApplies<double>(v.data())) {
+    double q[4];
+    detail::expSeriesKernel<double>(v.data(), q);
+    return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
   }
-  const double t = std::sqrt(t2);
+  const double t = std::sqrt(v.squaredNorm());
   const Eigen::Vector3d s = v * (std::sin(t) / t);
   return Eigen::Quaterniond(std::cos(t), s.x(), s.y(), s.z());
 }
@@ -221,7 +265,7 @@ double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
 
 double unwrapNear(double x, double reference) {
   constexpr double kInvTwoPi = 1.0 / kTwoPi;  // a product, not a division: it only picks the multiple of 2 pi
-  return x + kTwoPi * std::round((reference - x) * kInvTwoPi);
+  return x + kTwoPi * roundHalfAway((reference - x) * kInvTwoPi);
 }
 
 }  // namespace mm

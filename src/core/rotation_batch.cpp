@@ -1,0 +1,176 @@
+#include "core/rotation_batch.h"
+
+#include "core/rotation_blocks.h"
+
+#include <algorithm>
+
+namespace mm {
+
+namespace detail {
+
+// The widest lane loops this build and CPU have: AVX-512, AVX2, else SSE2 (the x86-64 baseline). All give the
+// same bits (rotation_batch_test), so the choice only changes the speed.
+const WideBlocks& laneBlocks() {
+  static const WideBlocks chosen = [] {
+    WideBlocks wide{};
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    if (__builtin_cpu_supports("avx512f") && avx512Blocks(wide)) return wide;
+    if (__builtin_cpu_supports("avx2") && avx2Blocks(wide)) return wide;
+#endif
+    return WideBlocks{&eulerBlocks<Lanes>, &displacementBlocks<Lanes>, &applyBlocks<Lanes>, &candidateBlocks<Lanes>};
+  }();
+  return chosen;
+}
+
+}  // namespace detail
+
+namespace {
+
+// The sign flips of toQuatMotion: q[f] . q[f - 1] >= 0, in the order of Eigen's SSE2 dot over (x, y, z, w). The
+// dot is taken with the unflipped neighbour (flipping it only negates the dot, exactly), so that the arithmetic
+// of one frame does not wait for the previous frame's flip.
+void alignOverTime(QuatSeries& q) {
+  const int n = q.size();
+  if (n < 2) return;
+  double* w = q.c(0);
+  double* x = q.c(1);
+  double* y = q.c(2);
+  double* z = q.c(3);
+  double pw = w[0], px = x[0], py = y[0], pz = z[0];  // q[f - 1] as it came
+  bool flipped = false;                                // whether q[f - 1] was flipped
+  for (int f = 1; f < n; ++f) {
+    const double cw = w[f], cx = x[f], cy = y[f], cz = z[f];
+    const double d = (cx * px + cz * pz) + (cy * py + cw * pw);
+    flipped = flipped ? d > 0.0 : d < 0.0;
+    if (flipped) w[f] = -cw, x[f] = -cx, y[f] = -cy, z[f] = -cz;
+    pw = cw, px = cx, py = cy, pz = cz;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// Frames [from, to) of one joint, without the sign alignment.
+void eulerRange(const RotationLayout& l, const double* values, std::ptrdiff_t stride, int from, int to, QuatSeries& q) {
+  double* const out[4] = {q.c(0) + from, q.c(1) + from, q.c(2) + from, q.c(3) + from};
+  const double* rows = values + from * stride;
+  const int done = l.count > 0 ? detail::laneBlocks().euler(l, rows, stride, to - from, out) : 0;
+  for (int f = from + done; f < to; ++f) q.set(f, eulerToQuaternion(l, values + f * stride));
+}
+
+}  // namespace
+
+void eulerToQuaternions(const RotationLayout& l, const double* values, std::ptrdiff_t stride, int n, QuatSeries& q) {
+  q.resize(n);
+  eulerRange(l, values, stride, 0, n, q);
+  alignOverTime(q);
+}
+
+void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double* values, std::ptrdiff_t stride,
+                        int n, std::vector<QuatSeries>& series) {
+  constexpr int kChunk = 64;  // frames: 64 rows of a 62-value clip are 31 KB, within the first-level cache
+  series.resize(layouts.size());
+  for (QuatSeries& q : series) q.resize(n);
+  for (int from = 0; from < n; from += kChunk)
+    for (size_t r = 0; r < layouts.size(); ++r)
+      eulerRange(layouts[r], values, stride, from, std::min(n, from + kChunk), series[r]);
+  for (QuatSeries& q : series) alignOverTime(q);
+}
+
+void displacementLogs(const QuatSeries& q, VectorSeries& omega) {
+  const int count = q.size() > 0 ? q.size() - 1 : 0;
+  for (std::vector<double>& v : omega) v.resize(static_cast<size_t>(count));
+  int f = detail::laneBlocks().displacements(q, omega, count);
+  for (; f < count; ++f) {
+    double a[4], b[4], d[4];
+    for (int i = 0; i < 4; ++i) {
+      a[i] = (i == 0 ? 1.0 : -1.0) * q.c(i)[static_cast<size_t>(f)];
+      b[i] = q.c(i)[static_cast<size_t>(f + 1)];
+    }
+    detail::productKernel<double>(a, b, d);
+    const Eigen::Vector3d o = logMap(Eigen::Quaterniond(d[0], d[1], d[2], d[3]));
+    for (int i = 0; i < 3; ++i) omega[static_cast<size_t>(i)][static_cast<size_t>(f)] = o[i];
+  }
+}
+
+void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& v, QuatSeries& out) {
+  const int m = static_cast<int>(frames.size());
+  out.resize(m);
+  int i = detail::laneBlocks().apply(q, frames, v, out);
+  for (; i < m; ++i) {
+    const size_t s = static_cast<size_t>(i);
+    const Eigen::Quaterniond x = expMap(Eigen::Vector3d(v[0][s], v[1][s], v[2][s]));
+    const double e[4] = {x.w(), x.x(), x.y(), x.z()};
+    double a[4], r[4];
+    for (int k = 0; k < 4; ++k) a[k] = q.c(k)[static_cast<size_t>(frames[s])];
+    detail::productKernel<double>(a, e, r);
+    detail::normalizeKernel<double>(r);
+    for (int k = 0; k < 4; ++k) out.c(k)[s] = r[k];
+  }
+}
+
+namespace {
+
+// The candidates of every frame of one joint (they do not depend on the previous frame): angles in six rows of
+// q.size(), held one per frame.
+void fillCandidates(const RotationLayout& l, const QuatSeries& q, double* angles, unsigned char* held) {
+  const int n = q.size();
+  for (int f = l.count > 0 ? detail::laneBlocks().candidates(l, q, angles, held) : n; f < n; ++f) {
+    const size_t i = static_cast<size_t>(f);
+    const double in[4] = {q.c(0)[i], q.c(1)[i], q.c(2)[i], q.c(3)[i]};
+    double first[3] = {}, second[3] = {};
+    held[f] = l.count == 3 ? detail::threeDofCandidates<double>(l, in, first, second)
+                           : detail::fewDofAngles<double>(l, in, first);
+    for (int s = 0; s < 3; ++s) angles[s * n + f] = first[s], angles[(s + 3) * n + f] = second[s];
+  }
+}
+
+// Frame f's angles from its candidates and the previous frame's angles.
+void chooseFrame(const RotationLayout& l, const QuatSeries& q, const double* angles, const unsigned char* held, int f,
+                 const double* previous, double* row) {
+  if (!held[f]) return quaternionToEuler(l, q.at(f), previous, row);
+  const int n = q.size();
+  double first[3], second[3];
+  for (int s = 0; s < 3; ++s) first[s] = angles[s * n + f], second[s] = angles[(s + 3) * n + f];
+  if (l.count == 3) detail::chooseNearest(l, first, second, previous, row);
+  else detail::settleInto(l, first, previous, row);
+}
+
+}  // namespace
+
+void quaternionsToEuler(const RotationLayout& l, const QuatSeries& q, const double* seed, double* values,
+                        std::ptrdiff_t stride) {
+  EulerScratch scratch;
+  quaternionsToEuler(l, q, seed, values, stride, scratch);
+}
+
+void quaternionsToEuler(const RotationLayout& l, const QuatSeries& q, const double* seed, double* values,
+                        std::ptrdiff_t stride, EulerScratch& c) {
+  if (l.count == 0) return;
+  const int n = q.size();
+  c.angles.resize(6 * static_cast<size_t>(n));  // every entry read below is written first
+  c.held.resize(static_cast<size_t>(n));
+  fillCandidates(l, q, c.angles.data(), c.held.data());
+  for (int f = 0; f < n; ++f)
+    chooseFrame(l, q, c.angles.data(), c.held.data(), f, f > 0 ? values + (f - 1) * stride : seed, values + f * stride);
+}
+
+void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::vector<QuatSeries>& series,
+                        const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& c) {
+  if (series.empty()) return;
+  const int n = series[0].size();
+  const size_t per = static_cast<size_t>(n);
+  c.angles.resize(6 * per * layouts.size());
+  c.held.resize(per * layouts.size());
+  for (size_t r = 0; r < layouts.size(); ++r) fillCandidates(layouts[r], series[r], c.angles.data() + 6 * per * r, c.held.data() + per * r);
+  for (int f = 0; f < n; ++f) {
+    const double* previous = f > 0 ? values + (f - 1) * stride : seed;
+    for (size_t r = 0; r < layouts.size(); ++r)
+      if (layouts[r].count > 0)
+        chooseFrame(layouts[r], series[r], c.angles.data() + 6 * per * r, c.held.data() + per * r, f, previous,
+                    values + f * stride);
+  }
+}
+
+}  // namespace mm

@@ -1,0 +1,92 @@
+// The rotation conversions and maps of rotations.h over many frames of one joint at once, two frames per step
+// (rotation_kernels.h), with exactly the results of the one-frame functions. The hot loops of the preprocessing
+// (toQuatMotion, the Lee-Shin filter) use them.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "core/rotations.h"
+
+namespace mm {
+
+// A std::vector element type allocator that leaves new doubles uninitialised (resize does not zero them): for
+// buffers whose every entry is written before it is read.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+using ScratchDoubles = std::vector<double, UninitializedAllocator<double>>;
+
+// One joint's quaternions over frames, one row per component in one buffer: c(0)[f] = w, c(1) x, c(2) y, c(3) z.
+struct QuatSeries {
+  ScratchDoubles values;  // 4 x size()
+  int frames = 0;
+
+  int size() const { return frames; }
+  // Contents are unspecified afterwards: callers write every frame.
+  void resize(int n) {
+    frames = n;
+    values.resize(4 * static_cast<size_t>(n));
+  }
+  double* c(int i) { return values.data() + static_cast<size_t>(i) * static_cast<size_t>(frames); }
+  const double* c(int i) const { return values.data() + static_cast<size_t>(i) * static_cast<size_t>(frames); }
+  Eigen::Quaterniond at(int f) const { return Eigen::Quaterniond(c(0)[f], c(1)[f], c(2)[f], c(3)[f]); }
+  void set(int f, const Eigen::Quaterniond& q) { c(0)[f] = q.w(), c(1)[f] = q.x(), c(2)[f] = q.y(), c(3)[f] = q.z(); }
+};
+
+// Three arrays of rotation vectors (x, y, z components).
+using VectorSeries = std::array<std::vector<double>, 3>;
+
+// q[f] = eulerToQuaternion(layout, values + f * stride) for f in [0, n), each sign then flipped where needed so
+// that q[f] . q[f - 1] >= 0 (as toQuatMotion does).
+void eulerToQuaternions(const RotationLayout& layout, const double* values, std::ptrdiff_t stride, int n,
+                        QuatSeries& q);
+// The same for several joints at once (series[r] from layouts[r]), the frames taken in chunks so that each row is
+// read from memory once for all joints rather than once per joint.
+void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double* values, std::ptrdiff_t stride,
+                        int n, std::vector<QuatSeries>& series);
+
+// omega[f] = logMap(q[f].conjugate() * q[f + 1]) for f in [0, q.size() - 1).
+void displacementLogs(const QuatSeries& q, VectorSeries& omega);
+
+// out[i] = (q[frames[i]] * expMap(v[i])).normalized() for i in [0, frames.size()).
+void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& v, QuatSeries& out);
+
+// Working memory of quaternionsToEuler, kept between calls: candidates of the joints' angles per frame and where
+// they hold (for 3 dofs those of threeDofCandidates, first then second; for 1 or 2 dofs those of fewDofAngles).
+struct EulerScratch {
+  ScratchDoubles angles;             // per joint six rows of one value per frame
+  std::vector<unsigned char> held;   // per joint one per frame
+};
+
+// For f in [0, q.size()): quaternionToEuler(layout, q[f], previous, values + f * stride), where previous is the
+// row before (values + (f - 1) * stride) or, for f = 0, `seed` (may be nullptr).
+void quaternionsToEuler(const RotationLayout& layout, const QuatSeries& q, const double* seed, double* values,
+                        std::ptrdiff_t stride, EulerScratch& scratch);
+void quaternionsToEuler(const RotationLayout& layout, const QuatSeries& q, const double* seed, double* values,
+                        std::ptrdiff_t stride);
+// The same for several joints (series[r] in layouts[r]), frame by frame across the joints, so that the
+// frame-to-frame chains of different joints overlap. Every series has the same frame count.
+void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::vector<QuatSeries>& series,
+                        const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& scratch);
+
+}  // namespace mm

@@ -1,0 +1,175 @@
+// The batch conversions (rotation_batch.h, two frames per step) against the one-frame functions they replace in
+// the hot loops, bit for bit, on real clips: eulerToQuaternions against eulerToQuaternion with toQuatMotion's sign
+// rule, displacementLogs against logMap of Eigen's quaternion product, applyDisplacements against Eigen's product
+// and normalized(). The kernels follow Eigen's SSE2 order of operations (x86-64); elsewhere they need only be close.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <numbers>
+#include <string>
+
+#include "core/clip_io.h"
+#include "core/quat_motion.h"
+#include "core/rotation_batch.h"
+#include "core/rotation_kernels.h"
+#include "support/test_data.h"
+
+namespace mm {
+namespace {
+
+#if defined(__x86_64__) && defined(__SSE2__) && !defined(EIGEN_DONT_VECTORIZE)
+constexpr bool kEigenOrder = true;
+#else
+constexpr bool kEigenOrder = false;
+#endif
+
+void expectSame(double expected, double actual, const std::string& what) {
+  if (kEigenOrder) EXPECT_EQ(expected, actual) << what;
+  else EXPECT_NEAR(expected, actual, 1e-15) << what;
+}
+
+Clip load(const std::string& rel) {
+  const std::filesystem::path path = test::dataRoot() / rel;
+  auto asf = pairedAsf(path);
+  EXPECT_TRUE(asf.ok()) << rel;
+  auto clip = loadAsfAmc(*asf, path);
+  EXPECT_TRUE(clip.ok()) << (clip.ok() ? "" : clip.error().what());
+  return std::move(*clip);
+}
+
+const char* const kClips[] = {"hdm05/amc/hopBothLegs1hops/HDM_bd_hopBothLegs1hops_001_120.amc", "cmu/amc/05_01.amc"};
+
+TEST(RotationBatch, EulerToQuaternionsEqualsOneFrameAtATime) {
+  MM_REQUIRE_DATA();
+  for (const char* rel : kClips) {
+    Clip c = load(rel);
+    // Odd frame counts leave a frame for the one-frame tail; a large angle takes the library's sin and cos.
+    c.motion.values(3, 3) = 3e7;
+    auto layout = quatLayout(c.skeleton, c.motion);
+    ASSERT_TRUE(layout.ok());
+    for (int n : {c.motion.frameCount(), c.motion.frameCount() - 1, 1}) {
+      for (int r = 0; r < layout->rotationCount(); ++r) {
+        const RotationLayout& l = layout->rotations[static_cast<size_t>(r)];
+        QuatSeries q;
+        eulerToQuaternions(l, c.motion.values.data(), c.motion.values.cols(), n, q);
+        ASSERT_EQ(q.size(), n);
+        Eigen::Quaterniond previous;
+        for (int f = 0; f < n; ++f) {
+          Eigen::Quaterniond e = eulerToQuaternion(l, c.motion.values.row(f).data());
+          if (f > 0 && e.dot(previous) < 0.0) e.coeffs() = -e.coeffs();
+          previous = e;
+          for (int k = 0; k < 4; ++k) EXPECT_EQ(q.at(f).coeffs()[k], e.coeffs()[k]) << rel << " joint " << r << " frame " << f;
+        }
+      }
+    }
+  }
+}
+
+TEST(RotationBatch, DisplacementsAndTheirApplicationEqualEigen) {
+  MM_REQUIRE_DATA();
+  for (const char* rel : kClips) {
+    Clip c = load(rel);
+    auto q = toQuatMotion(c.skeleton, c.motion);
+    ASSERT_TRUE(q.ok());
+    const int n = q->frameCount() - 1;  // odd or even: both tails are met over the two clips and 5 joints
+    for (int r = 0; r < std::min(5, q->layout.rotationCount()); ++r) {
+      QuatSeries s;
+      s.resize(n);
+      for (int f = 0; f < n; ++f) s.set(f, q->quat(f, r));
+      VectorSeries omega;
+      displacementLogs(s, omega);
+      ASSERT_EQ(omega[0].size(), static_cast<size_t>(n - 1));
+      for (int f = 0; f + 1 < n; ++f) {
+        const Eigen::Vector3d e = logMap(s.at(f).conjugate() * s.at(f + 1));
+        for (int k = 0; k < 3; ++k)
+          expectSame(e[k], omega[static_cast<size_t>(k)][static_cast<size_t>(f)], std::string(rel) + " log " + std::to_string(f));
+      }
+      // Steps large and small (series and library branches), at frames in any order.
+      std::vector<int> frames;
+      VectorSeries v;
+      for (int i = 0; i < n; ++i) {
+        frames.push_back((i * 7) % n);
+        const double scale = i % 3 == 0 ? 5.0 : 0.2;
+        for (int k = 0; k < 3; ++k) v[static_cast<size_t>(k)].push_back(scale * std::sin(0.1 * i + k));
+      }
+      QuatSeries out;
+      applyDisplacements(s, frames, v, out);
+      ASSERT_EQ(out.size(), n);
+      for (int i = 0; i < n; ++i) {
+        const Eigen::Vector3d step(v[0][static_cast<size_t>(i)], v[1][static_cast<size_t>(i)], v[2][static_cast<size_t>(i)]);
+        const Eigen::Quaterniond e = (s.at(frames[static_cast<size_t>(i)]) * expMap(step)).normalized();
+        for (int k = 0; k < 4; ++k)
+          expectSame(e.coeffs()[k], out.at(i).coeffs()[k], std::string(rel) + " apply " + std::to_string(i));
+      }
+    }
+  }
+}
+
+// fdlibm's atan2 without branches: within one unit in the last place of the library's (glibc's is correctly
+// rounded in practice), at every sign and magnitude, and the same bits for two lanes as for one.
+TEST(RotationBatch, Atan2KernelIsWithinAnUlpOfTheLibrary) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-40, 40);
+  int worst = 0;
+  const auto ulps = [](double a, double b) {
+    const auto ia = static_cast<long long>(std::bit_cast<std::uint64_t>(a)), ib = static_cast<long long>(std::bit_cast<std::uint64_t>(b));
+    return std::signbit(a) != std::signbit(b) ? (a == b ? 0LL : 1LL << 62) : std::llabs(ia - ib);
+  };
+  for (int i = 0; i < 400000; ++i) {
+    const double y = unit(rng) * std::ldexp(1.0, i % 2 ? 0 : exponent(rng)), x = unit(rng);
+    const double got = detail::atan2Kernel<double>(y, x);
+    worst = std::max(worst, static_cast<int>(std::min(ulps(got, std::atan2(y, x)), 1000LL)));
+    const detail::Lanes two = detail::atan2Kernel<detail::Lanes>(detail::Lanes{y, -y}, detail::Lanes{x, x});
+    ASSERT_EQ(two[0], got);
+    ASSERT_EQ(two[1], detail::atan2Kernel<double>(-y, x));
+  }
+  EXPECT_LE(worst, 1);
+  // Zeros and infinities of either sign, where the library has its own rules.
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double y : {0.0, -0.0, 1.0, -1.0, 1e300, -1e-300})
+    for (double x : {0.0, -0.0, 1.0, -1.0, 1e-300, -1e300, inf, -inf}) {
+      if (x == 0.0 && y == 0.0) continue;  // atan2Regular refuses these: the callers never pass them
+      if (std::isinf(x)) continue;
+      EXPECT_LE(ulps(detail::atan2Kernel<double>(y, x), std::atan2(y, x)), 1) << y << ", " << x;
+    }
+  EXPECT_FALSE(detail::atan2Regular<double>(0.0, 0.0));
+  EXPECT_FALSE(detail::atan2Regular<double>(1.0, inf));
+  EXPECT_TRUE(detail::atan2Regular<double>(1.0, 0.0));
+}
+
+TEST(RotationBatch, QuaternionsToEulerEqualsOneFrameAtATime) {
+  MM_REQUIRE_DATA();
+  for (const char* rel : kClips) {
+    const Clip c = load(rel);
+    auto q = toQuatMotion(c.skeleton, c.motion);
+    ASSERT_TRUE(q.ok());
+    // A gimbal-locked frame (the middle rotation at 90 degrees) takes the one-frame path inside the batch.
+    for (int r = 0; r < q->layout.rotationCount(); ++r) {
+      const RotationLayout& l = q->layout.rotations[static_cast<size_t>(r)];
+      const int n = q->frameCount() - (r % 2);
+      QuatSeries s;
+      s.resize(n);
+      for (int f = 0; f < n; ++f) s.set(f, q->quat(f, r));
+      if (l.count == 3 && n > 5) {
+        double angles[62] = {};
+        angles[l.column[1]] = std::numbers::pi / 2;
+        angles[l.column[0]] = 0.3;
+        s.set(5, eulerToQuaternion(l, angles));
+      }
+      const double* seed = c.motion.values.row(0).data();
+      RowMatrix batch = RowMatrix::Zero(n, c.motion.values.cols()), single = batch;
+      quaternionsToEuler(l, s, seed, batch.data(), batch.cols());
+      for (int f = 0; f < n; ++f)
+        quaternionToEuler(l, s.at(f), f > 0 ? single.row(f - 1).data() : seed, single.row(f).data());
+      for (int f = 0; f < n; ++f)
+        for (int k = 0; k < l.count; ++k)
+          ASSERT_EQ(batch(f, l.column[static_cast<size_t>(k)]), single(f, l.column[static_cast<size_t>(k)])) << rel << " joint " << r << " frame " << f;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mm
