@@ -11,6 +11,7 @@
 #include "core/normalize.h"
 #include "core/preprocess.h"
 #include "core/quat_motion.h"
+#include "support/real_clip.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
 
@@ -18,15 +19,6 @@ namespace mm {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-Clip load(const std::string& amc) {
-  const std::filesystem::path path = test::dataRoot() / amc;
-  auto asf = pairedAsf(path);
-  EXPECT_TRUE(asf.ok()) << amc;
-  auto clip = loadAsfAmc(*asf, path);
-  EXPECT_TRUE(clip.ok()) << (clip.ok() ? "" : clip.error().what());
-  return std::move(*clip);
-}
 
 // Largest distance between the same joint (origins and tips) in two clips, metres.
 double maxJointDistance(const Skeleton& s, const Motion& a, const Motion& b) {
@@ -44,7 +36,7 @@ const char* const kClips[] = {"hdm05/amc/kickLFront1Reps/HDM_bd_kickLFront1Reps_
 TEST(PreprocessData, EulerQuaternionEulerKeepsEveryFrameOfRealClips) {
   MM_REQUIRE_DATA();
   for (const char* name : kClips) {
-    const Clip c = load(name);
+    const Clip c = test::loadRealClip(name);
     const QuatMotion q = toQuatMotion(c.skeleton, c.motion).value();
     for (int f = 1; f < q.frameCount(); ++f)
       for (int r = 0; r < q.layout.rotationCount(); ++r) ASSERT_GE(q.quat(f, r).dot(q.quat(f - 1, r)), 0.0);
@@ -67,7 +59,7 @@ TEST(PreprocessData, EulerQuaternionEulerKeepsEveryFrameOfRealClips) {
 
 TEST(PreprocessData, ResampleTo50HzFollowsTheOriginal) {
   MM_REQUIRE_DATA();
-  const Clip c = load(kClips[0]);
+  const Clip c = test::loadRealClip(kClips[0]);
   const Motion r = resample(c.skeleton, c.motion, 50.0).value();
   EXPECT_EQ(r.frameCount(), resampledFrameCount(c.motion.frameCount(), 120.0, 50.0));
   const Eigen::MatrixXd a = jointTips(c.skeleton, c.motion), b = jointTips(c.skeleton, r);
@@ -92,7 +84,7 @@ TEST(PreprocessData, ResampleTo50HzFollowsTheOriginal) {
 TEST(PreprocessData, NormalisingATurnedRealClipGivesTheSameClip) {
   MM_REQUIRE_DATA();
   for (const char* name : {kClips[1], kClips[2]}) {
-    const Clip c = load(name);
+    const Clip c = test::loadRealClip(name);
     QuatMotion q = toQuatMotion(c.skeleton, c.motion).value();
     ASSERT_TRUE(transformRoot(c.skeleton, q, 73 * kDeg, Eigen::Vector3d(-3.0, 0.0, 7.5)).ok());
     const Motion turned = toMotion(q, c.motion.values.row(0).data());
@@ -110,7 +102,7 @@ TEST(PreprocessData, NormalisingATurnedRealClipGivesTheSameClip) {
 
 TEST(PreprocessData, DefaultChainOnAKick) {
   MM_REQUIRE_DATA();
-  const Clip c = load(kClips[3]);
+  const Clip c = test::loadRealClip(kClips[3]);
   const Motion out = preprocess(c.skeleton, c.motion, PreprocessOptions{}).value();
   EXPECT_EQ(out.fps, 30.0);
   EXPECT_EQ(out.frameCount(), resampledFrameCount(c.motion.frameCount(), 120.0, 30.0));

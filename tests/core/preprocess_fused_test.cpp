@@ -13,19 +13,11 @@
 #include "core/preprocess.h"
 #include "core/quat_motion.h"
 #include "core/resample.h"
+#include "support/real_clip.h"
 #include "support/test_data.h"
 
 namespace mm {
 namespace {
-
-Clip load(const std::string& amc) {
-  const std::filesystem::path path = test::dataRoot() / amc;
-  auto asf = pairedAsf(path);
-  EXPECT_TRUE(asf.ok()) << amc;
-  auto clip = loadAsfAmc(*asf, path);
-  EXPECT_TRUE(clip.ok()) << (clip.ok() ? "" : clip.error().what());
-  return std::move(*clip);
-}
 
 double maxAbsDifference(const RowMatrix& a, const RowMatrix& b) {
   EXPECT_EQ(a.rows(), b.rows());
@@ -40,7 +32,7 @@ const char* const kClips[] = {"hdm05/amc/hopBothLegs1hops/HDM_bd_hopBothLegs1hop
 TEST(PreprocessFused, FilterThenResampleBitForBitAt30Hz) {
   MM_REQUIRE_DATA();
   for (const char* rel : kClips) {
-    const Clip c = load(rel);
+    const Clip c = test::loadRealClip(rel);
     auto q = toQuatMotion(c.skeleton, c.motion);
     ASSERT_TRUE(q.ok());
     for (int width : {5, 9}) {
@@ -67,7 +59,7 @@ TEST(PreprocessFused, FilterThenResampleBitForBitAt30Hz) {
 TEST(PreprocessFused, SameClipAsTheStepsInThePapersOrder) {
   MM_REQUIRE_DATA();
   for (const char* rel : kClips) {
-    const Clip c = load(rel);
+    const Clip c = test::loadRealClip(rel);
     auto q = toQuatMotion(c.skeleton, c.motion);
     ASSERT_TRUE(q.ok());
     QuatMotion steps = *q;
@@ -88,7 +80,7 @@ TEST(PreprocessFused, SameClipAsTheStepsInThePapersOrder) {
 TEST(PreprocessFused, FromChannelsEqualsFromQuaternionsBitForBit) {
   MM_REQUIRE_DATA();
   for (const char* rel : kClips) {
-    const Clip c = load(rel);
+    const Clip c = test::loadRealClip(rel);
     auto q = toQuatMotion(c.skeleton, c.motion);
     ASSERT_TRUE(q.ok());
     for (double fps : {30.0, 25.0}) {
@@ -106,7 +98,7 @@ TEST(PreprocessFused, FromChannelsEqualsFromQuaternionsBitForBit) {
     EXPECT_EQ(maxAbsDifference(expected.values, viaChannels->values), 0.0) << rel;
   }
   // Bad input is refused as before: a motion of the wrong width, a bad rate.
-  const Clip c = load(kClips[0]);
+  const Clip c = test::loadRealClip(kClips[0]);
   Motion narrow = c.motion;
   narrow.values = narrow.values.leftCols(3).eval();
   EXPECT_FALSE(filterLeeShinResampled(c.skeleton, narrow, {}, 30.0).ok());

@@ -17,6 +17,7 @@
 #include "core/rotation_batch.h"
 #include "core/rotation_blocks.h"
 #include "core/rotation_kernels.h"
+#include "support/real_clip.h"
 #include "support/test_data.h"
 
 namespace mm {
@@ -33,21 +34,12 @@ void expectSame(double expected, double actual, const std::string& what) {
   else EXPECT_NEAR(expected, actual, 1e-15) << what;
 }
 
-Clip load(const std::string& rel) {
-  const std::filesystem::path path = test::dataRoot() / rel;
-  auto asf = pairedAsf(path);
-  EXPECT_TRUE(asf.ok()) << rel;
-  auto clip = loadAsfAmc(*asf, path);
-  EXPECT_TRUE(clip.ok()) << (clip.ok() ? "" : clip.error().what());
-  return std::move(*clip);
-}
-
 const char* const kClips[] = {"hdm05/amc/hopBothLegs1hops/HDM_bd_hopBothLegs1hops_001_120.amc", "cmu/amc/05_01.amc"};
 
 TEST(RotationBatch, EulerToQuaternionsEqualsOneFrameAtATime) {
   MM_REQUIRE_DATA();
   for (const char* rel : kClips) {
-    Clip c = load(rel);
+    Clip c = test::loadRealClip(rel);
     // Odd frame counts leave a frame for the one-frame tail; a large angle takes the library's sin and cos.
     c.motion.values(3, 3) = 3e7;
     auto layout = quatLayout(c.skeleton, c.motion);
@@ -73,7 +65,7 @@ TEST(RotationBatch, EulerToQuaternionsEqualsOneFrameAtATime) {
 TEST(RotationBatch, DisplacementsAndTheirApplicationEqualEigen) {
   MM_REQUIRE_DATA();
   for (const char* rel : kClips) {
-    Clip c = load(rel);
+    Clip c = test::loadRealClip(rel);
     auto q = toQuatMotion(c.skeleton, c.motion);
     ASSERT_TRUE(q.ok());
     const int n = q->frameCount() - 1;  // odd or even: both tails are met over the two clips and 5 joints
@@ -146,7 +138,7 @@ TEST(RotationBatch, Atan2KernelIsWithinAnUlpOfTheLibrary) {
 TEST(RotationBatch, QuaternionsToEulerEqualsOneFrameAtATime) {
   MM_REQUIRE_DATA();
   for (const char* rel : kClips) {
-    const Clip c = load(rel);
+    const Clip c = test::loadRealClip(rel);
     auto q = toQuatMotion(c.skeleton, c.motion);
     ASSERT_TRUE(q.ok());
     // A gimbal-locked frame (the middle rotation at 90 degrees) takes the one-frame path inside the batch.
@@ -186,7 +178,7 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
   if (widths.empty()) GTEST_SKIP() << "this CPU (or build) has neither AVX2 nor AVX-512";
   const detail::WideBlocks sse2{&detail::eulerBlocks<detail::Lanes>, &detail::displacementBlocks<detail::Lanes>,
                                 &detail::applyBlocks<detail::Lanes>, &detail::candidateBlocks<detail::Lanes>};
-  const Clip c = load(kClips[0]);
+  const Clip c = test::loadRealClip(kClips[0]);
   auto layout = quatLayout(c.skeleton, c.motion);
   ASSERT_TRUE(layout.ok());
   const int n = 8 * (c.motion.frameCount() / 8);  // whole blocks at every width
