@@ -1,9 +1,9 @@
 #include "core/rotations.h"
 
-#include "core/rotation_kernels.h"
-
 #include <cmath>
 #include <numbers>
+
+#include "core/rotation_kernels.h"
 
 namespace mm {
 
@@ -11,10 +11,11 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kInvTwoPi = 1.0 / kTwoPi;  // a product, not a division: it only picks the multiple of 2 pi
 
 // std::round (halves away from zero) without the library call or a data-dependent branch: the round-to-even of
 // the 1.5 * 2^52 sum, moved away from zero at exact halves, then given the sign of x (-0.0 for (-0.5, -0]).
-// Over T = double or detail::Lanes, for |x| < 2^51 (roundHalfAwayApplies).
+// Over T = double or detail::Lanes, for |x| < 2^51 (the callers check).
 constexpr double kMagic = 6755399441055744.0;  // 1.5 * 2^52
 constexpr double kTwoTo51 = 2251799813685248.0;
 template <class T>
@@ -67,7 +68,6 @@ double settle(const RotationLayout& l, double* angles, const double* previous) {
 void detail::chooseNearest(const RotationLayout& l, double* first, double* second, const double* previous,
                            double* out) {
   if (previous) {  // both triples at once, (first[s], second[s]) side by side: settle's operations in each lane
-    constexpr double kInvTwoPi = 1.0 / kTwoPi;
     Lanes d{}, moved[3];
     bool usual = true;
     for (int s = 0; s < 3; ++s) {
@@ -93,7 +93,6 @@ void detail::chooseNearest(const RotationLayout& l, double* first, double* secon
 
 void detail::settleInto(const RotationLayout& l, double* angles, const double* previous, double* out) {
   if (previous && l.count == 2) {  // both angles at once: settle's operations in each lane
-    constexpr double kInvTwoPi = 1.0 / kTwoPi;
     const Lanes a = {angles[0], angles[1]}, ref = {previous[l.column[0]], previous[l.column[1]]};
     const Lanes v = (ref - a) * kInvTwoPi;
     if (all((v < kTwoTo51) & (v > -kTwoTo51))) {
@@ -264,7 +263,6 @@ double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
 }
 
 double unwrapNear(double x, double reference) {
-  constexpr double kInvTwoPi = 1.0 / kTwoPi;  // a product, not a division: it only picks the multiple of 2 pi
   return x + kTwoPi * roundHalfAway((reference - x) * kInvTwoPi);
 }
 
