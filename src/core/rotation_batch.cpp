@@ -1,8 +1,8 @@
 #include "core/rotation_batch.h"
 
-#include "core/rotation_blocks.h"
-
 #include <algorithm>
+
+#include "core/rotation_blocks.h"
 
 namespace mm {
 
