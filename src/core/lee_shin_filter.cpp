@@ -14,6 +14,7 @@ struct Scratch {
   QuatSeries q, smoothed;  // input and output quaternions of one joint
   VectorSeries omega, sum;  // per frame displacement of one joint, and its filtered sum
   std::vector<int> frames;  // 0, 1, ..., n - 1
+  std::vector<std::vector<int>> taps;  // tapIndices of frames
   std::vector<double> diff;  // per frame difference of one channel
 };
 
@@ -23,17 +24,12 @@ void filterRotation(QuatMotion& clip, int r, const std::vector<double>& b, int k
   s.q.resize(n);
   for (int f = 0; f < n; ++f) s.q.set(f, clip.quat(f, r));
   displacementLogs(s.q, s.omega);
-  s.frames.resize(static_cast<size_t>(n));
-  for (size_t i = 0; i < 3; ++i) {
-    s.sum[i].resize(static_cast<size_t>(n));
-    const double* o = s.omega[i].data();
-    for (int f = 0; f < n; ++f) {
-      double sum = 0.0;
-      for (int m = -k; m < k; ++m) sum += b[static_cast<size_t>(m + k)] * o[detail::reflectDisplacement(f + m, count)];
-      s.sum[i][static_cast<size_t>(f)] = sum;
-      s.frames[static_cast<size_t>(f)] = f;
-    }
+  if (static_cast<int>(s.frames.size()) != n) {  // the same for every joint of the clip
+    s.frames.resize(static_cast<size_t>(n));
+    for (int f = 0; f < n; ++f) s.frames[static_cast<size_t>(f)] = f;
+    s.taps = detail::tapIndices(s.frames, k, count);
   }
+  detail::tapSums(s.omega, b, s.taps, s.sum);
   applyDisplacements(s.q, s.frames, s.sum, s.smoothed);
   for (int f = 0; f < n; ++f) clip.setQuat(f, r, s.smoothed.at(f));
 }
@@ -55,6 +51,28 @@ void filterChannel(QuatMotion& clip, int c, const std::vector<double>& b, int k,
 }
 
 }  // namespace
+
+std::vector<std::vector<int>> detail::tapIndices(const std::vector<int>& frames, int k, int count) {
+  std::vector<std::vector<int>> taps(static_cast<size_t>(2 * k), std::vector<int>(frames.size()));
+  for (size_t i = 0; i < frames.size(); ++i)
+    for (int j = -k; j < k; ++j) taps[static_cast<size_t>(j + k)][i] = reflectDisplacement(frames[i] + j, count);
+  return taps;
+}
+
+void detail::tapSums(const VectorSeries& omega, const std::vector<double>& b, const std::vector<std::vector<int>>& taps,
+                     VectorSeries& sum) {
+  const size_t rows = taps.empty() ? 0 : taps[0].size();
+  for (size_t c = 0; c < 3; ++c) {
+    const double* o = omega[c].data();
+    sum[c].assign(rows, 0.0);
+    double* out = sum[c].data();
+    for (size_t t = 0; t < taps.size(); ++t) {
+      const double bt = b[t];
+      const int* at = taps[t].data();
+      for (size_t i = 0; i < rows; ++i) out[i] += bt * o[at[i]];
+    }
+  }
+}
 
 Result<std::vector<double>> smoothingMask(const LeeShinOptions& o) {
   if (o.iterations < 1) return makeError("filter iterations must be at least 1, got " + std::to_string(o.iterations));

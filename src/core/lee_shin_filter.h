@@ -27,6 +27,7 @@
 #include "core/error.h"
 #include "core/motion.h"
 #include "core/quat_motion.h"
+#include "core/rotation_batch.h"
 #include "core/skeleton.h"
 
 namespace mm {
@@ -55,9 +56,9 @@ Status filterLeeShin(QuatMotion& clip, const LeeShinOptions& options);
 // bit for bit: every output frame is a copied source frame). With iterations > 1 it filters everything first.
 Result<QuatMotion> filterLeeShinResampled(QuatMotion clip, const LeeShinOptions& options, double fps);
 
-// The same from channel values: each joint's quaternions are made from the Motion's angles one joint at a time
-// (as toQuatMotion makes them, so the result is the same bit for bit), and the clip at its own rate is never
-// held as quaternions. The fast path of preprocess.
+// The same from channel values: each joint's quaternions are made from the Motion's angles (as toQuatMotion
+// makes them, so the result is the same bit for bit), and the clip at its own rate is never held as
+// quaternions. The fast path of preprocess.
 Result<QuatMotion> filterLeeShinResampled(const Skeleton& skeleton, const Motion& motion, const LeeShinOptions& options,
                                           double fps);
 
@@ -67,6 +68,14 @@ inline int reflectDisplacement(int m, int count) {
   while (m < 0 || m >= count) m = m < 0 ? -1 - m : 2 * count - 1 - m;
   return m;
 }
+
+// taps[t][i]: the displacement that tap t of a mask of 2k displacement weights reads for frame frames[i].
+std::vector<std::vector<int>> tapIndices(const std::vector<int>& frames, int k, int count);
+
+// sum[c][i] = b[0] omega[c][taps[0][i]] + b[1] omega[c][taps[1][i]] + ..., added in that order, the frames side by
+// side (so that the additions of different frames overlap).
+void tapSums(const VectorSeries& omega, const std::vector<double>& b, const std::vector<std::vector<int>>& taps,
+             VectorSeries& sum);
 }  // namespace detail
 
 // Motion -> QuatMotion -> filter -> Motion (angles continued from the input's first frame).

@@ -36,33 +36,16 @@ QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn
   filtered.layout = layout;
   filtered.fps = fpsIn;
   filtered.values.resize(static_cast<Eigen::Index>(frames.size()), layout.width());
-  // tap[t][row]: the displacement that tap t of the mask reads for output row `row` (reflected at the ends),
-  // the same for every joint.
   const size_t rows = frames.size();
-  std::vector<std::vector<int>> tap(static_cast<size_t>(2 * k), std::vector<int>(rows));
-  for (size_t row = 0; row < rows; ++row)
-    for (int j = -k; j < k; ++j)
-      tap[static_cast<size_t>(j + k)][row] = detail::reflectDisplacement(frames[row] + j, count);
+  const std::vector<std::vector<int>> taps = detail::tapIndices(frames, k, count);  // the same for every joint
   QuatSeries q, smoothed;
   VectorSeries omega, sum;
-  for (std::vector<double>& v : sum) v.resize(rows);
   for (int r = 0; r < layout.rotationCount(); ++r) {
     quatsOf(r, q);
     displacementLogs(q, omega);
-    // sum[row] = b[0] omega[tap 0] + b[1] omega[tap 1] + ..., added in that order; rows side by side, so that
-    // the additions of different rows overlap.
-    for (size_t i = 0; i < 3; ++i) {
-      const double* o = omega[i].data();
-      double* out = sum[i].data();
-      std::fill(out, out + rows, 0.0);
-      for (size_t t = 0; t < tap.size(); ++t) {
-        const double bt = b[t];
-        const int* at = tap[t].data();
-        for (size_t row = 0; row < rows; ++row) out[row] += bt * o[at[row]];
-      }
-    }
+    detail::tapSums(omega, b, taps, sum);
     applyDisplacements(q, frames, sum, smoothed);
-    for (size_t row = 0; row < frames.size(); ++row) filtered.setQuat(static_cast<int>(row), r, smoothed.at(static_cast<int>(row)));
+    for (size_t row = 0; row < rows; ++row) filtered.setQuat(static_cast<int>(row), r, smoothed.at(static_cast<int>(row)));
   }
   std::vector<double> diff(static_cast<size_t>(count));
   for (int c = 0; c < layout.channelCount(); ++c) {
