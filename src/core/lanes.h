@@ -39,7 +39,6 @@ using Lanes = double __attribute__((vector_size(16)));
 using Lanes4 = double __attribute__((vector_size(32)));
 using Lanes8 = double __attribute__((vector_size(64)));
 using LaneMask = decltype(Lanes{} < Lanes{});  // 64-bit integer lanes: all bits set (true) or none
-inline constexpr int kLaneCount = 2;
 
 template <class V>
 inline constexpr bool kIsLanes = std::is_same_v<V, Lanes> || std::is_same_v<V, Lanes4> || std::is_same_v<V, Lanes8>;
