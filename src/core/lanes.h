@@ -34,7 +34,7 @@ namespace mm::detail {
 inline namespace MODEMORPH_LANES_ISA {
 
 // Lanes: two doubles (one SSE2 register), the x86-64 baseline. Lanes4 and Lanes8 (AVX2 and AVX-512 registers) are
-// only used in translation units compiled for those (rotation_batch_avx2.cpp, _avx512.cpp), behind a CPU check.
+// only used by kernels compiled for those (rotation_batch_avx2.cpp, _avx512.cpp), called behind a CPU check.
 using Lanes = double __attribute__((vector_size(16)));
 using Lanes4 = double __attribute__((vector_size(32)));
 using Lanes8 = double __attribute__((vector_size(64)));
