@@ -47,10 +47,6 @@ void alignOverTime(QuatSeries& q) {
   }
 }
 
-}  // namespace
-
-namespace {
-
 // Frames [from, to) of one joint, without the sign alignment.
 void eulerRange(const RotationLayout& l, const double* values, std::ptrdiff_t stride, int from, int to, QuatSeries& q) {
   double* const out[4] = {q.c(0) + from, q.c(1) + from, q.c(2) + from, q.c(3) + from};
@@ -60,12 +56,6 @@ void eulerRange(const RotationLayout& l, const double* values, std::ptrdiff_t st
 }
 
 }  // namespace
-
-void eulerToQuaternions(const RotationLayout& l, const double* values, std::ptrdiff_t stride, int n, QuatSeries& q) {
-  q.resize(n);
-  eulerRange(l, values, stride, 0, n, q);
-  alignOverTime(q);
-}
 
 void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double* values, std::ptrdiff_t stride,
                         int n, std::vector<QuatSeries>& series) {
@@ -138,23 +128,6 @@ void chooseFrame(const RotationLayout& l, const QuatSeries& q, const double* ang
 }
 
 }  // namespace
-
-void quaternionsToEuler(const RotationLayout& l, const QuatSeries& q, const double* seed, double* values,
-                        std::ptrdiff_t stride) {
-  EulerScratch scratch;
-  quaternionsToEuler(l, q, seed, values, stride, scratch);
-}
-
-void quaternionsToEuler(const RotationLayout& l, const QuatSeries& q, const double* seed, double* values,
-                        std::ptrdiff_t stride, EulerScratch& c) {
-  if (l.count == 0) return;
-  const int n = q.size();
-  c.angles.resize(6 * static_cast<size_t>(n));  // every entry read below is written first
-  c.held.resize(static_cast<size_t>(n));
-  fillCandidates(l, q, c.angles.data(), c.held.data());
-  for (int f = 0; f < n; ++f)
-    chooseFrame(l, q, c.angles.data(), c.held.data(), f, f > 0 ? values + (f - 1) * stride : seed, values + f * stride);
-}
 
 void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::vector<QuatSeries>& series,
                         const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& c) {

@@ -56,12 +56,9 @@ struct QuatSeries {
 // Three arrays of rotation vectors (x, y, z components).
 using VectorSeries = std::array<std::vector<double>, 3>;
 
-// q[f] = eulerToQuaternion(layout, values + f * stride) for f in [0, n), each sign then flipped where needed so
-// that q[f] . q[f - 1] >= 0 (as toQuatMotion does).
-void eulerToQuaternions(const RotationLayout& layout, const double* values, std::ptrdiff_t stride, int n,
-                        QuatSeries& q);
-// The same for several joints at once (series[r] from layouts[r]), the frames taken in chunks so that each row is
-// read from memory once for all joints rather than once per joint.
+// series[r][f] = eulerToQuaternion(layouts[r], values + f * stride) for f in [0, n), each sign then flipped
+// where needed so that series[r][f] . series[r][f - 1] >= 0 (as toQuatMotion does). The frames are taken in
+// chunks, so that each row is read from memory once for all joints rather than once per joint.
 void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double* values, std::ptrdiff_t stride,
                         int n, std::vector<QuatSeries>& series);
 
@@ -78,14 +75,10 @@ struct EulerScratch {
   std::vector<unsigned char> held;   // per joint one per frame
 };
 
-// For f in [0, q.size()): quaternionToEuler(layout, q[f], previous, values + f * stride), where previous is the
-// row before (values + (f - 1) * stride) or, for f = 0, `seed` (may be nullptr).
-void quaternionsToEuler(const RotationLayout& layout, const QuatSeries& q, const double* seed, double* values,
-                        std::ptrdiff_t stride, EulerScratch& scratch);
-void quaternionsToEuler(const RotationLayout& layout, const QuatSeries& q, const double* seed, double* values,
-                        std::ptrdiff_t stride);
-// The same for several joints (series[r] in layouts[r]), frame by frame across the joints, so that the
-// frame-to-frame chains of different joints overlap. Every series has the same frame count.
+// For every joint r and f in [0, n): quaternionToEuler(layouts[r], series[r][f], previous, values + f * stride),
+// where previous is the row before (values + (f - 1) * stride) or, for f = 0, `seed` (may be nullptr). Every
+// series has the same frame count n. Frame by frame across the joints, so that the frame-to-frame chains of
+// different joints overlap.
 void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::vector<QuatSeries>& series,
                         const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& scratch);
 

@@ -44,11 +44,14 @@ TEST(RotationBatch, EulerToQuaternionsEqualsOneFrameAtATime) {
     c.motion.values(3, 3) = 3e7;
     auto layout = quatLayout(c.skeleton, c.motion);
     ASSERT_TRUE(layout.ok());
-    for (int n : {c.motion.frameCount(), c.motion.frameCount() - 1, 1}) {
+    // Frame counts around the 64-frame chunks of the row pass, and one frame.
+    for (int n : {c.motion.frameCount(), c.motion.frameCount() - 1, 64, 65, 1}) {
+      std::vector<QuatSeries> series;
+      eulerToQuaternions(layout->rotations, c.motion.values.data(), c.motion.values.cols(), n, series);
+      ASSERT_EQ(series.size(), layout->rotations.size());
       for (int r = 0; r < layout->rotationCount(); ++r) {
         const RotationLayout& l = layout->rotations[static_cast<size_t>(r)];
-        QuatSeries q;
-        eulerToQuaternions(l, c.motion.values.data(), c.motion.values.cols(), n, q);
+        const QuatSeries& q = series[static_cast<size_t>(r)];
         ASSERT_EQ(q.size(), n);
         Eigen::Quaterniond previous;
         for (int f = 0; f < n; ++f) {
@@ -141,27 +144,36 @@ TEST(RotationBatch, QuaternionsToEulerEqualsOneFrameAtATime) {
     const Clip c = test::loadRealClip(rel);
     auto q = toQuatMotion(c.skeleton, c.motion);
     ASSERT_TRUE(q.ok());
-    // A gimbal-locked frame (the middle rotation at 90 degrees) takes the one-frame path inside the batch.
-    for (int r = 0; r < q->layout.rotationCount(); ++r) {
-      const RotationLayout& l = q->layout.rotations[static_cast<size_t>(r)];
-      const int n = q->frameCount() - (r % 2);
-      QuatSeries s;
-      s.resize(n);
-      for (int f = 0; f < n; ++f) s.set(f, q->quat(f, r));
-      if (l.count == 3 && n > 5) {
-        double angles[62] = {};
-        angles[l.column[1]] = std::numbers::pi / 2;
-        angles[l.column[0]] = 0.3;
-        s.set(5, eulerToQuaternion(l, angles));
+    // An odd and an even frame count (tails); a gimbal-locked frame (the middle rotation at 90 degrees) in every
+    // 3-dof joint takes the one-frame path inside the batch.
+    for (int n : {q->frameCount(), q->frameCount() - 1}) {
+      std::vector<QuatSeries> series(static_cast<size_t>(q->layout.rotationCount()));
+      for (int r = 0; r < q->layout.rotationCount(); ++r) {
+        const RotationLayout& l = q->layout.rotations[static_cast<size_t>(r)];
+        QuatSeries& s = series[static_cast<size_t>(r)];
+        s.resize(n);
+        for (int f = 0; f < n; ++f) s.set(f, q->quat(f, r));
+        if (l.count == 3 && n > 5) {
+          std::vector<double> angles(static_cast<size_t>(c.motion.values.cols()), 0.0);
+          angles[static_cast<size_t>(l.column[1])] = std::numbers::pi / 2;
+          angles[static_cast<size_t>(l.column[0])] = 0.3;
+          s.set(5, eulerToQuaternion(l, angles.data()));
+        }
       }
       const double* seed = c.motion.values.row(0).data();
       RowMatrix batch = RowMatrix::Zero(n, c.motion.values.cols()), single = batch;
-      quaternionsToEuler(l, s, seed, batch.data(), batch.cols());
-      for (int f = 0; f < n; ++f)
-        quaternionToEuler(l, s.at(f), f > 0 ? single.row(f - 1).data() : seed, single.row(f).data());
-      for (int f = 0; f < n; ++f)
-        for (int k = 0; k < l.count; ++k)
-          ASSERT_EQ(batch(f, l.column[static_cast<size_t>(k)]), single(f, l.column[static_cast<size_t>(k)])) << rel << " joint " << r << " frame " << f;
+      EulerScratch scratch;
+      quaternionsToEuler(q->layout.rotations, series, seed, batch.data(), batch.cols(), scratch);
+      for (int r = 0; r < q->layout.rotationCount(); ++r) {
+        const RotationLayout& l = q->layout.rotations[static_cast<size_t>(r)];
+        const QuatSeries& s = series[static_cast<size_t>(r)];
+        for (int f = 0; f < n; ++f)
+          quaternionToEuler(l, s.at(f), f > 0 ? single.row(f - 1).data() : seed, single.row(f).data());
+        for (int f = 0; f < n; ++f)
+          for (int k = 0; k < l.count; ++k)
+            ASSERT_EQ(batch(f, l.column[static_cast<size_t>(k)]), single(f, l.column[static_cast<size_t>(k)]))
+                << rel << " joint " << r << " frame " << f;
+      }
     }
   }
 }
