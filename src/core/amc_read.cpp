@@ -68,7 +68,7 @@ class OnePassAmc {
 
  private:
   // The rows are written once, front to back: for a large clip, ask for transparent huge pages, so that filling
-  // them takes one page fault per 2 MB instead of one per 4 KB (about 7 % of the parse time on a VM). Only whole
+  // them takes one page fault per 2 MB instead of one per 4 KB (about 5 % of the parse time here). Only whole
   // 2 MB pages inside the block are advised; where the kernel does not have them it is a no-op.
   static void adviseHugePages(void* data, size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
