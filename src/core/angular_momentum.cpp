@@ -1,32 +1,45 @@
 #include "core/angular_momentum.h"
 
-#include <Eigen/Geometry>
+#include <cstddef>
+
+#include "core/body_batch.h"
 
 namespace mm {
 
 namespace {
-// Rotation vector (axis * angle) of a rotation matrix.
-Eigen::Vector3d logMap(const Eigen::Matrix3d& r) {
-  const Eigen::AngleAxisd aa(r);
-  return aa.axis() * aa.angle();
+
+// L_i over all frames for one segment (columns of n frames, three or nine of them from each base pointer):
+// spin R J R^T w with J = A diag(I) A^T, plus m (c_i - c) x (v_i - v); added to `body` too.
+void segmentMomentum(int n, const double* __restrict rot, const Eigen::Matrix3d& inertia, double mass,
+                     const double* __restrict w, const double* __restrict centre, const double* __restrict vel,
+                     const double* __restrict com, const double* __restrict comVel, double* __restrict out,
+                     double* __restrict body) {
+  const std::ptrdiff_t ld = n;
+  for (std::ptrdiff_t f = 0; f < n; ++f) {
+    double a[3], b[3], r[3], dv[3];
+    for (int k = 0; k < 3; ++k)  // R^T w
+      a[k] = rot[(0 + k) * ld + f] * w[f] + rot[(3 + k) * ld + f] * w[ld + f] + rot[(6 + k) * ld + f] * w[2 * ld + f];
+    for (int k = 0; k < 3; ++k) b[k] = inertia(k, 0) * a[0] + inertia(k, 1) * a[1] + inertia(k, 2) * a[2];
+    for (int k = 0; k < 3; ++k) {
+      r[k] = centre[k * ld + f] - com[k * ld + f];
+      dv[k] = vel[k * ld + f] - comVel[k * ld + f];
+    }
+    for (int k = 0; k < 3; ++k) {
+      const int p = (k + 1) % 3, q = (k + 2) % 3;
+      const double spin = rot[(3 * k) * ld + f] * b[0] + rot[(3 * k + 1) * ld + f] * b[1] + rot[(3 * k + 2) * ld + f] * b[2];
+      const double l = spin + mass * (r[p] * dv[q] - r[q] * dv[p]);
+      out[k * ld + f] = l;
+      body[k * ld + f] += l;
+    }
+  }
 }
+
 }  // namespace
 
 Eigen::MatrixXd segmentAngularVelocities(const BodyTrajectories& t, int segments, const SavitzkyGolayOptions& filter) {
   const int n = t.frameCount();
-  Eigen::MatrixXd w = Eigen::MatrixXd::Zero(n, 3 * segments);
-  if (n < 2) return w;
-  const double dt = 1.0 / t.fps;
-  auto rot = [&](int f, int s) -> const Eigen::Matrix3d& {
-    return t.rotations[static_cast<size_t>(f) * static_cast<size_t>(segments) + static_cast<size_t>(s)];
-  };
-  for (int f = 0; f < n; ++f) {
-    const int a = f == 0 ? 0 : f - 1;
-    const int b = f == n - 1 ? n - 1 : f + 1;
-    const double span = (b - a) * dt;
-    for (int s = 0; s < segments; ++s)
-      w.block<1, 3>(f, 3 * s) = (logMap(rot(b, s) * rot(a, s).transpose()) / span).transpose();
-  }
+  Eigen::MatrixXd w(n, 3 * segments);
+  detail::angularVelocityFrames(t.rotations.data(), n, segments, t.fps, w.data());
   return savitzkyGolay(w, t.fps, 0, filter);
 }
 
@@ -43,21 +56,12 @@ AngularMomentum angularMomentum(const BodyModel& body, const BodyTrajectories& t
   AngularMomentum out;
   out.segments.resize(n, 3 * segs);
   out.body = Eigen::MatrixXd::Zero(n, 3);
-  for (int f = 0; f < n; ++f) {
-    const Eigen::Vector3d c = com.row(f).transpose();
-    const Eigen::Vector3d v = comVel.row(f).transpose();
-    for (int s = 0; s < segs; ++s) {
-      const BodySegment& seg = body.segments[static_cast<size_t>(s)];
-      const Eigen::Matrix3d axes =
-          t.rotations[static_cast<size_t>(f) * static_cast<size_t>(segs) + static_cast<size_t>(s)] * seg.axes;
-      const Eigen::Vector3d w = omega.block<1, 3>(f, 3 * s).transpose();
-      const Eigen::Vector3d spin = axes * seg.inertia.cwiseProduct(axes.transpose() * w);
-      const Eigen::Vector3d r = t.segmentCenters.block<1, 3>(f, 3 * s).transpose() - c;
-      const Eigen::Vector3d dv = vel.block<1, 3>(f, 3 * s).transpose() - v;
-      const Eigen::Vector3d l = spin + seg.mass * r.cross(dv);
-      out.segments.block<1, 3>(f, 3 * s) = l.transpose();
-      out.body.row(f) += l.transpose();
-    }
+  for (int s = 0; s < segs; ++s) {
+    const BodySegment& seg = body.segments[static_cast<size_t>(s)];
+    const Eigen::Matrix3d inertia = seg.axes * seg.inertia.asDiagonal() * seg.axes.transpose();
+    segmentMomentum(n, t.rotations.col(9 * s).data(), inertia, seg.mass, omega.col(3 * s).data(),
+                    t.segmentCenters.col(3 * s).data(), vel.col(3 * s).data(), com.data(), comVel.data(),
+                    out.segments.col(3 * s).data(), out.body.data());
   }
   return out;
 }

@@ -2,13 +2,48 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
+#include "core/body_batch.h"
 #include "core/kinematics.h"
+#include "core/rotations.h"
 
 namespace mm {
 
+namespace {
+constexpr double kVerticalForward = 1e-6;  // |forward on the floor| below which the heading is kept
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+double unwrapTo(double h, double previous) { return h + kTwoPi * std::round((previous - h) / kTwoPi); }
+}  // namespace
+
+Eigen::Matrix3d BodyTrajectories::rotation(int frame, int segment) const {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int c = 0; c < 3; ++c) r(i, c) = rotations(frame, 9 * segment + 3 * i + c);
+  return r;
+}
+
 BodyTrajectories bodyTrajectories(const BodyModel& body, const Skeleton& skeleton, const Motion& motion) {
-  return bodyTrajectories(body, poseTrack(skeleton, motion), motion.fps);
+  const detail::BodyBatchPlan plan(body, skeleton);
+  if (!plan.batched || motion.values.cols() != skeleton.dofCount())
+    return bodyTrajectories(body, poseTrack(skeleton, motion), motion.fps);
+  const int frames = motion.frameCount();
+  BodyTrajectories t;
+  t.fps = motion.fps;
+  t.segmentCenters.resize(frames, 3 * body.segmentCount());
+  t.rotations.resize(frames, 9 * body.segmentCount());
+  t.heading.resize(frames);
+  std::vector<double> forward(static_cast<size_t>(frames));
+  std::vector<double> scratch(plan.joints.size() * detail::kJointScratch * 8);
+  const detail::BodyColumns out{t.segmentCenters.data(), t.rotations.data(), t.heading.data(), forward.data(), frames};
+  detail::bodyFrames(plan, motion.values.data(), motion.values.cols(), 0, frames, out, scratch.data());
+  double previous = 0.0;
+  for (int f = 0; f < frames; ++f) {
+    if (!(forward[static_cast<size_t>(f)] < kVerticalForward * kVerticalForward)) previous = unwrapTo(t.heading[f], previous);
+    t.heading[f] = previous;
+  }
+  return t;
 }
 
 BodyTrajectories bodyTrajectories(const BodyModel& body, const std::vector<Pose>& poses, double fps) {
@@ -17,7 +52,7 @@ BodyTrajectories bodyTrajectories(const BodyModel& body, const std::vector<Pose>
   BodyTrajectories t;
   t.fps = fps;
   t.segmentCenters.resize(frames, 3 * segs);
-  t.rotations.resize(static_cast<size_t>(frames) * static_cast<size_t>(segs));
+  t.rotations.resize(frames, 9 * segs);
   t.heading.resize(frames);
   double previous = 0.0;
   for (int f = 0; f < frames; ++f) {
@@ -25,8 +60,9 @@ BodyTrajectories bodyTrajectories(const BodyModel& body, const std::vector<Pose>
     for (int s = 0; s < segs; ++s) {
       t.segmentCenters.block<1, 3>(f, 3 * s) = body.segmentCenter(s, pose).transpose();
       const int j = body.segments[static_cast<size_t>(s)].rotationJoint;
-      t.rotations[static_cast<size_t>(f) * static_cast<size_t>(segs) + static_cast<size_t>(s)] =
-          pose.rotation[static_cast<size_t>(j)];
+      const Eigen::Matrix3d& r = pose.rotation[static_cast<size_t>(j)];
+      for (int i = 0; i < 3; ++i)
+        for (int c = 0; c < 3; ++c) t.rotations(f, 9 * s + 3 * i + c) = r(i, c);
     }
     previous = headingOf(pose.rotation[0], previous);
     t.heading[f] = previous;
@@ -44,19 +80,16 @@ Eigen::MatrixXd centerOfMass(const BodyModel& body, const BodyTrajectories& traj
 
 double headingOf(const Eigen::Matrix3d& rootRotation, double previous) {
   const Eigen::Vector3d f = rootRotation * Eigen::Vector3d::UnitZ();
-  if (std::hypot(f.x(), f.z()) < 1e-6) return previous;
-  double h = std::atan2(f.x(), f.z());
-  // Unwrap: the representative of h nearest to the previous heading.
-  const double twoPi = 2.0 * std::numbers::pi;
-  h += twoPi * std::round((previous - h) / twoPi);
-  return h;
+  if (std::hypot(f.x(), f.z()) < kVerticalForward) return previous;
+  return unwrapTo(std::atan2(f.x(), f.z()), previous);  // the representative nearest to the previous heading
 }
 
 Eigen::MatrixXd toHeadingFrame(const Eigen::MatrixXd& vectors, const Eigen::VectorXd& heading) {
   Eigen::MatrixXd out(vectors.rows(), vectors.cols());
   for (Eigen::Index f = 0; f < vectors.rows(); ++f) {
     // Ry(-h): x' = cos h x - sin h z, z' = sin h x + cos h z.
-    const double c = std::cos(heading[f]), s = std::sin(heading[f]);
+    double s, c;
+    sinCos(heading[f], s, c);
     for (Eigen::Index k = 0; k + 2 < vectors.cols(); k += 3) {
       const double x = vectors(f, k), y = vectors(f, k + 1), z = vectors(f, k + 2);
       out(f, k) = c * x - s * z;

@@ -15,16 +15,18 @@
 namespace mm {
 
 struct BodyTrajectories {
-  Eigen::MatrixXd segmentCenters;          // frames x (3 * segments), world, metres
-  std::vector<Eigen::Matrix3d> rotations;  // frames * segments (frame-major): world rotation of each segment's
-                                           // rotation joint
-  Eigen::VectorXd heading;                 // root yaw per frame, radians (see rootHeading)
+  Eigen::MatrixXd segmentCenters;  // frames x (3 * segments), world, metres
+  Eigen::MatrixXd rotations;       // frames x (9 * segments): world rotation of each segment's rotation joint,
+                                   // column 9 s + 3 r + c holds R(r, c) (frames contiguous)
+  Eigen::VectorXd heading;         // root yaw per frame, radians (see headingOf)
   double fps = 120.0;
 
   int frameCount() const { return static_cast<int>(segmentCenters.rows()); }
+  Eigen::Matrix3d rotation(int frame, int segment) const;
 };
 
-// One forward-kinematics pass over the clip.
+// One forward-kinematics pass over the clip, several frames at a time (body_batch.h); the same as the per-frame
+// poses' within rounding.
 BodyTrajectories bodyTrajectories(const BodyModel& body, const Skeleton& skeleton, const Motion& motion);
 // The same from already computed poses (poseTrack) of a clip at `fps`.
 BodyTrajectories bodyTrajectories(const BodyModel& body, const std::vector<Pose>& poses, double fps);

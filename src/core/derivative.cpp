@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/body_batch.h"
+
 namespace mm {
 
 int savitzkyGolayWindow(double fps, const SavitzkyGolayOptions& options) {
@@ -17,39 +19,53 @@ Eigen::MatrixXd savitzkyGolayWeights(int window, int order, int deriv, double dt
   const int q = std::clamp(order, 0, window - 1);
   Eigen::MatrixXd w = Eigen::MatrixXd::Zero(window, window);
   if (deriv > q) return w;
-  // Offsets scaled by s keep A^T A well conditioned for long windows.
+  // One least-squares fit of the window about its centre, in offsets scaled by s (which keeps A^T A well
+  // conditioned for long windows): a = pinv(A) y with A(k, j) = t_k^j, t_k = (k - centre) / s. The derivative at
+  // sample p is (1 / (s dt))^deriv sum_{j >= deriv} j! / (j - deriv)! a_j t_p^(j - deriv).
   const double s = std::max(1.0, window / 2.0);
-  double factorial = 1.0;
-  for (int k = 2; k <= deriv; ++k) factorial *= k;
-  const double scale = factorial / (std::pow(s, deriv) * std::pow(dt, deriv));
+  const int centre = window / 2;
   Eigen::MatrixXd a(window, q + 1);
+  for (int k = 0; k < window; ++k) {
+    const double t = (k - centre) / s;
+    double v = 1.0;
+    for (int j = 0; j <= q; ++j, v *= t) a(k, j) = v;
+  }
+  const Eigen::MatrixXd pinv = (a.transpose() * a).ldlt().solve(a.transpose());
+  const double scale = 1.0 / std::pow(s * dt, deriv);
   for (int p = 0; p < window; ++p) {
-    for (int k = 0; k < window; ++k) {
-      const double t = (k - p) / s;
-      double v = 1.0;
-      for (int j = 0; j <= q; ++j, v *= t) a(k, j) = v;
+    const double t = (p - centre) / s;
+    double power = 1.0;  // t^(j - deriv)
+    for (int j = deriv; j <= q; ++j, power *= t) {
+      double falling = 1.0;  // j! / (j - deriv)!
+      for (int k = j - deriv + 1; k <= j; ++k) falling *= k;
+      w.row(p) += (scale * falling * power) * pinv.row(j);
     }
-    // Row `deriv` of the pseudo-inverse (A^T A)^-1 A^T gives the coefficient of t^deriv.
-    const Eigen::MatrixXd pinv = (a.transpose() * a).ldlt().solve(a.transpose());
-    w.row(p) = scale * pinv.row(deriv);
   }
   return w;
 }
 
 Eigen::MatrixXd savitzkyGolay(const Eigen::MatrixXd& x, double fps, int deriv, const SavitzkyGolayOptions& options) {
   const int n = static_cast<int>(x.rows());
-  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(x.rows(), x.cols());
-  if (n == 0) return out;
-  if (n == 1) {
-    if (deriv == 0) out = x;
-    return out;
-  }
+  if (n <= 1) return deriv == 0 ? x : Eigen::MatrixXd::Zero(x.rows(), x.cols()).eval();
   const int window = std::min(savitzkyGolayWindow(fps, options), n);
   const Eigen::MatrixXd w = savitzkyGolayWeights(window, options.order, deriv, 1.0 / fps);
   const int half = window / 2;
-  for (int i = 0; i < n; ++i) {
-    const int start = std::clamp(i - half, 0, n - window);
-    out.row(i) = w.row(i - start) * x.middleRows(start, window);
+  const int last = n - window + half;  // the last sample whose window is centred
+  const Eigen::RowVectorXd centred = w.row(half);
+  Eigen::MatrixXd out(x.rows(), x.cols());
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    const double* in = x.col(c).data();
+    double* o = out.col(c).data();
+    detail::convolve(in, o, half, last + 1, centred.data(), window);  // the centred windows
+    // The windows that slid inwards at the two ends.
+    auto slid = [&](int i) {
+      const int start = std::clamp(i - half, 0, n - window);
+      double sum = 0.0;
+      for (int k = 0; k < window; ++k) sum += w(i - start, k) * in[start + k];
+      o[i] = sum;
+    };
+    for (int i = 0; i < half; ++i) slid(i);
+    for (int i = last + 1; i < n; ++i) slid(i);
   }
   return out;
 }

@@ -20,21 +20,11 @@ Status checkMotion(const Skeleton& skeleton, const Motion& motion) {
 }
 }  // namespace
 
-Result<PhysicsFeatures> computePhysicsFeatures(const BodyModel& body, const Skeleton& skeleton, const Motion& motion,
-                                               const PhysicsOptions& options) {
-  if (Status s = checkMotion(skeleton, motion); !s) return s.error();
-  return computePhysicsFeatures(body, skeleton, motion, poseTrack(skeleton, motion), options);
-}
-
-Result<PhysicsFeatures> computePhysicsFeatures(const BodyModel& body, const Skeleton& skeleton, const Motion& motion,
-                                               const std::vector<Pose>& poses, const PhysicsOptions& options) {
-  if (Status s = checkMotion(skeleton, motion); !s) return s.error();
-  if (poses.size() != static_cast<size_t>(motion.frameCount()))
-    return makeError("motion '" + motion.name + "': " + std::to_string(poses.size()) + " poses for " +
-                     std::to_string(motion.frameCount()) + " frames");
+namespace {
+PhysicsFeatures featuresOf(const BodyModel& body, const BodyTrajectories& t, const Motion& motion,
+                           const PhysicsOptions& options) {
   PhysicsFeatures out;
   out.fps = motion.fps;
-  const BodyTrajectories t = bodyTrajectories(body, poses, motion.fps);
   out.com = centerOfMass(body, t);
   out.comVelocity = savitzkyGolay(out.com, motion.fps, 1, options.filter);
   out.comAcceleration = savitzkyGolay(out.com, motion.fps, 2, options.filter);
@@ -49,6 +39,22 @@ Result<PhysicsFeatures> computePhysicsFeatures(const BodyModel& body, const Skel
   }
   out.flight = detectFlight(out.comAcceleration, motion.fps, options.flight);
   return out;
+}
+}  // namespace
+
+Result<PhysicsFeatures> computePhysicsFeatures(const BodyModel& body, const Skeleton& skeleton, const Motion& motion,
+                                               const PhysicsOptions& options) {
+  if (Status s = checkMotion(skeleton, motion); !s) return s.error();
+  return featuresOf(body, bodyTrajectories(body, skeleton, motion), motion, options);
+}
+
+Result<PhysicsFeatures> computePhysicsFeatures(const BodyModel& body, const Skeleton& skeleton, const Motion& motion,
+                                               const std::vector<Pose>& poses, const PhysicsOptions& options) {
+  if (Status s = checkMotion(skeleton, motion); !s) return s.error();
+  if (poses.size() != static_cast<size_t>(motion.frameCount()))
+    return makeError("motion '" + motion.name + "': " + std::to_string(poses.size()) + " poses for " +
+                     std::to_string(motion.frameCount()) + " frames");
+  return featuresOf(body, bodyTrajectories(body, poses, motion.fps), motion, options);
 }
 
 Result<PhysicsFeatures> computePhysicsFeatures(const Skeleton& skeleton, const Motion& motion,

@@ -22,6 +22,8 @@ inline constexpr double kWarpDegrees = 1e-6;          // Euler -> rotation -> Eu
 inline constexpr double kFilterExact = 1e-9;        // Savitzky-Golay on a polynomial of its degree
 inline constexpr double kPhysicsInvariance = 1e-9;  // local features of a clip turned about Y and moved
 inline constexpr double kSpinRelative = 1e-4;       // spinning body: L vs I w (SG velocity of a circle)
+inline constexpr double kBatchPoseMetres = 1e-12;   // body_batch trajectories vs per-frame poses (m, rotation entries, rad)
+inline constexpr double kBatchOmegaRelative = 1e-9;  // batch angular velocities / filters vs Eigen, |d| / (1 + |ref|)
 
 // Tensor model (tensor, hosvd, hooi, pca, synthesis)
 inline constexpr double kTensorProduct = 1e-12;    // mode products / folds against naive loops, relative

@@ -1,0 +1,89 @@
+#include "core/body_batch.h"
+
+#include <Eigen/Geometry>
+
+#include "core/body_lanes.h"
+
+namespace mm::detail {
+
+BodyBatchPlan::BodyBatchPlan(const BodyModel& body, const Skeleton& skeleton) {
+  joints.reserve(skeleton.joints.size());
+  for (const Joint& j : skeleton.joints) {
+    BatchJoint b;
+    b.parent = j.parent;
+    b.plan = planJoint(skeleton, j);
+    if (b.plan.rotations < 0) batched = false;
+    b.axis = j.axis;
+    b.axisT = j.axis.transpose();
+    b.offset = j.offset;
+    b.tip = j.tip;
+    b.tipDir = unitOrZero(j.tip);
+    b.parentDir = Eigen::Vector3d::Zero();
+    if (j.parent >= 0) {
+      const Joint& p = skeleton.joints[static_cast<size_t>(j.parent)];
+      b.parentDir = unitOrZero(p.tip);
+      b.parentLengthColumn = joints[static_cast<size_t>(j.parent)].plan.lengthColumn;
+    }
+    for (int c : b.plan.translationColumn) b.translated = b.translated || c >= 0;
+    joints.push_back(b);
+  }
+  auto point = [](const PosePoint& p) { return BatchPoint{p.a, p.b, p.aTip, p.bTip}; };
+  for (const BodySegment& s : body.segments)
+    segments.push_back({point(s.origin), point(s.end), s.rotationJoint, s.comFraction});
+}
+
+namespace {
+
+const WideBody& laneBody() {
+  static const WideBody chosen = [] {
+    WideBody wide{};
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    if (__builtin_cpu_supports("avx512f") && avx512Body(wide)) return wide;
+#endif
+    return WideBody{&bodyBlocks<Lanes>, &omegaBlocks<Lanes>, &convolveBlocks<Lanes>};
+  }();
+  return chosen;
+}
+
+Eigen::Matrix3d rotationAt(const double* rotations, int frames, int s, int f) {
+  Eigen::Matrix3d r;
+  const double* col = rotations + 9 * static_cast<std::ptrdiff_t>(s) * frames + f;
+  for (int i = 0; i < 3; ++i)
+    for (int c = 0; c < 3; ++c) r(i, c) = col[(3 * i + c) * static_cast<std::ptrdiff_t>(frames)];
+  return r;
+}
+
+}  // namespace
+
+void bodyFrames(const BodyBatchPlan& plan, const double* values, std::ptrdiff_t stride, int from, int to,
+                const BodyColumns& out, double* scratch) {
+  const int f = laneBody().body(plan, values, stride, from, to, out, scratch);
+  bodyBlocks<double>(plan, values, stride, f, to, out, scratch);
+}
+
+void omegaAt(const double* rotations, int frames, int s, double fps, double* omega, int f) {
+  const int a = f == 0 ? 0 : f - 1;
+  const int b = f == frames - 1 ? frames - 1 : f + 1;
+  const double rate = 1.0 / ((b - a) * (1.0 / fps));
+  const Eigen::AngleAxisd aa(Eigen::Matrix3d(rotationAt(rotations, frames, s, b) *
+                                             rotationAt(rotations, frames, s, a).transpose()));
+  const Eigen::Vector3d w = aa.axis() * aa.angle() * rate;
+  for (int k = 0; k < 3; ++k) omega[(3 * static_cast<std::ptrdiff_t>(s) + k) * frames + f] = w[k];
+}
+
+void angularVelocityFrames(const double* rotations, int frames, int segments, double fps, double* omega) {
+  if (frames < 2) {
+    for (std::ptrdiff_t i = 0; i < 3 * static_cast<std::ptrdiff_t>(segments) * frames; ++i) omega[i] = 0.0;
+    return;
+  }
+  for (int s = 0; s < segments; ++s) omegaAt(rotations, frames, s, fps, omega, 0);
+  const int f = omegaBlocks<double>(rotations, frames, segments, fps, omega,
+                                    laneBody().omega(rotations, frames, segments, fps, omega, 1));
+  for (int s = 0; s < segments; ++s) omegaAt(rotations, frames, s, fps, omega, f);  // the last frame
+}
+
+void convolve(const double* in, double* out, int from, int to, const double* w, int window) {
+  convolveBlocks<double>(in, out, laneBody().convolve(in, out, from, to, w, window), to, w, window);
+}
+
+}  // namespace mm::detail

@@ -1,0 +1,86 @@
+// Forward kinematics and the body segments of many frames at once (several frames per instruction), for the
+// physics features: what center_of_mass.h's bodyTrajectories and angular_momentum.h's angular velocities compute
+// frame by frame, within rounding (tested against poseTrack). Internal to the core (mm::detail).
+//
+// A plan is made once per clip from the skeleton and the body model. The kernels (body_lanes.h) then take N frames
+// at a time: every joint's world rotation, origin and tip into a scratch block (joint-major, N values per
+// coordinate), then each segment's centre and its rotation joint's world rotation into the columns of
+// BodyTrajectories (frames contiguous). Angular velocities come from those columns the same way.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "core/anthropometry.h"
+#include "core/center_of_mass.h"
+#include "core/kinematics_plan.h"
+
+namespace mm::detail {
+
+struct BatchJoint {
+  int parent = -1;
+  JointPlan plan;
+  Eigen::Matrix3d axis, axisT;   // C and C^T
+  Eigen::Vector3d offset;        // in the parent's frame
+  Eigen::Vector3d tip, tipDir;   // the segment end in the joint's frame, and its unit direction (for `l`)
+  Eigen::Vector3d parentDir;     // unit direction of the parent's tip (a parent's `l` moves this joint along it)
+  int parentLengthColumn = -1;   // the parent's `l` channel, or -1
+  bool translated = false;       // has translation channels
+};
+
+struct BatchPoint {  // PosePoint in the scratch block
+  int a = 0, b = -1;
+  bool aTip = false, bTip = false;
+};
+
+struct BatchSegment {
+  BatchPoint origin, end;
+  int rotationJoint = 0;
+  double comFraction = 0.0;
+};
+
+struct BodyBatchPlan {
+  std::vector<BatchJoint> joints;
+  std::vector<BatchSegment> segments;
+  bool batched = true;  // false when a joint has more rotation channels than JointPlan holds (then poseTrack)
+
+  BodyBatchPlan(const BodyModel& body, const Skeleton& skeleton);
+};
+
+// Where the kernels write: columns with frames contiguous.
+struct BodyColumns {
+  double* centers = nullptr;    // frames x (3 * segments), column-major
+  double* rotations = nullptr;  // frames x (9 * segments), column-major, column 9 s + 3 r + c = R(r, c)
+  double* heading = nullptr;    // raw heading atan2(f.x, f.z) per frame (not unwrapped)
+  double* forward = nullptr;    // f.x^2 + f.z^2 per frame (the heading is kept where it is tiny)
+  std::ptrdiff_t frames = 0;    // column length
+};
+
+inline constexpr int kJointScratch = 15;  // doubles per joint per frame: R (row-major), origin, tip
+
+// The frames [from, to) of `values` (row-major, `stride` values a row) into `out`; `scratch` holds
+// joints * kJointScratch * 8 doubles.
+void bodyFrames(const BodyBatchPlan& plan, const double* values, std::ptrdiff_t stride, int from, int to,
+                const BodyColumns& out, double* scratch);
+
+// Raw angular velocities w(f) = log(R(f+1) R(f-1)^T) / (2 dt) (one-sided at the ends) of every segment from the
+// rotation columns: `omega` is frames x (3 * segments), column-major.
+void angularVelocityFrames(const double* rotations, int frames, int segments, double fps, double* omega);
+
+// Frame f of segment s of angularVelocityFrames, one at a time (Eigen's AngleAxis).
+void omegaAt(const double* rotations, int frames, int s, double fps, double* omega, int f);
+
+// out[i] = sum_k w[k] in[i - window / 2 + k] for i in [from, to) (the inputs read must exist): the centred
+// windows of a filter (derivative.cpp).
+void convolve(const double* in, double* out, int from, int to, const double* w, int window);
+
+// The same through the lane widths of this CPU, chosen once (AVX-512, else SSE2).
+struct WideBody {
+  int (*body)(const BodyBatchPlan&, const double*, std::ptrdiff_t, int, int, const BodyColumns&, double*);
+  int (*omega)(const double*, int, int, double, double*, int);
+  int (*convolve)(const double*, double*, int, int, const double*, int);
+};
+bool avx512Body(WideBody& out);
+
+}  // namespace mm::detail

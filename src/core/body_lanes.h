@@ -1,0 +1,218 @@
+// The lane loops of body_batch.h, as templates over V = double or a lane vector (lanes.h): instantiated for SSE2
+// in body_batch.cpp and for AVX-512 in body_batch_avx512.cpp. Each returns the first frame it did not do; the
+// caller does the rest with V = double. Internal to the core (mm::detail).
+#pragma once
+
+#include <cstddef>
+
+#include "core/body_batch.h"
+#include "core/lanes.h"
+#include "core/rotation_kernels.h"
+#include "core/rotations.h"
+
+namespace mm::detail {
+inline namespace MODEMORPH_LANES_ISA {  // see lanes.h
+
+template <class V>
+inline constexpr int kWidth = kIsLanes<V> ? kLanesOf<V> : 1;
+
+template <class V>
+MODEMORPH_LANES_TARGET inline V loadAt(const double* p) {
+  if constexpr (kIsLanes<V>) return load<V>(p);
+  else return *p;
+}
+template <class V>
+MODEMORPH_LANES_TARGET inline void storeAt(double* p, V v) {
+  if constexpr (kIsLanes<V>) store<V>(p, v);
+  else *p = v;
+}
+template <class V>
+MODEMORPH_LANES_TARGET inline V gatherAt(const double* p, std::ptrdiff_t stride) {
+  if constexpr (kIsLanes<V>) return gather<V>(p, stride);
+  else return *p;
+}
+
+// sinCos of every lane, the library's beyond the kernel's range (as mm::sinCos).
+template <class V>
+MODEMORPH_LANES_TARGET inline void sinCosLanes(V x, V& s, V& c) {
+  if constexpr (kIsLanes<V>) {
+    if (all((x < 1e6) & (x > -1e6))) return sinCosKernel<V>(x, s, c);
+    double sl[kLanesOf<V>], cl[kLanesOf<V>];
+    for (int k = 0; k < kLanesOf<V>; ++k) mm::sinCos(x[k], sl[k], cl[k]);
+    s = load<V>(sl), c = load<V>(cl);
+  } else {
+    mm::sinCos(x, s, c);
+  }
+}
+
+// Every joint of N frames (rows of `rows`, `stride` apart) into scratch: joint i at scratch + i * 15 N, R(r, c)
+// at row 3 r + c, the origin at rows 9-11, the tip at rows 12-14 (N values each). As poseJoint: the world rotation
+// ((parent * (rest * C)) * M) * C^T with M applied as axis rotations on the columns.
+template <class V>
+MODEMORPH_LANES_TARGET void poseKernel(const BodyBatchPlan& plan, const double* rows, std::ptrdiff_t stride,
+                                       double* scratch) {
+  constexpr int N = kWidth<V>;
+  for (size_t i = 0; i < plan.joints.size(); ++i) {
+    const BatchJoint& j = plan.joints[i];
+    V local[3], w[3][3], origin[3];
+    if (j.translated) {
+      V t[3];
+      for (int a = 0; a < 3; ++a) {
+        const int col = j.plan.translationColumn[static_cast<size_t>(a)];
+        t[a] = col >= 0 ? gatherAt<V>(rows + col, stride) : V{};
+      }
+      for (int r = 0; r < 3; ++r)
+        local[r] = j.offset[r] + (j.axis(r, 0) * t[0] + j.axis(r, 1) * t[1] + j.axis(r, 2) * t[2]);
+    } else {
+      for (int r = 0; r < 3; ++r) local[r] = V{} + j.offset[r];
+    }
+    if (j.parent < 0) {
+      for (int r = 0; r < 3; ++r) {
+        origin[r] = local[r];
+        for (int c = 0; c < 3; ++c) w[r][c] = V{} + j.plan.restAxis(r, c);
+      }
+    } else {
+      const double* p = scratch + static_cast<std::ptrdiff_t>(j.parent) * kJointScratch * N;
+      if (j.parentLengthColumn >= 0) {
+        const V lp = gatherAt<V>(rows + j.parentLengthColumn, stride);
+        for (int r = 0; r < 3; ++r) local[r] += j.parentDir[r] * lp;
+      }
+      V pr[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) pr[r][c] = loadAt<V>(p + (3 * r + c) * N);
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c)
+          w[r][c] = pr[r][0] * j.plan.restAxis(0, c) + pr[r][1] * j.plan.restAxis(1, c) +
+                    pr[r][2] * j.plan.restAxis(2, c);
+        origin[r] = loadAt<V>(p + (9 + r) * N) + (pr[r][0] * local[0] + pr[r][1] * local[1] + pr[r][2] * local[2]);
+      }
+    }
+    for (int k = 0; k < j.plan.rotations; ++k) {
+      const int axis = j.plan.rotationAxis[static_cast<size_t>(k)], a = (axis + 1) % 3, b = (axis + 2) % 3;
+      V sn{}, cs{};
+      sinCosLanes<V>(gatherAt<V>(rows + j.plan.rotationColumn[static_cast<size_t>(k)], stride), sn, cs);
+      for (int r = 0; r < 3; ++r) {
+        const V cp = w[r][a], cq = w[r][b];
+        w[r][a] = cs * cp + sn * cq;
+        w[r][b] = cs * cq - sn * cp;
+      }
+    }
+    double* out = scratch + static_cast<std::ptrdiff_t>(i) * kJointScratch * N;
+    V rot[3][3], tv[3];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        rot[r][c] = w[r][0] * j.axisT(0, c) + w[r][1] * j.axisT(1, c) + w[r][2] * j.axisT(2, c);
+        storeAt<V>(out + (3 * r + c) * N, rot[r][c]);
+      }
+    if (j.plan.lengthColumn >= 0) {
+      const V l = gatherAt<V>(rows + j.plan.lengthColumn, stride);
+      for (int r = 0; r < 3; ++r) tv[r] = j.tip[r] + j.tipDir[r] * l;
+    } else {
+      for (int r = 0; r < 3; ++r) tv[r] = V{} + j.tip[r];
+    }
+    for (int r = 0; r < 3; ++r) {
+      storeAt<V>(out + (9 + r) * N, origin[r]);
+      storeAt<V>(out + (12 + r) * N, origin[r] + (rot[r][0] * tv[0] + rot[r][1] * tv[1] + rot[r][2] * tv[2]));
+    }
+  }
+}
+
+template <class V>
+MODEMORPH_LANES_TARGET inline V pointAt(const BatchPoint& q, const double* scratch, int coord) {
+  constexpr int N = kWidth<V>;
+  const V a = loadAt<V>(scratch + (static_cast<std::ptrdiff_t>(q.a) * kJointScratch + (q.aTip ? 12 : 9) + coord) * N);
+  if (q.b < 0) return a;
+  const V b = loadAt<V>(scratch + (static_cast<std::ptrdiff_t>(q.b) * kJointScratch + (q.bTip ? 12 : 9) + coord) * N);
+  return 0.5 * (a + b);
+}
+
+// Segment centres, rotations and the raw root heading of the N frames from f in scratch.
+template <class V>
+MODEMORPH_LANES_TARGET void segmentKernel(const BodyBatchPlan& plan, const double* scratch, const BodyColumns& out,
+                                          std::ptrdiff_t f) {
+  constexpr int N = kWidth<V>;
+  for (size_t s = 0; s < plan.segments.size(); ++s) {
+    const BatchSegment& seg = plan.segments[s];
+    for (int k = 0; k < 3; ++k) {
+      const V o = pointAt<V>(seg.origin, scratch, k), e = pointAt<V>(seg.end, scratch, k);
+      storeAt<V>(out.centers + (3 * static_cast<std::ptrdiff_t>(s) + k) * out.frames + f, o + seg.comFraction * (e - o));
+    }
+    const double* r = scratch + static_cast<std::ptrdiff_t>(seg.rotationJoint) * kJointScratch * N;
+    for (int m = 0; m < 9; ++m)
+      storeAt<V>(out.rotations + (9 * static_cast<std::ptrdiff_t>(s) + m) * out.frames + f, loadAt<V>(r + m * N));
+  }
+  // The root's forward axis R e_z = (R02, R12, R22) on the floor.
+  const V fx = loadAt<V>(scratch + 2 * N), fz = loadAt<V>(scratch + 8 * N);
+  storeAt<V>(out.heading + f, atan2Kernel<V>(fx, fz));
+  storeAt<V>(out.forward + f, fx * fx + fz * fz);
+}
+
+template <class V>
+MODEMORPH_LANES_TARGET int bodyBlocks(const BodyBatchPlan& plan, const double* values, std::ptrdiff_t stride, int from,
+                                      int to, const BodyColumns& out, double* scratch) {
+  constexpr int N = kWidth<V>;
+  int f = from;
+  for (; f + N <= to; f += N) {
+    poseKernel<V>(plan, values + static_cast<std::ptrdiff_t>(f) * stride, stride, scratch);
+    segmentKernel<V>(plan, scratch, out, f);
+  }
+  return f;
+}
+
+// Interior frames [from, frames - 1) of angularVelocityFrames, N at a time; returns the first frame not done. Where
+// every relative rotation of the N frames turns by less than 120 degrees (trace > 0, the first case of Eigen's
+// matrix -> quaternion) log R = 2 atan2(|v|, w) v / |v| for the quaternion (w, v) of R, as Eigen's AngleAxis;
+// otherwise omegaAt (Eigen) frame by frame.
+template <class V>
+MODEMORPH_LANES_TARGET int omegaBlocks(const double* rotations, int frames, int segments, double fps, double* omega,
+                                       int from) {
+  constexpr int N = kWidth<V>;
+  const double rate = 1.0 / (2.0 * (1.0 / fps));  // 1 / ((b - a) dt), as omegaAt
+  int f = from;
+  for (; f + N <= frames - 1; f += N) {
+    for (int s = 0; s < segments; ++s) {
+      const double* col = rotations + 9 * static_cast<std::ptrdiff_t>(s) * frames;
+      V ra[3][3], rb[3][3], m[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          ra[r][c] = loadAt<V>(col + (3 * r + c) * frames + f - 1);
+          rb[r][c] = loadAt<V>(col + (3 * r + c) * frames + f + 1);
+        }
+      for (int r = 0; r < 3; ++r)  // R(f + 1) R(f - 1)^T
+        for (int c = 0; c < 3; ++c) m[r][c] = rb[r][0] * ra[c][0] + rb[r][1] * ra[c][1] + rb[r][2] * ra[c][2];
+      const V trace = m[0][0] + m[1][1] + m[2][2];
+      if (!all(trace > 0.0)) {
+        for (int k = 0; k < N; ++k) omegaAt(rotations, frames, s, fps, omega, f + k);
+        continue;
+      }
+      const V t = sqrt(trace + 1.0);
+      const V w = 0.5 * t, h = 0.5 / t;
+      const V v[3] = {(m[2][1] - m[1][2]) * h, (m[0][2] - m[2][0]) * h, (m[1][0] - m[0][1]) * h};
+      const V n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      const auto moving = n > 0.0;
+      const V safe = select(moving, n, V{} + 1.0);
+      const V scale = select(moving, 2.0 * atan2Kernel<V>(n, w) / safe, V{});
+      for (int k = 0; k < 3; ++k)
+        storeAt<V>(omega + (3 * static_cast<std::ptrdiff_t>(s) + k) * frames + f, v[k] * scale * rate);
+    }
+  }
+  return f;
+}
+
+// out[i] = sum_k w[k] in[i - half + k] (k ascending) for i in [from, to), N at a time; returns the first i not done.
+template <class V>
+MODEMORPH_LANES_TARGET int convolveBlocks(const double* in, double* out, int from, int to, const double* w, int window) {
+  constexpr int N = kWidth<V>;
+  const int half = window / 2;
+  int i = from;
+  for (; i + N <= to; i += N) {
+    const double* x = in + i - half;
+    V acc = w[0] * loadAt<V>(x);
+    for (int k = 1; k < window; ++k) acc += w[k] * loadAt<V>(x + k);
+    storeAt<V>(out + i, acc);
+  }
+  return i;
+}
+
+}  // namespace MODEMORPH_LANES_ISA
+}  // namespace mm::detail
