@@ -34,6 +34,8 @@ BodyBatchPlan::BodyBatchPlan(const BodyModel& body, const Skeleton& skeleton) {
 
 namespace {
 
+constexpr int kLastGroup = 8;  // frames: the widest lanes; a clip's last frames are one such group (see bodyFrames)
+
 const WideBody& laneBody() {
   static const WideBody chosen = [] {
     WideBody wide{};
@@ -57,8 +59,11 @@ Eigen::Matrix3d rotationAt(const double* rotations, int frames, int s, int f) {
 
 void bodyFrames(const BodyBatchPlan& plan, const double* values, std::ptrdiff_t stride, int from, int to,
                 const BodyColumns& out, double* scratch) {
-  const int f = laneBody().body(plan, values, stride, from, to, out, scratch);
-  bodyBlocks<double>(plan, values, stride, f, to, out, scratch);
+  const WideBody& wide = laneBody();
+  const int f = wide.body(plan, values, stride, from, to, out, scratch);
+  // The last frames again in one group ending at `to` (each frame's values do not depend on its group).
+  if (f < to && to - from >= kLastGroup) wide.body(plan, values, stride, to - kLastGroup, to, out, scratch);
+  else bodyBlocks<double>(plan, values, stride, f, to, out, scratch);
 }
 
 void omegaAt(const double* rotations, int frames, int s, double fps, double* omega, int f) {
@@ -77,13 +82,18 @@ void angularVelocityFrames(const double* rotations, int frames, int segments, do
     return;
   }
   for (int s = 0; s < segments; ++s) omegaAt(rotations, frames, s, fps, omega, 0);
-  const int f = omegaBlocks<double>(rotations, frames, segments, fps, omega,
-                                    laneBody().omega(rotations, frames, segments, fps, omega, 1));
+  const WideBody& wide = laneBody();
+  int f = wide.omega(rotations, frames, segments, fps, omega, 1);
+  if (f < frames - 1 && frames - 2 >= kLastGroup) f = wide.omega(rotations, frames, segments, fps, omega, frames - 1 - kLastGroup);
+  f = omegaBlocks<double>(rotations, frames, segments, fps, omega, f);
   for (int s = 0; s < segments; ++s) omegaAt(rotations, frames, s, fps, omega, f);  // the last frame
 }
 
 void convolve(const double* in, double* out, int from, int to, const double* w, int window) {
-  convolveBlocks<double>(in, out, laneBody().convolve(in, out, from, to, w, window), to, w, window);
+  const WideBody& wide = laneBody();
+  int i = wide.convolve(in, out, from, to, w, window);
+  if (i < to && to - from >= kLastGroup) i = wide.convolve(in, out, to - kLastGroup, to, w, window);
+  convolveBlocks<double>(in, out, i, to, w, window);
 }
 
 }  // namespace mm::detail

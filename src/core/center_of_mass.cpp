@@ -84,20 +84,26 @@ double headingOf(const Eigen::Matrix3d& rootRotation, double previous) {
   return unwrapTo(std::atan2(f.x(), f.z()), previous);  // the representative nearest to the previous heading
 }
 
-Eigen::MatrixXd toHeadingFrame(const Eigen::MatrixXd& vectors, const Eigen::VectorXd& heading) {
+HeadingTurn headingTurn(const Eigen::VectorXd& heading) {
+  HeadingTurn t{Eigen::ArrayXd(heading.size()), Eigen::ArrayXd(heading.size())};
+  for (Eigen::Index f = 0; f < heading.size(); ++f) sinCos(heading[f], t.sin[f], t.cos[f]);
+  return t;
+}
+
+Eigen::MatrixXd toHeadingFrame(const Eigen::MatrixXd& vectors, const HeadingTurn& turn) {
   Eigen::MatrixXd out(vectors.rows(), vectors.cols());
-  for (Eigen::Index f = 0; f < vectors.rows(); ++f) {
-    // Ry(-h): x' = cos h x - sin h z, z' = sin h x + cos h z.
-    double s, c;
-    sinCos(heading[f], s, c);
-    for (Eigen::Index k = 0; k + 2 < vectors.cols(); k += 3) {
-      const double x = vectors(f, k), y = vectors(f, k + 1), z = vectors(f, k + 2);
-      out(f, k) = c * x - s * z;
-      out(f, k + 1) = y;
-      out(f, k + 2) = s * x + c * z;
-    }
+  // Ry(-h): x' = cos h x - sin h z, z' = sin h x + cos h z.
+  for (Eigen::Index k = 0; k + 2 < vectors.cols(); k += 3) {
+    const auto x = vectors.col(k).array(), z = vectors.col(k + 2).array();
+    out.col(k).array() = turn.cos * x - turn.sin * z;
+    out.col(k + 1) = vectors.col(k + 1);
+    out.col(k + 2).array() = turn.sin * x + turn.cos * z;
   }
   return out;
+}
+
+Eigen::MatrixXd toHeadingFrame(const Eigen::MatrixXd& vectors, const Eigen::VectorXd& heading) {
+  return toHeadingFrame(vectors, headingTurn(heading));
 }
 
 }  // namespace mm

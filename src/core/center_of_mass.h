@@ -43,4 +43,11 @@ double headingOf(const Eigen::Matrix3d& rootRotation, double previous);
 // Y and moved on the floor gives the same local vectors.
 Eigen::MatrixXd toHeadingFrame(const Eigen::MatrixXd& vectors, const Eigen::VectorXd& heading);
 
+// cos and sin of the heading per frame, made once for several toHeadingFrame calls.
+struct HeadingTurn {
+  Eigen::ArrayXd cos, sin;
+};
+HeadingTurn headingTurn(const Eigen::VectorXd& heading);
+Eigen::MatrixXd toHeadingFrame(const Eigen::MatrixXd& vectors, const HeadingTurn& turn);
+
 }  // namespace mm

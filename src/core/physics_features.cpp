@@ -29,13 +29,14 @@ PhysicsFeatures featuresOf(const BodyModel& body, const BodyTrajectories& t, con
   out.comVelocity = savitzkyGolay(out.com, motion.fps, 1, options.filter);
   out.comAcceleration = savitzkyGolay(out.com, motion.fps, 2, options.filter);
   out.heading = t.heading;
-  out.localComVelocity = toHeadingFrame(out.comVelocity, t.heading);
-  out.localComAcceleration = toHeadingFrame(out.comAcceleration, t.heading);
+  const HeadingTurn turn = headingTurn(t.heading);
+  out.localComVelocity = toHeadingFrame(out.comVelocity, turn);
+  out.localComAcceleration = toHeadingFrame(out.comAcceleration, turn);
   if (options.angularMomentum) {
     const AngularMomentum l = angularMomentum(body, t, options.filter);
     out.angularMomentum = l.body;
-    out.localAngularMomentum = toHeadingFrame(l.body, t.heading);
-    if (options.segmentMomenta) out.segmentAngularMomentum = toHeadingFrame(l.segments, t.heading);
+    out.localAngularMomentum = toHeadingFrame(l.body, turn);
+    if (options.segmentMomenta) out.segmentAngularMomentum = toHeadingFrame(l.segments, turn);
   }
   out.flight = detectFlight(out.comAcceleration, motion.fps, options.flight);
   return out;
