@@ -13,25 +13,6 @@
 namespace mm::detail {
 inline namespace MODEMORPH_LANES_ISA {  // see lanes.h
 
-template <class V>
-inline constexpr int kWidth = kIsLanes<V> ? kLanesOf<V> : 1;
-
-template <class V>
-MODEMORPH_LANES_TARGET inline V loadAt(const double* p) {
-  if constexpr (kIsLanes<V>) return load<V>(p);
-  else return *p;
-}
-template <class V>
-MODEMORPH_LANES_TARGET inline void storeAt(double* p, V v) {
-  if constexpr (kIsLanes<V>) store<V>(p, v);
-  else *p = v;
-}
-template <class V>
-MODEMORPH_LANES_TARGET inline V gatherAt(const double* p, std::ptrdiff_t stride) {
-  if constexpr (kIsLanes<V>) return gather<V>(p, stride);
-  else return *p;
-}
-
 // sinCos of every lane, the library's beyond the kernel's range (as mm::sinCos).
 template <class V>
 MODEMORPH_LANES_TARGET inline void sinCosLanes(V x, V& s, V& c) {

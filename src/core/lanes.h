@@ -164,5 +164,25 @@ MODEMORPH_LANES_TARGET inline V gather(const double* p, const int* index) {
   return gatherIndexed<V>(p, index, std::make_index_sequence<kLanesOf<V>>{});
 }
 
+// The same for V = double too (one frame), for kernels written once over both.
+template <class V>
+inline constexpr int kWidth = kIsLanes<V> ? kLanesOf<V> : 1;
+
+template <class V>
+MODEMORPH_LANES_TARGET inline V loadAt(const double* p) {
+  if constexpr (kIsLanes<V>) return load<V>(p);
+  else return *p;
+}
+template <class V>
+MODEMORPH_LANES_TARGET inline void storeAt(double* p, V v) {
+  if constexpr (kIsLanes<V>) store<V>(p, v);
+  else *p = v;
+}
+template <class V>
+MODEMORPH_LANES_TARGET inline V gatherAt(const double* p, std::ptrdiff_t stride) {
+  if constexpr (kIsLanes<V>) return gather<V>(p, stride);
+  else return *p;
+}
+
 }  // namespace MODEMORPH_LANES_ISA
 }  // namespace mm::detail

@@ -4,6 +4,9 @@
 // and normalized(). The kernels follow Eigen's SSE2 order of operations (x86-64); elsewhere they need only be close.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -153,6 +156,13 @@ TEST(RotationBatch, QuaternionsToEulerEqualsOneFrameAtATime) {
         QuatSeries& s = series[static_cast<size_t>(r)];
         s.resize(n);
         for (int f = 0; f < n; ++f) s.set(f, q->quat(f, r));
+        if (r % 3 == 1) {  // spins about the first axis, 20 degrees a frame: the angles wrap (the one-frame path)
+          for (int f = 0; f < n; ++f) {
+            std::vector<double> row(c.motion.values.row(f).data(), c.motion.values.row(f).data() + c.motion.values.cols());
+            row[static_cast<size_t>(l.column[0])] += 0.35 * f;
+            s.set(f, eulerToQuaternion(l, row.data()));
+          }
+        }
         if (l.count == 3 && n > 5) {
           std::vector<double> angles(static_cast<size_t>(c.motion.values.cols()), 0.0);
           angles[static_cast<size_t>(l.column[1])] = std::numbers::pi / 2;
@@ -171,8 +181,10 @@ TEST(RotationBatch, QuaternionsToEulerEqualsOneFrameAtATime) {
           quaternionToEuler(l, s.at(f), f > 0 ? single.row(f - 1).data() : seed, single.row(f).data());
         for (int f = 0; f < n; ++f)
           for (int k = 0; k < l.count; ++k)
-            ASSERT_EQ(batch(f, l.column[static_cast<size_t>(k)]), single(f, l.column[static_cast<size_t>(k)]))
-                << rel << " joint " << r << " frame " << f;
+            ASSERT_EQ(std::bit_cast<std::uint64_t>(batch(f, l.column[static_cast<size_t>(k)])),
+                      std::bit_cast<std::uint64_t>(single(f, l.column[static_cast<size_t>(k)])))
+                << rel << " joint " << r << " frame " << f << ": " << batch(f, l.column[static_cast<size_t>(k)])
+                << " vs " << single(f, l.column[static_cast<size_t>(k)]);
       }
     }
   }
