@@ -17,7 +17,8 @@ const WideBlocks& laneBlocks() {
     if (__builtin_cpu_supports("avx512f") && avx512Blocks(wide)) return wide;
     if (__builtin_cpu_supports("avx2") && avx2Blocks(wide)) return wide;
 #endif
-    return WideBlocks{&eulerBlocks<Lanes>, &displacementBlocks<Lanes>, &applyBlocks<Lanes>, &candidateBlocks<Lanes>};
+    return WideBlocks{&eulerBlocks<Lanes>, &displacementBlocks<Lanes>, &applyBlocks<Lanes>, &candidateBlocks<Lanes>,
+                      &chooseAcross<Lanes>};
   }();
   return chosen;
 }
@@ -129,6 +130,24 @@ void chooseFrame(const RotationLayout& l, const QuatSeries& q, const double* ang
 
 }  // namespace
 
+namespace {
+
+constexpr int kAcrossRows = 7;  // chooseAcross's rows per frame: two candidate triples and held
+
+// The candidates of joint r in frame-major rows for chooseAcross: joint jj of `joints` (a lane multiple) per row.
+void fillAcross(const RotationLayout& l, const double* angles, const unsigned char* held, int n, int jj, int joints,
+                double* across) {
+  for (int f = 0; f < n; ++f) {
+    double* at = across + static_cast<std::ptrdiff_t>(f) * kAcrossRows * joints + jj;
+    for (int k = 0; k < 2; ++k)
+      for (int s = 0; s < 3; ++s)
+        at[(3 * k + s) * joints] = s < l.count ? angles[((l.count == 3 ? 3 * k : 0) + s) * n + f] : 0.0;
+    at[6 * joints] = held[f] ? 1.0 : 0.0;
+  }
+}
+
+}  // namespace
+
 void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::vector<QuatSeries>& series,
                         const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& c) {
   if (series.empty()) return;
@@ -136,13 +155,56 @@ void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::v
   const size_t per = static_cast<size_t>(n);
   c.angles.resize(6 * per * layouts.size());
   c.held.resize(per * layouts.size());
-  for (size_t r = 0; r < layouts.size(); ++r) fillCandidates(layouts[r], series[r], c.angles.data() + 6 * per * r, c.held.data() + per * r);
+  std::vector<int> joints;  // the layouts with rotations, one per lane of chooseAcross
+  for (size_t r = 0; r < layouts.size(); ++r) {
+    if (layouts[r].count == 0) continue;
+    fillCandidates(layouts[r], series[r], c.angles.data() + 6 * per * r, c.held.data() + per * r);
+    joints.push_back(static_cast<int>(r));
+  }
+  constexpr int kWidest = 8;
+  const int count = static_cast<int>(joints.size());
+  const int width = (count + kWidest - 1) / kWidest * kWidest;
+  const size_t rowsPerFrame = kAcrossRows * static_cast<size_t>(width);
+  c.across.resize(rowsPerFrame * per);
+  c.state.resize(7 * static_cast<size_t>(width));
+  c.pairs.clear();  // (index in chooseAcross's rows, column in a frame row) of every angle
+  for (int jj = 0; jj < count; ++jj) {
+    const size_t r = static_cast<size_t>(joints[static_cast<size_t>(jj)]);
+    fillAcross(layouts[r], c.angles.data() + 6 * per * r, c.held.data() + per * r, n, jj, width, c.across.data());
+    for (int s = 0; s < layouts[r].count; ++s) c.pairs.push_back({s * width + jj, layouts[r].column[static_cast<size_t>(s)]});
+  }
+  for (size_t f = 0; f < per; ++f)  // padding lanes: held, all zero
+    for (int jj = count; jj < width; ++jj)
+      for (int k = 0; k < kAcrossRows; ++k) c.across[f * rowsPerFrame + static_cast<size_t>(k * width + jj)] = k == 6 ? 1.0 : 0.0;
+  double* prev = c.state.data();
+  double* out = prev + 3 * width;
+  double* fix = out + 3 * width;
+  auto oneAtATime = [&](int jj, int f, const double* previous, double* row) {
+    const size_t r = static_cast<size_t>(joints[static_cast<size_t>(jj)]);
+    chooseFrame(layouts[r], series[r], c.angles.data() + 6 * per * r, c.held.data() + per * r, f, previous, row);
+  };
   for (int f = 0; f < n; ++f) {
-    const double* previous = f > 0 ? values + (f - 1) * stride : seed;
-    for (size_t r = 0; r < layouts.size(); ++r)
-      if (layouts[r].count > 0)
-        chooseFrame(layouts[r], series[r], c.angles.data() + 6 * per * r, c.held.data() + per * r, f, previous,
-                    values + f * stride);
+    double* row = values + f * stride;
+    const double* previous = f > 0 ? row - stride : seed;
+    if (!previous) {  // no reference: every joint one at a time (wrapped into [-pi, pi])
+      for (int jj = 0; jj < count; ++jj) oneAtATime(jj, f, nullptr, row);
+      for (const auto& [at, column] : c.pairs) out[at] = row[column];
+      std::swap(prev, out);
+      continue;
+    }
+    if (f == 0)
+      for (const auto& [at, column] : c.pairs) prev[at] = seed[column];
+    const bool any = detail::laneBlocks().across(c.across.data() + static_cast<size_t>(f) * rowsPerFrame, prev, out, fix, width);
+    for (const auto& [at, column] : c.pairs) row[column] = out[at];
+    if (any) {
+      for (int jj = 0; jj < count; ++jj) {
+        if (fix[jj] == 0.0) continue;
+        oneAtATime(jj, f, previous, row);
+        const RotationLayout& l = layouts[static_cast<size_t>(joints[static_cast<size_t>(jj)])];
+        for (int s = 0; s < l.count; ++s) out[s * width + jj] = row[l.column[static_cast<size_t>(s)]];
+      }
+    }
+    std::swap(prev, out);  // the reference of the next frame
   }
 }
 

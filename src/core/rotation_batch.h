@@ -73,6 +73,9 @@ void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, con
 struct EulerScratch {
   ScratchDoubles angles;             // per joint six rows of one value per frame
   std::vector<unsigned char> held;   // per joint one per frame
+  ScratchDoubles across;             // the same frame-major, joints across (rotation_blocks.h chooseAcross)
+  ScratchDoubles state;              // chooseAcross's previous and chosen angles and flags
+  std::vector<std::pair<int, int>> pairs;  // (index in chooseAcross's rows, column of the frame row) per angle
 };
 
 // For every joint r and f in [0, n): quaternionToEuler(layouts[r], series[r][f], previous, values + f * stride),

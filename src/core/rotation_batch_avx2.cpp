@@ -18,6 +18,7 @@ bool avx2Blocks(WideBlocks& out) {
   out.displacements = &displacementBlocks<Lanes4>;
   out.apply = &applyBlocks<Lanes4>;
   out.candidates = &candidateBlocks<Lanes4>;
+  out.across = &chooseAcross<Lanes4>;
   return true;
 }
 #else

@@ -18,6 +18,7 @@ bool avx512Blocks(WideBlocks& out) {
   out.displacements = &displacementBlocks<Lanes8>;
   out.apply = &applyBlocks<Lanes8>;
   out.candidates = &candidateBlocks<Lanes8>;
+  out.across = &chooseAcross<Lanes8>;
   return true;
 }
 #else

@@ -15,6 +15,7 @@ struct WideBlocks {
   int (*displacements)(const QuatSeries&, VectorSeries&, int);
   int (*apply)(const QuatSeries&, const std::vector<int>&, const VectorSeries&, QuatSeries&);
   int (*candidates)(const RotationLayout&, const QuatSeries&, double*, unsigned char*);
+  bool (*across)(const double*, const double*, double*, double*, int);
 };
 bool avx2Blocks(WideBlocks& out);
 bool avx512Blocks(WideBlocks& out);
@@ -117,6 +118,38 @@ MODEMORPH_LANES_TARGET int candidateBlocks(const RotationLayout& l, const QuatSe
     for (int lane = 0; lane < N; ++lane) held[f + lane] = ok[lane] != 0;
   }
   return f;
+}
+
+// One frame of quaternionsToEuler's choice for many joints at once, one joint per lane (`joints`, a multiple of
+// the width, values per row): cand holds rows 0-2 the first candidate triple, 3-5 the second (a copy of the first
+// for fewer than three dofs, zeros beyond a joint's dofs), 6 held (1 or 0); prev the previous frame's angles
+// (rows 0-2). chooseNearest's and settleInto's arithmetic: each angle moved next to the previous one, then the
+// nearer triple, into out (rows 0-2). fix[j] becomes 1 where the one-frame path must decide (not held, or beyond
+// the arithmetic's range); returns whether any did.
+template <class V>
+MODEMORPH_LANES_TARGET bool chooseAcross(const double* cand, const double* prev, double* out, double* fix, int joints) {
+  constexpr int N = kWidth<V>;
+  bool any = false;
+  for (int j = 0; j < joints; j += N) {
+    V moved[2][3], d[2] = {};
+    auto usual = V{} == V{};
+    for (int k = 0; k < 2; ++k)
+      for (int s = 0; s < 3; ++s) {
+        const V ref = loadAt<V>(prev + s * joints + j);
+        const V a = loadAt<V>(cand + (3 * k + s) * joints + j);
+        const V v = (ref - a) * kInvTwoPiAngle;
+        usual = usual & (v < kTwoTo51) & (v > -kTwoTo51);
+        moved[k][s] = a + kTwoPiAngle * roundHalfAwayKernel<V>(v);
+        const V e = moved[k][s] - ref;
+        d[k] = d[k] + e * e;
+      }
+    const auto second = d[1] < d[0];
+    for (int s = 0; s < 3; ++s) storeAt<V>(out + s * joints + j, select(second, moved[1][s], moved[0][s]));
+    const auto ok = usual & (loadAt<V>(cand + 6 * joints + j) != 0.0);
+    storeAt<V>(fix + j, select(ok, V{}, V{} + 1.0));
+    any = any || !all(ok);
+  }
+  return any;
 }
 
 }  // namespace MODEMORPH_LANES_ISA

@@ -18,7 +18,24 @@ void chooseNearest(const RotationLayout& l, double* first, double* second, const
 // change angles.
 void settleInto(const RotationLayout& l, double* angles, const double* previous, double* out);
 
+inline constexpr double kTwoPiAngle = 2.0 * 3.14159265358979323846;  // 2 pi
+inline constexpr double kInvTwoPiAngle = 1.0 / kTwoPiAngle;  // a product, not a division: it only picks the multiple
+inline constexpr double kTwoTo51 = 2251799813685248.0;      // roundHalfAwayKernel's range
+
 inline namespace MODEMORPH_LANES_ISA {  // see lanes.h
+
+// std::round (halves away from zero) without the library call or a data-dependent branch: the round-to-even of
+// the 1.5 * 2^52 sum, moved away from zero at exact halves, then given the sign of x (-0.0 for (-0.5, -0]).
+// For |x| < kTwoTo51 (the callers check).
+template <class T>
+MODEMORPH_LANES_TARGET inline T roundHalfAwayKernel(T x) {
+  const T t = (x + kRoundMagic) - kRoundMagic;
+  const T d = x - t;  // exact
+  const T up = select((d == 0.5) & (x > 0.0), T{} + 1.0, T{});
+  const T down = select((d == -0.5) & (x < 0.0), T{} + 1.0, T{});
+  const T r = t + (up - down);
+  return flipSigns(flipSigns(r, signBits(r)), signBits(x));  // |r| with x's sign
+}
 
 // sin x and cos x for |x| < 1e6: x = k pi/2 + r, |r| <= pi/4, pi/2 split in a 33-bit head (k * head is exact)
 // and a tail (fdlibm's pio2_1, _1t); then fdlibm's minimax kernels (k_sin.c, k_cos.c: degree 13 and 14, errors

@@ -10,23 +10,10 @@ namespace mm {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kInvTwoPi = 1.0 / kTwoPi;  // a product, not a division: it only picks the multiple of 2 pi
-
-// std::round (halves away from zero) without the library call or a data-dependent branch: the round-to-even of
-// the 1.5 * 2^52 sum, moved away from zero at exact halves, then given the sign of x (-0.0 for (-0.5, -0]).
-// Over T = double or detail::Lanes, for |x| < 2^51 (the callers check).
-constexpr double kMagic = 6755399441055744.0;  // 1.5 * 2^52
-constexpr double kTwoTo51 = 2251799813685248.0;
-template <class T>
-T roundHalfAwayKernel(T x) {
-  const T t = (x + kMagic) - kMagic;
-  const T d = x - t;  // exact
-  const T up = detail::select((d == 0.5) & (x > 0.0), T{} + 1.0, T{});
-  const T down = detail::select((d == -0.5) & (x < 0.0), T{} + 1.0, T{});
-  const T r = t + (up - down);
-  return detail::flipSigns(detail::flipSigns(r, detail::signBits(r)), detail::signBits(x));  // |r| with x's sign
-}
+constexpr double kTwoPi = detail::kTwoPiAngle;
+constexpr double kInvTwoPi = detail::kInvTwoPiAngle;
+using detail::kTwoTo51;
+using detail::roundHalfAwayKernel;
 
 double roundHalfAway(double x) {
   if (!(std::abs(x) < kTwoTo51)) return std::round(x);  // 2^51 and up, NaN: the sum would not do

@@ -201,7 +201,34 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
 #endif
   if (widths.empty()) GTEST_SKIP() << "this CPU (or build) has neither AVX2 nor AVX-512";
   const detail::WideBlocks sse2{&detail::eulerBlocks<detail::Lanes>, &detail::displacementBlocks<detail::Lanes>,
-                                &detail::applyBlocks<detail::Lanes>, &detail::candidateBlocks<detail::Lanes>};
+                                &detail::applyBlocks<detail::Lanes>, &detail::candidateBlocks<detail::Lanes>,
+                                &detail::chooseAcross<detail::Lanes>};
+  {  // the choice across joints: angles a few turns apart, some far beyond the round's range, some not held
+    constexpr int kJoints = 32;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> angle(-12.0, 12.0);
+    std::vector<double> cand(7 * kJoints), prev(3 * kJoints);
+    for (int trial = 0; trial < 200; ++trial) {
+      for (double& x : cand) x = angle(rng);
+      for (double& x : prev) x = angle(rng);
+      for (int j = 0; j < kJoints; ++j) cand[6 * kJoints + j] = (j + trial) % 11 == 0 ? 0.0 : 1.0;
+      if (trial % 5 == 0) prev[static_cast<size_t>(trial % (3 * kJoints))] = 1e300;
+      std::vector<double> outA(3 * kJoints), outB(outA), fixA(kJoints), fixB(fixA);
+      const bool anyA = sse2.across(cand.data(), prev.data(), outA.data(), fixA.data(), kJoints);
+      for (const auto& [name, wide] : widths) {
+        EXPECT_EQ(anyA, wide.across(cand.data(), prev.data(), outB.data(), fixB.data(), kJoints)) << name;
+        EXPECT_EQ(fixA, fixB) << name << " trial " << trial;
+        for (int j = 0; j < kJoints; ++j) {
+          if (fixA[static_cast<size_t>(j)] != 0.0) continue;
+          for (int k = 0; k < 3; ++k) {
+            ASSERT_EQ(std::bit_cast<std::uint64_t>(outA[static_cast<size_t>(k * kJoints + j)]),
+                      std::bit_cast<std::uint64_t>(outB[static_cast<size_t>(k * kJoints + j)]))
+                << name << " trial " << trial << " joint " << j;
+          }
+        }
+      }
+    }
+  }
   const Clip c = test::loadRealClip(kClips[0]);
   auto layout = quatLayout(c.skeleton, c.motion);
   ASSERT_TRUE(layout.ok());
