@@ -5,7 +5,8 @@
 // BM_ChainVsParse times both in each iteration and reports chain_over_parse = chain time / parse time (goal < 1),
 // wall-clock and (chain_over_parse_cpu) in CPU time of the thread;
 // with Arg(1) the chain also computes the physics features (physics_features.h, defaults) on the filtered,
-// normalised 120 Hz clip (one extra quaternion -> channel conversion at 120 Hz) before resampling.
+// normalised 120 Hz clip (one extra quaternion -> channel conversion at 120 Hz) before resampling, with Arg(2) on
+// the 30 Hz result. The features use each skeleton's body model (anthropometry.h), built once with the skeleton.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -32,6 +33,7 @@ namespace fs = std::filesystem;
 
 struct Corpus {
   std::vector<mm::Skeleton> skeletons;
+  std::vector<mm::BodyModel> bodies;  // per skeleton, built once like the skeleton (the parse gets it built too)
   std::vector<std::string> amcText;  // in-memory AMC files
   std::vector<int> skeletonOf;       // index into skeletons per clip
   std::vector<mm::Motion> motions;   // parsed once, input of the chain
@@ -56,6 +58,9 @@ const Corpus& corpus() {
         auto s = mm::loadAsf(*asf);
         if (!s) continue;
         found = asfIndex.emplace(asf->string(), static_cast<int>(k.skeletons.size())).first;
+        auto body = mm::buildBodyModel(*s);
+        if (!body) continue;
+        k.bodies.push_back(std::move(*body));
         k.skeletons.push_back(std::move(*s));
       }
       auto text = mm::readFile(f);
@@ -111,7 +116,7 @@ double chainWithFeatures(const Corpus& c, const mm::PreprocessOptions& o) {
     (void)mm::filterLeeShin(*q, o.filterOptions);
     (void)mm::normalizeRootAndFacing(s, *q, o.normalizeOptions);
     const mm::Motion m120 = mm::toMotion(*q, c.motions[i].values.row(0).data());
-    auto features = mm::computePhysicsFeatures(s, m120);
+    auto features = mm::computePhysicsFeatures(c.bodies[static_cast<size_t>(c.skeletonOf[i])], s, m120);
     auto r = mm::resample(*q, o.fps);
     const mm::Motion m30 = mm::toMotion(*r, m120.values.row(0).data());
     sum += m30.values(0, 0) + features->com(0, 1);
@@ -126,7 +131,7 @@ double chainWithFeatures30(const Corpus& c, const mm::PreprocessOptions& o) {
   for (size_t i = 0; i < c.motions.size(); ++i) {
     const mm::Skeleton& s = c.skeletons[static_cast<size_t>(c.skeletonOf[i])];
     auto m30 = mm::preprocess(s, c.motions[i], o);
-    auto features = mm::computePhysicsFeatures(s, *m30);
+    auto features = mm::computePhysicsFeatures(c.bodies[static_cast<size_t>(c.skeletonOf[i])], s, *m30);
     sum += m30->values(0, 0) + features->com(0, 1);
   }
   return sum;

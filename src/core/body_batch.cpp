@@ -42,7 +42,7 @@ const WideBody& laneBody() {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
     if (__builtin_cpu_supports("avx512f") && avx512Body(wide)) return wide;
 #endif
-    return WideBody{&bodyBlocks<Lanes>, &omegaBlocks<Lanes>, &convolveBlocks<Lanes>};
+    return WideBody{&bodyBlocks<Lanes>, &omegaBlocks<Lanes>, &convolveBlocks<Lanes>, &momentumBlocks<Lanes>};
   }();
   return chosen;
 }
@@ -94,6 +94,12 @@ void convolve(const double* in, double* out, int from, int to, const double* w, 
   int i = wide.convolve(in, out, from, to, w, window);
   if (i < to && to - from >= kLastGroup) i = wide.convolve(in, out, to - kLastGroup, to, w, window);
   convolveBlocks<double>(in, out, i, to, w, window);
+}
+
+void segmentMomentum(const SegmentColumns& c) {
+  const int n = static_cast<int>(c.frames);
+  const WideBody& wide = laneBody();
+  momentumBlocks<double>(c, wide.momentum(c, 0, n), n);  // (no overlapping last group: it adds to `body`)
 }
 
 }  // namespace mm::detail

@@ -75,11 +75,28 @@ void omegaAt(const double* rotations, int frames, int s, double fps, double* ome
 // windows of a filter (derivative.cpp).
 void convolve(const double* in, double* out, int from, int to, const double* w, int window);
 
+// One segment's columns for the angular momentum (angular_momentum.cpp), frames contiguous.
+struct SegmentColumns {
+  const double* rotation;     // nine columns, R(r, c) at 3 r + c
+  const double* omega;        // three
+  const double* centre;       // three
+  const double* velocity;     // three
+  const double* com;          // three: the body's
+  const double* comVelocity;  // three
+  double* out;                // three: L_i
+  double* body;               // three: L, L_i added
+  double inertia[9];          // J = A diag(I) A^T, row-major
+  double mass;
+  std::ptrdiff_t frames;
+};
+void segmentMomentum(const SegmentColumns& columns);
+
 // The same through the lane widths of this CPU, chosen once (AVX-512, else SSE2).
 struct WideBody {
   int (*body)(const BodyBatchPlan&, const double*, std::ptrdiff_t, int, int, const BodyColumns&, double*);
   int (*omega)(const double*, int, int, double, double*, int);
   int (*convolve)(const double*, double*, int, int, const double*, int);
+  int (*momentum)(const SegmentColumns&, int, int);
 };
 bool avx512Body(WideBody& out);
 

@@ -16,6 +16,7 @@ bool avx512Body(WideBody& out) {
   out.body = &bodyBlocks<Lanes8>;
   out.omega = &omegaBlocks<Lanes8>;
   out.convolve = &convolveBlocks<Lanes8>;
+  out.momentum = &momentumBlocks<Lanes8>;
   return true;
 }
 #else

@@ -195,5 +195,34 @@ MODEMORPH_LANES_TARGET int convolveBlocks(const double* in, double* out, int fro
   return i;
 }
 
+// L_i of frames [from, to) for one segment, N at a time (angular_momentum.cpp: columns of n frames, three or nine
+// from each base pointer): spin R J R^T w plus m (c_i - c) x (v_i - v), also added to `body`; returns the first
+// frame not done.
+template <class V>
+MODEMORPH_LANES_TARGET int momentumBlocks(const SegmentColumns& c, int from, int to) {
+  constexpr int N = kWidth<V>;
+  const std::ptrdiff_t ld = c.frames;
+  int f = from;
+  for (; f + N <= to; f += N) {
+    V rot[9], w[3], a[3], b[3], r[3], dv[3];
+    for (int k = 0; k < 9; ++k) rot[k] = loadAt<V>(c.rotation + k * ld + f);
+    for (int k = 0; k < 3; ++k) w[k] = loadAt<V>(c.omega + k * ld + f);
+    for (int k = 0; k < 3; ++k) a[k] = rot[k] * w[0] + rot[3 + k] * w[1] + rot[6 + k] * w[2];  // R^T w
+    for (int k = 0; k < 3; ++k) b[k] = c.inertia[3 * k] * a[0] + c.inertia[3 * k + 1] * a[1] + c.inertia[3 * k + 2] * a[2];
+    for (int k = 0; k < 3; ++k) {
+      r[k] = loadAt<V>(c.centre + k * ld + f) - loadAt<V>(c.com + k * ld + f);
+      dv[k] = loadAt<V>(c.velocity + k * ld + f) - loadAt<V>(c.comVelocity + k * ld + f);
+    }
+    for (int k = 0; k < 3; ++k) {
+      const int p = (k + 1) % 3, q = (k + 2) % 3;
+      const V spin = rot[3 * k] * b[0] + rot[3 * k + 1] * b[1] + rot[3 * k + 2] * b[2];
+      const V l = spin + c.mass * (r[p] * dv[q] - r[q] * dv[p]);
+      storeAt<V>(c.out + k * ld + f, l);
+      storeAt<V>(c.body + k * ld + f, loadAt<V>(c.body + k * ld + f) + l);
+    }
+  }
+  return f;
+}
+
 }  // namespace MODEMORPH_LANES_ISA
 }  // namespace mm::detail
