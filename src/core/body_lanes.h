@@ -142,8 +142,8 @@ MODEMORPH_LANES_TARGET int bodyBlocks(const BodyBatchPlan& plan, const double* v
 
 // Interior frames [from, frames - 1) of angularVelocityFrames, N at a time; returns the first frame not done. Where
 // every relative rotation of the N frames turns by less than 120 degrees (trace > 0, the first case of Eigen's
-// matrix -> quaternion) log R = 2 atan2(|v|, w) v / |v| for the quaternion (w, v) of R, as Eigen's AngleAxis;
-// otherwise omegaAt (Eigen) frame by frame.
+// matrix -> quaternion) log R = 2 atan2(|v|, w) v / |v| for the quaternion (w, v) of R, as Eigen's AngleAxis (by
+// the series of logSeriesKernel for turns below 11 degrees); otherwise omegaAt (Eigen) frame by frame.
 template <class V>
 MODEMORPH_LANES_TARGET int omegaBlocks(const double* rotations, int frames, int segments, double fps, double* omega,
                                        int from) {
@@ -169,6 +169,17 @@ MODEMORPH_LANES_TARGET int omegaBlocks(const double* rotations, int frames, int 
       const V t = sqrt(trace + 1.0);
       const V w = 0.5 * t, h = 0.5 / t;
       const V v[3] = {(m[2][1] - m[1][2]) * h, (m[0][2] - m[2][0]) * h, (m[1][0] - m[0][1]) * h};
+      const V q[4] = {w, v[0], v[1], v[2]};
+      bool small;  // every lane turns by less than 11 degrees: the series, no atan2
+      if constexpr (kIsLanes<V>) small = all(logSeriesApplies<V>(q));
+      else small = logSeriesApplies<V>(q) != 0;
+      if (small) {
+        V half[3];
+        logSeriesKernel<V>(q, half);
+        for (int k = 0; k < 3; ++k)
+          storeAt<V>(omega + (3 * static_cast<std::ptrdiff_t>(s) + k) * frames + f, 2.0 * half[k] * rate);
+        continue;
+      }
       const V n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       const auto moving = n > 0.0;
       const V safe = select(moving, n, V{} + 1.0);

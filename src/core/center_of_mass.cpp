@@ -12,9 +12,9 @@ namespace mm {
 
 namespace {
 constexpr double kVerticalForward = 1e-6;  // |forward on the floor| below which the heading is kept
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kFullTurn = 2.0 * std::numbers::pi;
 
-double unwrapTo(double h, double previous) { return h + kTwoPi * std::round((previous - h) / kTwoPi); }
+double unwrapTo(double h, double previous) { return h + kFullTurn * std::round((previous - h) / kFullTurn); }
 }  // namespace
 
 Eigen::Matrix3d BodyTrajectories::rotation(int frame, int segment) const {
