@@ -26,6 +26,24 @@ MODEMORPH_LANES_TARGET inline void sinCosLanes(V x, V& s, V& c) {
   }
 }
 
+// Masks of V = double (bool, or int from &) and of lanes alike.
+template <class V, class M>
+MODEMORPH_LANES_TARGET inline bool laneOf(M m, int k) {
+  if constexpr (kIsLanes<V>) return m[k] != 0;
+  else return (static_cast<void>(k), m != 0);
+}
+template <class V, class M>
+MODEMORPH_LANES_TARGET inline bool allLanes(M m) {
+  if constexpr (kIsLanes<V>) return all(m);
+  else return m != 0;
+}
+template <class V, class M>
+MODEMORPH_LANES_TARGET inline bool anyLane(M m) {
+  for (int k = 0; k < kWidth<V>; ++k)
+    if (laneOf<V>(m, k)) return true;
+  return false;
+}
+
 // Every joint of N frames (rows of `rows`, `stride` apart) into scratch: joint i at scratch + i * 15 N, R(r, c)
 // at row 3 r + c, the origin at rows 9-11, the tip at rows 12-14 (N values each). As poseJoint: the world rotation
 // ((parent * (rest * C)) * M) * C^T with M applied as axis rotations on the columns.
@@ -141,9 +159,9 @@ MODEMORPH_LANES_TARGET int bodyBlocks(const BodyBatchPlan& plan, const double* v
 }
 
 // Interior frames [from, frames - 1) of angularVelocityFrames, N at a time; returns the first frame not done. Where
-// every relative rotation of the N frames turns by less than 120 degrees (trace > 0, the first case of Eigen's
-// matrix -> quaternion) log R = 2 atan2(|v|, w) v / |v| for the quaternion (w, v) of R, as Eigen's AngleAxis (by
-// the series of logSeriesKernel for turns below 11 degrees); otherwise omegaAt (Eigen) frame by frame.
+// a relative rotation turns by less than 120 degrees (trace > 0, the first case of Eigen's matrix -> quaternion)
+// log R = 2 atan2(|v|, w) v / |v| for the quaternion (w, v) of R, as Eigen's AngleAxis (by the series of
+// logSeriesKernel for turns below 11 degrees); omegaAt (Eigen) for the other frames.
 template <class V>
 MODEMORPH_LANES_TARGET int omegaBlocks(const double* rotations, int frames, int segments, double fps, double* omega,
                                        int from) {
@@ -162,30 +180,28 @@ MODEMORPH_LANES_TARGET int omegaBlocks(const double* rotations, int frames, int 
       for (int r = 0; r < 3; ++r)  // R(f + 1) R(f - 1)^T
         for (int c = 0; c < 3; ++c) m[r][c] = rb[r][0] * ra[c][0] + rb[r][1] * ra[c][1] + rb[r][2] * ra[c][2];
       const V trace = m[0][0] + m[1][1] + m[2][2];
-      if (!all(trace > 0.0)) {
-        for (int k = 0; k < N; ++k) omegaAt(rotations, frames, s, fps, omega, f + k);
-        continue;
-      }
-      const V t = sqrt(trace + 1.0);
+      const auto regular = trace > 0.0;
+      const V t = sqrt(select(regular, trace, V{}) + 1.0);
       const V w = 0.5 * t, h = 0.5 / t;
       const V v[3] = {(m[2][1] - m[1][2]) * h, (m[0][2] - m[2][0]) * h, (m[1][0] - m[0][1]) * h};
       const V q[4] = {w, v[0], v[1], v[2]};
-      bool small;  // every lane turns by less than 11 degrees: the series, no atan2
-      if constexpr (kIsLanes<V>) small = all(logSeriesApplies<V>(q));
-      else small = logSeriesApplies<V>(q) != 0;
-      if (small) {
-        V half[3];
-        logSeriesKernel<V>(q, half);
-        for (int k = 0; k < 3; ++k)
-          storeAt<V>(omega + (3 * static_cast<std::ptrdiff_t>(s) + k) * frames + f, 2.0 * half[k] * rate);
-        continue;
+      // Turns below 11 degrees by the series (no atan2), the others by atan2; each frame by its own test, so that
+      // a frame's bits do not depend on its neighbours in the lanes.
+      const auto series = logSeriesApplies<V>(q);
+      V scale{}, half[3] = {};
+      if (!allLanes<V>(series)) {
+        const V n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        const auto moving = n > 0.0;
+        const V safe = select(moving, n, V{} + 1.0);
+        scale = select(moving, 2.0 * atan2Kernel<V>(n, w) / safe, V{});
       }
-      const V n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      const auto moving = n > 0.0;
-      const V safe = select(moving, n, V{} + 1.0);
-      const V scale = select(moving, 2.0 * atan2Kernel<V>(n, w) / safe, V{});
+      if (anyLane<V>(series)) logSeriesKernel<V>(q, half);
       for (int k = 0; k < 3; ++k)
-        storeAt<V>(omega + (3 * static_cast<std::ptrdiff_t>(s) + k) * frames + f, v[k] * scale * rate);
+        storeAt<V>(omega + (3 * static_cast<std::ptrdiff_t>(s) + k) * frames + f,
+                   select(series, 2.0 * half[k] * rate, v[k] * scale * rate));
+      if (!allLanes<V>(regular))
+        for (int k = 0; k < N; ++k)
+          if (!laneOf<V>(regular, k)) omegaAt(rotations, frames, s, fps, omega, f + k);
     }
   }
   return f;

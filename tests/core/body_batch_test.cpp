@@ -97,40 +97,50 @@ TEST(BodyBatch, FastSpinsTakeTheGeneralPath) {
   expectBatchMatchesPoses(clip.skeleton, clip.motion, "spinning hop");
 }
 
-// The wide lanes (whatever this CPU picks) give the bits of the one-frame kernels.
+// The wide lanes (whatever this CPU picks) give the bits of the one-frame kernels, also where some frames of a
+// lane group take the other paths (the series for small turns, Eigen beyond 120 degrees: the root turned by 137
+// degrees every fifth frame).
 TEST(BodyBatch, EveryLaneWidthGivesTheSameBits) {
   MM_REQUIRE_DATA();
-  const Clip clip = test::loadRealClip(kClips[1]);
+  Clip clip = test::loadRealClip(kClips[1]);
   if (clip.motion.frameCount() == 0) return;
   auto body = buildBodyModel(clip.skeleton);
   ASSERT_TRUE(body.ok());
   const detail::BodyBatchPlan plan(*body, clip.skeleton);
   const int n = clip.motion.frameCount(), segs = body->segmentCount();
   std::vector<double> scratch(plan.joints.size() * detail::kJointScratch * 8);
-  auto run = [&](bool wide, Eigen::MatrixXd& centres, Eigen::MatrixXd& rotations, std::vector<double>& heading) {
-    centres.resize(n, 3 * segs);
-    rotations.resize(n, 9 * segs);
-    heading.assign(static_cast<size_t>(n), 0.0);
-    std::vector<double> forward(static_cast<size_t>(n));
-    const detail::BodyColumns out{centres.data(), rotations.data(), heading.data(), forward.data(), n};
-    const double* v = clip.motion.values.data();
-    const auto stride = clip.motion.values.cols();
-    if (wide) detail::bodyFrames(plan, v, stride, 0, n, out, scratch.data());
-    else detail::bodyBlocks<double>(plan, v, stride, 0, n, out, scratch.data());
-  };
-  Eigen::MatrixXd c1, r1, c2, r2;
-  std::vector<double> h1, h2;
-  run(true, c1, r1, h1);
-  run(false, c2, r2, h2);
-  EXPECT_TRUE(c1 == c2);
-  EXPECT_TRUE(r1 == r2);
-  EXPECT_TRUE(h1 == h2);
-  Eigen::MatrixXd w1(n, 3 * segs), w2(n, 3 * segs);
-  detail::angularVelocityFrames(r1.data(), n, segs, 120.0, w1.data());
-  for (int s = 0; s < segs; ++s) detail::omegaAt(r1.data(), n, s, 120.0, w2.data(), 0);
-  const int f = detail::omegaBlocks<double>(r1.data(), n, segs, 120.0, w2.data(), 1);
-  for (int s = 0; s < segs; ++s) detail::omegaAt(r1.data(), n, s, 120.0, w2.data(), f);
-  EXPECT_TRUE(w1 == w2);
+  for (int spin : {0, 1}) {
+    if (spin) {
+      const Joint& root = clip.skeleton.joints[0];
+      for (size_t k = 0; k < root.channels.size(); ++k)
+        if (root.channels[k] == Channel::kRy)
+          for (int f = 0; f < n; ++f) clip.motion.values(f, root.firstDof + static_cast<int>(k)) += (f / 5) * 2.4;
+    }
+    auto run = [&](bool wide, Eigen::MatrixXd& centres, Eigen::MatrixXd& rotations, std::vector<double>& heading) {
+      centres.resize(n, 3 * segs);
+      rotations.resize(n, 9 * segs);
+      heading.assign(static_cast<size_t>(n), 0.0);
+      std::vector<double> forward(static_cast<size_t>(n));
+      const detail::BodyColumns out{centres.data(), rotations.data(), heading.data(), forward.data(), n};
+      const double* v = clip.motion.values.data();
+      const auto stride = clip.motion.values.cols();
+      if (wide) detail::bodyFrames(plan, v, stride, 0, n, out, scratch.data());
+      else detail::bodyBlocks<double>(plan, v, stride, 0, n, out, scratch.data());
+    };
+    Eigen::MatrixXd c1, r1, c2, r2;
+    std::vector<double> h1, h2;
+    run(true, c1, r1, h1);
+    run(false, c2, r2, h2);
+    EXPECT_TRUE(c1 == c2) << "spin " << spin;
+    EXPECT_TRUE(r1 == r2) << "spin " << spin;
+    EXPECT_TRUE(h1 == h2) << "spin " << spin;
+    Eigen::MatrixXd w1(n, 3 * segs), w2(n, 3 * segs);
+    detail::angularVelocityFrames(r1.data(), n, segs, 120.0, w1.data());
+    for (int s = 0; s < segs; ++s) detail::omegaAt(r1.data(), n, s, 120.0, w2.data(), 0);
+    const int f = detail::omegaBlocks<double>(r1.data(), n, segs, 120.0, w2.data(), 1);
+    for (int s = 0; s < segs; ++s) detail::omegaAt(r1.data(), n, s, 120.0, w2.data(), f);
+    EXPECT_TRUE(w1 == w2) << "spin " << spin;
+  }
 }
 
 // Savitzky-Golay filtering of columns equals its weights applied window by window, for lengths around the window
