@@ -3,8 +3,10 @@
 #include <cmath>
 #include <initializer_list>
 #include <string_view>
+#include <vector>
 
 #include "core/kinematics.h"
+#include "core/rotations.h"
 
 namespace mm {
 
@@ -16,12 +18,14 @@ int findFirst(const Skeleton& s, std::initializer_list<std::string_view> names) 
   return -1;
 }
 
-Motion firstFrameChannels(const QuatMotion& clip) {
-  QuatMotion one;
-  one.layout = clip.layout;
-  one.fps = clip.fps;
-  one.values = clip.values.topRows(1);
-  return toMotion(one);
+// The channel values of frame 0, as toMotion gives them without a seed (one frame: no clip-sized conversion).
+std::vector<double> firstFrameChannels(const QuatMotion& clip) {
+  const QuatLayout& l = clip.layout;
+  std::vector<double> row(static_cast<size_t>(l.motionWidth), 0.0);
+  for (int c = 0; c < l.channelCount(); ++c) row[static_cast<size_t>(l.channelColumns[static_cast<size_t>(c)])] = clip.values(0, c);
+  for (int r = 0; r < l.rotationCount(); ++r)
+    quaternionToEuler(l.rotations[static_cast<size_t>(r)], clip.quat(0, r), nullptr, row.data());
+  return row;
 }
 
 }  // namespace
@@ -68,8 +72,8 @@ Status transformRoot(const Skeleton& skeleton, QuatMotion& clip, double yaw, con
 
 Status normalizeRootAndFacing(const Skeleton& skeleton, QuatMotion& clip, const NormalizeOptions& options) {
   if (clip.frameCount() == 0 || (!options.moveToOrigin && !options.turnToFacing)) return okStatus();
-  const Motion first = firstFrameChannels(clip);
-  const double* row = first.values.row(0).data();
+  const std::vector<double> first = firstFrameChannels(clip);
+  const double* row = first.data();
   const Eigen::Vector3d p0 = computePose(skeleton, row).origin[0];
   double yaw = 0.0;
   if (options.turnToFacing) {
