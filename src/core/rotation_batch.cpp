@@ -63,9 +63,19 @@ void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double
   constexpr int kChunk = 64;  // frames: 64 rows of a 62-value clip are 31 KB, within the first-level cache
   series.resize(layouts.size());
   for (QuatSeries& q : series) q.resize(n);
-  for (int from = 0; from < n; from += kChunk)
+  // The rows are read once, here, and each joint takes a few values of each: without help the first joint to
+  // touch a cache line waits for memory. So the next chunk's rows are asked for while this one is converted.
+  auto prefetch = [&](int from, int to) {
+    const char* end = reinterpret_cast<const char*>(values + static_cast<std::ptrdiff_t>(to) * stride);
+    for (const char* p = reinterpret_cast<const char*>(values + static_cast<std::ptrdiff_t>(from) * stride); p < end; p += 64)
+      __builtin_prefetch(p);
+  };
+  prefetch(0, std::min(n, kChunk));
+  for (int from = 0; from < n; from += kChunk) {
+    prefetch(std::min(n, from + kChunk), std::min(n, from + 2 * kChunk));
     for (size_t r = 0; r < layouts.size(); ++r)
       eulerRange(layouts[r], values, stride, from, std::min(n, from + kChunk), series[r]);
+  }
   for (QuatSeries& q : series) alignOverTime(q);
 }
 
