@@ -144,18 +144,6 @@ namespace {
 
 constexpr int kAcrossRows = 7;  // chooseAcross's rows per frame: two candidate triples and held
 
-// The candidates of joint r in frame-major rows for chooseAcross: joint jj of `joints` (a lane multiple) per row.
-void fillAcross(const RotationLayout& l, const double* angles, const unsigned char* held, int n, int jj, int joints,
-                double* across) {
-  for (int f = 0; f < n; ++f) {
-    double* at = across + static_cast<std::ptrdiff_t>(f) * kAcrossRows * joints + jj;
-    for (int k = 0; k < 2; ++k)
-      for (int s = 0; s < 3; ++s)
-        at[(3 * k + s) * joints] = s < l.count ? angles[((l.count == 3 ? 3 * k : 0) + s) * n + f] : 0.0;
-    at[6 * joints] = held[f] ? 1.0 : 0.0;
-  }
-}
-
 }  // namespace
 
 void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::vector<QuatSeries>& series,
@@ -174,18 +162,30 @@ void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::v
   constexpr int kWidest = 8;
   const int count = static_cast<int>(joints.size());
   const int width = (count + kWidest - 1) / kWidest * kWidest;
-  const size_t rowsPerFrame = kAcrossRows * static_cast<size_t>(width);
-  c.across.resize(rowsPerFrame * per);
-  c.state.resize(7 * static_cast<size_t>(width));
+  // Each frame's chooseAcross rows are gathered from the joints' candidate rows just before use: row 3 k + s of
+  // lane jj reads source[(3 k + s) width + jj][f] (zeros beyond a joint's dofs and in the padding lanes; the
+  // first triple again as the second for fewer than three dofs), row 6 held[jj][f].
+  c.state.resize((kAcrossRows + 7) * static_cast<size_t>(width));
+  c.zeros.assign(per, 0.0);
+  c.ones.assign(per, 1);
+  c.sources.assign(6 * static_cast<size_t>(width), c.zeros.data());
+  c.heldOf.assign(static_cast<size_t>(width), c.ones.data());
   c.pairs.clear();  // (index in chooseAcross's rows, column in a frame row) of every angle
   for (int jj = 0; jj < count; ++jj) {
     const size_t r = static_cast<size_t>(joints[static_cast<size_t>(jj)]);
-    fillAcross(layouts[r], c.angles.data() + 6 * per * r, c.held.data() + per * r, n, jj, width, c.across.data());
-    for (int s = 0; s < layouts[r].count; ++s) c.pairs.push_back({s * width + jj, layouts[r].column[static_cast<size_t>(s)]});
+    const RotationLayout& l = layouts[r];
+    const double* angles = c.angles.data() + 6 * per * r;
+    for (int k = 0; k < 2; ++k)
+      for (int s = 0; s < l.count; ++s)
+        c.sources[static_cast<size_t>((3 * k + s) * width + jj)] = angles + ((l.count == 3 ? 3 * k : 0) + s) * n;
+    c.heldOf[static_cast<size_t>(jj)] = c.held.data() + per * r;
+    for (int s = 0; s < l.count; ++s) c.pairs.push_back({s * width + jj, l.column[static_cast<size_t>(s)]});
   }
-  for (size_t f = 0; f < per; ++f)  // padding lanes: held, all zero
-    for (int jj = count; jj < width; ++jj)
-      for (int k = 0; k < kAcrossRows; ++k) c.across[f * rowsPerFrame + static_cast<size_t>(k * width + jj)] = k == 6 ? 1.0 : 0.0;
+  double* cur = c.state.data() + 7 * width;
+  auto gatherFrame = [&](int f) {
+    for (size_t i = 0; i < c.sources.size(); ++i) cur[i] = c.sources[i][f];
+    for (int jj = 0; jj < width; ++jj) cur[6 * width + jj] = c.heldOf[static_cast<size_t>(jj)][f] ? 1.0 : 0.0;
+  };
   double* prev = c.state.data();
   double* out = prev + 3 * width;
   double* fix = out + 3 * width;
@@ -204,7 +204,8 @@ void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::v
     }
     if (f == 0)
       for (const auto& [at, column] : c.pairs) prev[at] = seed[column];
-    const bool any = detail::laneBlocks().across(c.across.data() + static_cast<size_t>(f) * rowsPerFrame, prev, out, fix, width);
+    gatherFrame(f);
+    const bool any = detail::laneBlocks().across(cur, prev, out, fix, width);
     for (const auto& [at, column] : c.pairs) row[column] = out[at];
     if (any) {
       for (int jj = 0; jj < count; ++jj) {

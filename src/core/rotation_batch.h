@@ -73,8 +73,11 @@ void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, con
 struct EulerScratch {
   ScratchDoubles angles;             // per joint six rows of one value per frame
   std::vector<unsigned char> held;   // per joint one per frame
-  ScratchDoubles across;             // the same frame-major, joints across (rotation_blocks.h chooseAcross)
-  ScratchDoubles state;              // chooseAcross's previous and chosen angles and flags
+  ScratchDoubles state;              // chooseAcross's rows of one frame, previous and chosen angles, flags
+  std::vector<const double*> sources;         // where each of those rows' lanes comes from
+  std::vector<const unsigned char*> heldOf;
+  ScratchDoubles zeros;
+  std::vector<unsigned char> ones;
   std::vector<std::pair<int, int>> pairs;  // (index in chooseAcross's rows, column of the frame row) per angle
 };
 
