@@ -66,7 +66,7 @@ Status transformRoot(const Skeleton& skeleton, QuatMotion& clip, double yaw, con
     for (int a = 0; a < 3; ++a) row[tcol[a]] = t[a];
     if (r >= 0 && yaw != 0.0) clip.setQuat(f, r, (g * clip.quat(f, r)).normalized());
   }
-  alignHemispheres(clip);
+  if (r >= 0) alignHemispheres(clip, r);  // only the root's rotations changed
   return okStatus();
 }
 

@@ -95,4 +95,13 @@ void alignHemispheres(QuatMotion& q) {
     }
 }
 
+void alignHemispheres(QuatMotion& q, int r) {
+  for (int f = 1; f < q.frameCount(); ++f) {
+    const double* a = q.values.row(f - 1).data() + q.layout.quatColumn(r);
+    double* b = q.values.row(f).data() + q.layout.quatColumn(r);
+    if (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] < 0.0)
+      for (int k = 0; k < 4; ++k) b[k] = -b[k];
+  }
+}
+
 }  // namespace mm

@@ -68,5 +68,7 @@ Motion toMotion(const QuatMotion& quat, const double* seed = nullptr);
 
 // Flips quaternion signs so that q_t . q_{t-1} >= 0 for every joint (q_0 keeps its sign).
 void alignHemispheres(QuatMotion& quat);
+// The same for rotation r alone.
+void alignHemispheres(QuatMotion& quat, int r);
 
 }  // namespace mm
