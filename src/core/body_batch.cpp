@@ -13,23 +13,35 @@ BodyBatchPlan::BodyBatchPlan(const BodyModel& body, const Skeleton& skeleton) {
     b.parent = j.parent;
     b.plan = planJoint(skeleton, j);
     if (b.plan.rotations < 0) batched = false;
-    b.axis = j.axis;
-    b.axisT = j.axis.transpose();
-    b.offset = j.offset;
-    b.tip = j.tip;
-    b.tipDir = unitOrZero(j.tip);
+    const Eigen::Matrix3d toParent =
+        j.parent >= 0 ? Eigen::Matrix3d(skeleton.joints[static_cast<size_t>(j.parent)].axis.transpose())
+                      : Eigen::Matrix3d::Identity();
+    b.fromParent = toParent * b.plan.restAxis;
+    b.offset = toParent * j.offset;
+    b.translation = toParent * j.axis;
     b.parentDir = Eigen::Vector3d::Zero();
     if (j.parent >= 0) {
-      const Joint& p = skeleton.joints[static_cast<size_t>(j.parent)];
-      b.parentDir = unitOrZero(p.tip);
+      b.parentDir = toParent * unitOrZero(skeleton.joints[static_cast<size_t>(j.parent)].tip);
       b.parentLengthColumn = joints[static_cast<size_t>(j.parent)].plan.lengthColumn;
     }
+    b.axisT = j.axis.transpose();
+    b.tip = b.axisT * j.tip;
+    b.tipDir = b.axisT * unitOrZero(j.tip);
     for (int c : b.plan.translationColumn) b.translated = b.translated || c >= 0;
     joints.push_back(b);
   }
   auto point = [](const PosePoint& p) { return BatchPoint{p.a, p.b, p.aTip, p.bTip}; };
-  for (const BodySegment& s : body.segments)
+  std::vector<char> needed(joints.size(), 0);
+  auto need = [&](int j) {
+    for (; j >= 0 && !needed[static_cast<size_t>(j)]; j = joints[static_cast<size_t>(j)].parent) needed[static_cast<size_t>(j)] = 1;
+  };
+  if (!joints.empty()) need(0);  // the heading
+  for (const BodySegment& s : body.segments) {
     segments.push_back({point(s.origin), point(s.end), s.rotationJoint, s.comFraction});
+    for (int j : {s.origin.a, s.origin.b, s.end.a, s.end.b, s.rotationJoint}) need(j);
+  }
+  for (size_t j = 0; j < joints.size(); ++j)
+    if (needed[j]) posed.push_back(static_cast<int>(j));
 }
 
 namespace {

@@ -18,15 +18,21 @@
 
 namespace mm::detail {
 
+// A joint's pose is kept as W = R C (its world rotation R times its axis C) and its origin and tip, so that no
+// product by C^T is made per frame except for the segments' rotations: with the parent's W_p = R_p C_p,
+//   W = W_p (C_p^T rest C) M,   origin = origin_p + W_p C_p^T local,   tip = origin + W C^T tip_local,
+// where local = offset + C t + parentDir l_p. The constant products are made once (`fromParent` etc.).
 struct BatchJoint {
   int parent = -1;
   JointPlan plan;
-  Eigen::Matrix3d axis, axisT;   // C and C^T
-  Eigen::Vector3d offset;        // in the parent's frame
-  Eigen::Vector3d tip, tipDir;   // the segment end in the joint's frame, and its unit direction (for `l`)
-  Eigen::Vector3d parentDir;     // unit direction of the parent's tip (a parent's `l` moves this joint along it)
-  int parentLengthColumn = -1;   // the parent's `l` channel, or -1
-  bool translated = false;       // has translation channels
+  Eigen::Matrix3d fromParent;     // C_p^T rest C (the root: rest C)
+  Eigen::Vector3d offset;         // C_p^T offset (the root: offset)
+  Eigen::Matrix3d translation;    // C_p^T C (the root: C), for translation channels
+  Eigen::Vector3d parentDir;      // C_p^T unit(parent's tip): a parent's `l` moves this joint along it
+  Eigen::Vector3d tip, tipDir;    // C^T tip and C^T unit(tip) (for `l`)
+  Eigen::Matrix3d axisT;          // C^T: R = W C^T
+  int parentLengthColumn = -1;    // the parent's `l` channel, or -1
+  bool translated = false;        // has translation channels
 };
 
 struct BatchPoint {  // PosePoint in the scratch block
@@ -42,6 +48,7 @@ struct BatchSegment {
 
 struct BodyBatchPlan {
   std::vector<BatchJoint> joints;
+  std::vector<int> posed;  // the joints the segments need (and their ancestors), in order: the others are skipped
   std::vector<BatchSegment> segments;
   bool batched = true;  // false when a joint has more rotation channels than JointPlan holds (then poseTrack)
 
@@ -57,7 +64,7 @@ struct BodyColumns {
   std::ptrdiff_t frames = 0;    // column length
 };
 
-inline constexpr int kJointScratch = 15;  // doubles per joint per frame: R (row-major), origin, tip
+inline constexpr int kJointScratch = 15;  // doubles per joint per frame: W = R C (row-major), origin, tip
 
 // The frames [from, to) of `values` (row-major, `stride` values a row) into `out`; `scratch` holds
 // joints * kJointScratch * 8 doubles.

@@ -44,16 +44,17 @@ MODEMORPH_LANES_TARGET inline bool anyLane(M m) {
   return false;
 }
 
-// Every joint of N frames (rows of `rows`, `stride` apart) into scratch: joint i at scratch + i * 15 N, R(r, c)
-// at row 3 r + c, the origin at rows 9-11, the tip at rows 12-14 (N values each). As poseJoint: the world rotation
-// ((parent * (rest * C)) * M) * C^T with M applied as axis rotations on the columns.
+// The posed joints of N frames (rows of `rows`, `stride` apart) into scratch: joint i at scratch + i * 15 N, its
+// W = R C (BatchJoint) at rows 3 r + c, the origin at rows 9-11, the tip at rows 12-14 (N values each). The
+// rotation channels M are applied as axis rotations on the columns of W, as poseJoint does.
 template <class V>
 MODEMORPH_LANES_TARGET void poseKernel(const BodyBatchPlan& plan, const double* rows, std::ptrdiff_t stride,
                                        double* scratch) {
   constexpr int N = kWidth<V>;
-  for (size_t i = 0; i < plan.joints.size(); ++i) {
-    const BatchJoint& j = plan.joints[i];
+  for (const int i : plan.posed) {
+    const BatchJoint& j = plan.joints[static_cast<size_t>(i)];
     V local[3], w[3][3], origin[3];
+    for (int r = 0; r < 3; ++r) local[r] = V{} + j.offset[r];
     if (j.translated) {
       V t[3];
       for (int a = 0; a < 3; ++a) {
@@ -61,14 +62,12 @@ MODEMORPH_LANES_TARGET void poseKernel(const BodyBatchPlan& plan, const double* 
         t[a] = col >= 0 ? gatherAt<V>(rows + col, stride) : V{};
       }
       for (int r = 0; r < 3; ++r)
-        local[r] = j.offset[r] + (j.axis(r, 0) * t[0] + j.axis(r, 1) * t[1] + j.axis(r, 2) * t[2]);
-    } else {
-      for (int r = 0; r < 3; ++r) local[r] = V{} + j.offset[r];
+        local[r] += j.translation(r, 0) * t[0] + j.translation(r, 1) * t[1] + j.translation(r, 2) * t[2];
     }
     if (j.parent < 0) {
       for (int r = 0; r < 3; ++r) {
         origin[r] = local[r];
-        for (int c = 0; c < 3; ++c) w[r][c] = V{} + j.plan.restAxis(r, c);
+        for (int c = 0; c < 3; ++c) w[r][c] = V{} + j.fromParent(r, c);
       }
     } else {
       const double* p = scratch + static_cast<std::ptrdiff_t>(j.parent) * kJointScratch * N;
@@ -76,14 +75,13 @@ MODEMORPH_LANES_TARGET void poseKernel(const BodyBatchPlan& plan, const double* 
         const V lp = gatherAt<V>(rows + j.parentLengthColumn, stride);
         for (int r = 0; r < 3; ++r) local[r] += j.parentDir[r] * lp;
       }
-      V pr[3][3];
+      V pw[3][3];
       for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) pr[r][c] = loadAt<V>(p + (3 * r + c) * N);
+        for (int c = 0; c < 3; ++c) pw[r][c] = loadAt<V>(p + (3 * r + c) * N);
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c)
-          w[r][c] = pr[r][0] * j.plan.restAxis(0, c) + pr[r][1] * j.plan.restAxis(1, c) +
-                    pr[r][2] * j.plan.restAxis(2, c);
-        origin[r] = loadAt<V>(p + (9 + r) * N) + (pr[r][0] * local[0] + pr[r][1] * local[1] + pr[r][2] * local[2]);
+          w[r][c] = pw[r][0] * j.fromParent(0, c) + pw[r][1] * j.fromParent(1, c) + pw[r][2] * j.fromParent(2, c);
+        origin[r] = loadAt<V>(p + (9 + r) * N) + (pw[r][0] * local[0] + pw[r][1] * local[1] + pw[r][2] * local[2]);
       }
     }
     for (int k = 0; k < j.plan.rotations; ++k) {
@@ -97,12 +95,9 @@ MODEMORPH_LANES_TARGET void poseKernel(const BodyBatchPlan& plan, const double* 
       }
     }
     double* out = scratch + static_cast<std::ptrdiff_t>(i) * kJointScratch * N;
-    V rot[3][3], tv[3];
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) {
-        rot[r][c] = w[r][0] * j.axisT(0, c) + w[r][1] * j.axisT(1, c) + w[r][2] * j.axisT(2, c);
-        storeAt<V>(out + (3 * r + c) * N, rot[r][c]);
-      }
+      for (int c = 0; c < 3; ++c) storeAt<V>(out + (3 * r + c) * N, w[r][c]);
+    V tv[3];
     if (j.plan.lengthColumn >= 0) {
       const V l = gatherAt<V>(rows + j.plan.lengthColumn, stride);
       for (int r = 0; r < 3; ++r) tv[r] = j.tip[r] + j.tipDir[r] * l;
@@ -111,7 +106,7 @@ MODEMORPH_LANES_TARGET void poseKernel(const BodyBatchPlan& plan, const double* 
     }
     for (int r = 0; r < 3; ++r) {
       storeAt<V>(out + (9 + r) * N, origin[r]);
-      storeAt<V>(out + (12 + r) * N, origin[r] + (rot[r][0] * tv[0] + rot[r][1] * tv[1] + rot[r][2] * tv[2]));
+      storeAt<V>(out + (12 + r) * N, origin[r] + (w[r][0] * tv[0] + w[r][1] * tv[1] + w[r][2] * tv[2]));
     }
   }
 }
@@ -136,12 +131,22 @@ MODEMORPH_LANES_TARGET void segmentKernel(const BodyBatchPlan& plan, const doubl
       const V o = pointAt<V>(seg.origin, scratch, k), e = pointAt<V>(seg.end, scratch, k);
       storeAt<V>(out.centers + (3 * static_cast<std::ptrdiff_t>(s) + k) * out.frames + f, o + seg.comFraction * (e - o));
     }
-    const double* r = scratch + static_cast<std::ptrdiff_t>(seg.rotationJoint) * kJointScratch * N;
-    for (int m = 0; m < 9; ++m)
-      storeAt<V>(out.rotations + (9 * static_cast<std::ptrdiff_t>(s) + m) * out.frames + f, loadAt<V>(r + m * N));
+    const double* wj = scratch + static_cast<std::ptrdiff_t>(seg.rotationJoint) * kJointScratch * N;
+    const Eigen::Matrix3d& axisT = plan.joints[static_cast<size_t>(seg.rotationJoint)].axisT;
+    for (int r = 0; r < 3; ++r) {
+      const V w0 = loadAt<V>(wj + (3 * r) * N), w1 = loadAt<V>(wj + (3 * r + 1) * N), w2 = loadAt<V>(wj + (3 * r + 2) * N);
+      for (int c = 0; c < 3; ++c)  // R = W C^T
+        storeAt<V>(out.rotations + (9 * static_cast<std::ptrdiff_t>(s) + 3 * r + c) * out.frames + f,
+                   w0 * axisT(0, c) + w1 * axisT(1, c) + w2 * axisT(2, c));
+    }
   }
-  // The root's forward axis R e_z = (R02, R12, R22) on the floor.
-  const V fx = loadAt<V>(scratch + 2 * N), fz = loadAt<V>(scratch + 8 * N);
+  // The root's forward axis R e_z = (R02, R12, R22) on the floor, R = W C^T.
+  const Eigen::Matrix3d& rootT = plan.joints[0].axisT;
+  V fx{}, fz{};
+  for (int k = 0; k < 3; ++k) {
+    fx += loadAt<V>(scratch + k * N) * rootT(k, 2);
+    fz += loadAt<V>(scratch + (6 + k) * N) * rootT(k, 2);
+  }
   storeAt<V>(out.heading + f, atan2Kernel<V>(fx, fz));
   storeAt<V>(out.forward + f, fx * fx + fz * fz);
 }
