@@ -247,12 +247,12 @@ class OnePassAmc {
       const int j = predictedIndex();
       if (j < 0) return;
       const NameKey& key = keys_[static_cast<size_t>(j)];
-      std::uint64_t blank = 0, newline = 0, dots = 0;
+      detail::LineMasks masks;
       if (key.len == 0 || stamp_[static_cast<size_t>(j)] == static_cast<long long>(frames_) ||
-          !detail::lineMasks(p_, blank, newline, dots))
+          !detail::lineMasks(p_, masks))
         return;
-      const int length = std::countr_zero(newline);
-      const std::uint64_t token = ~blank & ~newline & ((std::uint64_t{1} << length) - 1);
+      const int length = std::countr_zero(masks.newline);
+      const std::uint64_t token = ~masks.blank & ~masks.newline & ((std::uint64_t{1} << length) - 1);
       if (!startsWithKey(p_, key) || ((token >> key.len) & 1) != 0)  // the name, ending where its spelling ends
         return;
       const Joint& joint = sk_.joints[static_cast<size_t>(j)];
@@ -260,23 +260,31 @@ class OnePassAmc {
       double* out = row_ + joint.firstDof;
       const double* scale = scale_.data() + joint.firstDof;
       const std::uint64_t values = token & ~((std::uint64_t{2} << key.len) - 1);
-      std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
-      bool ok = true;
-      for (size_t k = 0; k < count; ++k) {
-        if (starts == 0) return;  // fewer tokens than values
-        const int s = __builtin_ctzll(starts), e = __builtin_ctzll(ends) + 1;  // ends has as many bits as starts
-        starts &= starts - 1;
-        ends &= ends - 1;
-        double v = 0.0;
-        if (!detail::boundedDecimal(p_ + s, e - s, dots >> s, v)) ok &= detail::shortDecimal(p_ + s, v) == p_ + e;
-        out[k] = v * scale[k];
-      }
-      if (!ok || starts != 0) return;  // starts != 0: more tokens than values
+      if (!detail::boundedLine(p_, values, masks, count, scale, out) &&
+          !valuesOneByOne(values, masks.dot, count, scale, out))
+        return;
       stamp_[static_cast<size_t>(j)] = static_cast<long long>(frames_);
       previous_ = j;
       if (count > 0) ++seen_;
       p_ += length + 1;
     }
+  }
+
+  // The values of a usual line that boundedLine did not take, one by one (boundedDecimal, else shortDecimal):
+  // whether there were `count` of them, all taken.
+  bool valuesOneByOne(std::uint64_t values, std::uint64_t dots, size_t count, const double* scale, double* out) const {
+    std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
+    bool ok = true;
+    for (size_t k = 0; k < count; ++k) {
+      if (starts == 0) return false;  // fewer tokens than values
+      const int s = __builtin_ctzll(starts), e = __builtin_ctzll(ends) + 1;  // ends has as many bits as starts
+      starts &= starts - 1;
+      ends &= ends - 1;
+      double v = 0.0;
+      if (!detail::boundedDecimal(p_ + s, e - s, dots >> s, v)) ok &= detail::shortDecimal(p_ + s, v) == p_ + e;
+      out[k] = v * scale[k];
+    }
+    return ok && starts == 0;  // starts != 0: more tokens than values
   }
 
   const char* p_;

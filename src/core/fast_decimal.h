@@ -142,38 +142,52 @@ inline const char* shortDecimal(const char* p, double& out) {
   return p;
 }
 
-// Byte classes of 32 bytes from p (all readable) as bit masks, bit i for p[i], OR-ed into the masks shifted by
-// `shift` (0 or 32): `blank` gets the blanks, tabs and carriage returns, `newline` the '\n' bytes, `dot` the '.'
-// bytes. False where SSE2 is missing (then the callers scan bytewise). Token bounds found this way do not depend
-// on the values being parsed, so the parses of one line overlap.
-inline bool lineMasks32(const char* p, int shift, std::uint64_t& blank, std::uint64_t& newline, std::uint64_t& dot) {
+// Byte classes of a line as bit masks, bit i for p[i] (lineMasks).
+struct LineMasks {
+  std::uint64_t blank = 0;    // blanks, tabs and carriage returns
+  std::uint64_t newline = 0;  // '\n'
+  std::uint64_t dot = 0;      // '.'
+  std::uint64_t minus = 0;    // '-'
+  std::uint64_t numeric = 0;  // digits, '.' and '-'
+};
+
+// The masks of 32 bytes from p (all readable), OR-ed in shifted by `shift` (0 or 32). False where SSE2 is missing
+// (then the callers scan bytewise). Token bounds found this way do not depend on the values being parsed, so the
+// parses of one line overlap.
+inline bool lineMasks32(const char* p, int shift, LineMasks& m) {
 #if defined(__SSE2__)
   const __m128i space = _mm_set1_epi8(' '), tab = _mm_set1_epi8('\t'), cr = _mm_set1_epi8('\r');
-  const __m128i lf = _mm_set1_epi8('\n'), period = _mm_set1_epi8('.');
-  const auto bits = [](__m128i m) { return static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(m))); };
+  const __m128i lf = _mm_set1_epi8('\n'), period = _mm_set1_epi8('.'), dash = _mm_set1_epi8('-');
+  const __m128i zero = _mm_set1_epi8('0'), nine = _mm_set1_epi8(9);
+  const auto bits = [](__m128i x) { return static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(x))); };
   for (int i = 0; i < 2; ++i) {
     const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * i));
     const __m128i b = _mm_or_si128(_mm_cmpeq_epi8(x, space), _mm_or_si128(_mm_cmpeq_epi8(x, tab), _mm_cmpeq_epi8(x, cr)));
+    const __m128i d = _mm_sub_epi8(x, zero);                      // digits: 0..9 as unsigned bytes
+    const __m128i digit = _mm_cmpeq_epi8(_mm_min_epu8(d, nine), d);
+    const __m128i dots = _mm_cmpeq_epi8(x, period), minus = _mm_cmpeq_epi8(x, dash);
     const int at = shift + 16 * i;
-    blank |= bits(b) << at;
-    newline |= bits(_mm_cmpeq_epi8(x, lf)) << at;
-    dot |= bits(_mm_cmpeq_epi8(x, period)) << at;
+    m.blank |= bits(b) << at;
+    m.newline |= bits(_mm_cmpeq_epi8(x, lf)) << at;
+    m.dot |= bits(dots) << at;
+    m.minus |= bits(minus) << at;
+    m.numeric |= bits(_mm_or_si128(digit, _mm_or_si128(dots, minus))) << at;
   }
   return true;
 #else
-  (void)p, (void)shift, (void)blank, (void)newline, (void)dot;
+  (void)p, (void)shift, (void)m;
   return false;
 #endif
 }
 
-// The masks of lineMasks32 up to the first '\n', for a line of at most 64 bytes (the 64 bytes from p readable):
-// the masks of the first 32 bytes, and of the next 32 only when the line goes on. False when there is no '\n' in
-// the 64 bytes or no SSE2.
-inline bool lineMasks(const char* p, std::uint64_t& blank, std::uint64_t& newline, std::uint64_t& dot) {
-  blank = newline = dot = 0;
-  if (!lineMasks32(p, 0, blank, newline, dot)) return false;
-  if (newline == 0) lineMasks32(p + 32, 32, blank, newline, dot);
-  return newline != 0;
+// The masks up to the first '\n', for a line of at most 64 bytes (the 64 bytes from p readable): those of the
+// first 32 bytes, and of the next 32 only when the line goes on (bits after the '\n' may be missing). False when
+// there is no '\n' in the 64 bytes or no SSE2.
+inline bool lineMasks(const char* p, LineMasks& m) {
+  m = {};
+  if (!lineMasks32(p, 0, m)) return false;
+  if (m.newline == 0) lineMasks32(p + 32, 32, m);
+  return m.newline != 0;
 }
 
 // A token of known length `len` (1 to 63 bytes) of the form [-]digits[.digits] with 1 to 8 digits in all (most AMC
@@ -220,6 +234,91 @@ inline bool boundedDecimal(const char* t, int len, std::uint64_t dots, double& o
   // Division by 1e0 is exact; so is the sign, applied by a multiplication off the division's path (-0.0 kept).
   out = kSign[negative] * (static_cast<double>(static_cast<std::int64_t>(w)) / kPow10[len - d - hasDot]);
   return true;
+}
+
+// Powers of ten with a sign: kSignedPow10[16 * negative + k] = (negative ? -1 : 1) * 10^k. Dividing by -10^k
+// gives exactly -(m / 10^k) (IEEE rounding is symmetric), -0.0 for m = 0 included, so the sign costs nothing.
+inline constexpr double kSignedPow10[32] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10,
+                                            1e11, 1e12, 1e13, 1e14, 1e15, -1e0, -1e1, -1e2, -1e3, -1e4, -1e5,
+                                            -1e6, -1e7, -1e8, -1e9, -1e10, -1e11, -1e12, -1e13, -1e14, -1e15};
+
+// All values of one line at once: `values` has a bit for each byte of the value tokens of the line starting at p
+// (the masks from lineMasks, the line shorter than 64 bytes, 80 bytes from p readable). When there are exactly
+// `count` tokens, each [-]digits[.digits] with 1 to 8 digits (as boundedDecimal takes them), writes token k's
+// value times scale[k] to out[k] (bit for bit from_chars' double times scale[k]) and returns true. Otherwise
+// returns false, out possibly half written (the caller parses the line again).
+// The form is checked for the whole line from the masks (no per-value digit test), and the divisions go two at
+// a time (divpd), their sign in the divisor.
+inline bool boundedLine(const char* p, std::uint64_t values, const LineMasks& masks, size_t count, const double* scale,
+                        double* out) {
+  if constexpr (std::endian::native != std::endian::little) return false;
+  if ((values & ~masks.numeric) != 0) return false;  // only digits, dots and minus signs
+  std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
+  if ((masks.minus & values & ~starts) != 0) return false;  // a minus only at a token's start
+  const std::uint64_t stops = masks.dot | ~values;          // where a run of digits ends
+  std::uint64_t firstDots = 0;                              // the first dot of each token
+  bool bad = false;
+  static constexpr std::uint64_t kLowBytes[16] = {0,
+                                                  0xFF,
+                                                  0xFFFF,
+                                                  0xFFFFFF,
+                                                  0xFFFFFFFF,
+                                                  0xFFFFFFFFFF,
+                                                  0xFFFFFFFFFFFF,
+                                                  0xFFFFFFFFFFFFFF,
+                                                  ~std::uint64_t{0},
+                                                  ~std::uint64_t{0},
+                                                  ~std::uint64_t{0},
+                                                  ~std::uint64_t{0},
+                                                  ~std::uint64_t{0},
+                                                  ~std::uint64_t{0},
+                                                  ~std::uint64_t{0},
+                                                  ~std::uint64_t{0}};  // the low i bytes set (i < 16)
+  // The next token: its mantissa (below 10^8) and its signed power of ten.
+  const auto next = [&](double& mantissa, double& divisor) {
+    const int s = std::countr_zero(starts), e = std::countr_zero(ends) + 1;
+    starts &= starts - 1;
+    ends &= ends - 1;
+    const int negative = static_cast<int>((masks.minus >> s) & 1);
+    const int t = s + negative, len = e - t;
+    const int d = std::countr_zero(stops >> t);  // digits before the dot (len when there is none)
+    const int hasDot = d < len;
+    const int n = len - hasDot;  // digits in all
+    bad |= static_cast<unsigned>(n - 1) > 7u;
+    firstDots |= static_cast<std::uint64_t>(hasDot) << ((t + d) & 63);
+    std::uint64_t a, b;
+    std::memcpy(&a, p + t, 8);
+    std::memcpy(&b, p + t + 1, 8);
+    const std::uint64_t low = kLowBytes[d & 15];
+    std::uint64_t w = ((a & low) | (b & ~low)) - 0x3030303030303030u;  // the digits, the dot dropped
+    w <<= (8 * (8 - n)) & 63;
+    w = (w * 10) + (w >> 8);
+    w = (((w & 0x000000FF000000FFu) * (100 + (1000000ULL << 32))) +
+         (((w >> 16) & 0x000000FF000000FFu) * (1 + (10000ULL << 32)))) >> 32;
+    mantissa = static_cast<double>(static_cast<std::int64_t>(w & 0xFFFFFFFFu));
+    divisor = kSignedPow10[16 * negative + ((n - d) & 15)];
+  };
+  size_t k = 0;
+  for (; k + 2 <= count; k += 2) {
+    if (starts == 0 || (starts & (starts - 1)) == 0) return false;  // fewer than two tokens left
+    double m0, d0, m1, d1;
+    next(m0, d0);
+    next(m1, d1);
+#if defined(__SSE2__)
+    const __m128d q = _mm_div_pd(_mm_set_pd(m1, m0), _mm_set_pd(d1, d0));
+    _mm_storeu_pd(out + k, _mm_mul_pd(q, _mm_loadu_pd(scale + k)));
+#else
+    out[k] = m0 / d0 * scale[k];
+    out[k + 1] = m1 / d1 * scale[k + 1];
+#endif
+  }
+  if (k < count) {
+    if (starts == 0) return false;
+    double m0, d0;
+    next(m0, d0);
+    out[k] = m0 / d0 * scale[k];
+  }
+  return !bad && starts == 0 && firstDots == (masks.dot & values);  // no token left over, none with two dots
 }
 
 }  // namespace mm::detail

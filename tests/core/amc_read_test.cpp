@@ -110,6 +110,15 @@ TEST(AmcRead, LongTextWithUnusualLinesMatchesTwoStep) {
   expectSameAsTwoStep(replacedMid(t, " 30\n", "\n"), s, "long: one value missing");
   expectSameAsTwoStep(replacedMid(t, " 30\n", " 3.0.1\n"), s, "long: two dots");
   expectSameAsTwoStep(replacedMid(t, " 30\n", " 3-1\n"), s, "long: minus inside");
+  expectSameAsTwoStep(replaced(t, " 30\n", " -12345678\n"), s, "long: 8 digits");
+  expectSameAsTwoStep(replaced(t, " 30\n", " -1234.5678\n"), s, "long: 8 digits and a dot");
+  expectSameAsTwoStep(replaced(t, " 17.25 ", " -0 "), s, "long: minus zero");
+  expectSameAsTwoStep(replaced(t, " 17.25 2 ", "    17.25\t\t2  "), s, "long: runs of blanks and tabs");
+  expectSameAsTwoStep(replaced(t, " 30\n", " 30 \r\n"), s, "long: blank and CR at the end");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " 3..0\n"), s, "long: two dots in a row");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " --3\n"), s, "long: two minus signs");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " -\n"), s, "long: a lone minus");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " .\n"), s, "long: a lone dot");
   expectSameAsTwoStep(replacedMid(t, "\nltibia", "\nltibia 1\nltibia"), s, "long: a bone twice");
   expectSameAsTwoStep(replacedMid(t, "ltibia ", "ltibiax "), s, "long: a longer name starting with a bone's");
   expectSameAsTwoStep(replacedMid(t, "ltibia ", "ltibi "), s, "long: a shorter name");

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "core/clip_io.h"
 #include "core/file_io.h"
@@ -100,23 +101,141 @@ TEST(FastDecimal, RandomBoundedDecimalsEqualFromChars) {
 
 TEST(FastDecimal, LineMasksClassifyEveryByte) {
   std::mt19937_64 rng(5);
-  const std::string alphabet = " \t\r\n.-0123456789abc,";
+  const std::string alphabet = " \t\r\n.-0123456789abc,/:\x80\xff";
   for (int i = 0; i < 2000; ++i) {
     std::string line(64, ' ');
     for (char& c : line) c = alphabet[rng() % alphabet.size()];
-    std::uint64_t blank = 0, newline = 0, dot = 0;
-    const bool found = detail::lineMasks(line.data(), blank, newline, dot);
+    detail::LineMasks m;
+    const bool found = detail::lineMasks(line.data(), m);
     const size_t nl = line.find('\n');
     ASSERT_EQ(found, nl != std::string::npos);
     if (!found) continue;
     // Bits are exact up to and including the first newline (the masks of later bytes may be missing).
     for (size_t k = 0; k <= nl; ++k) {
       const char c = line[k];
-      EXPECT_EQ((blank >> k) & 1, static_cast<std::uint64_t>(c == ' ' || c == '\t' || c == '\r')) << k;
-      EXPECT_EQ((newline >> k) & 1, static_cast<std::uint64_t>(c == '\n')) << k;
-      EXPECT_EQ((dot >> k) & 1, static_cast<std::uint64_t>(c == '.')) << k;
+      EXPECT_EQ((m.blank >> k) & 1, static_cast<std::uint64_t>(c == ' ' || c == '\t' || c == '\r')) << k;
+      EXPECT_EQ((m.newline >> k) & 1, static_cast<std::uint64_t>(c == '\n')) << k;
+      EXPECT_EQ((m.dot >> k) & 1, static_cast<std::uint64_t>(c == '.')) << k;
+      EXPECT_EQ((m.minus >> k) & 1, static_cast<std::uint64_t>(c == '-')) << k;
+      EXPECT_EQ((m.numeric >> k) & 1, static_cast<std::uint64_t>(detail::isDigit(c) || c == '.' || c == '-')) << k;
     }
   }
+}
+
+// A line as the AMC reader gives it to boundedLine: the name, then `tokens`, each after `gaps[k]`, then `end`.
+struct BoundedLineCase {
+  std::string text;
+  std::uint64_t values = 0;
+  detail::LineMasks masks;
+  bool fits = false;  // the line (with its '\n') fits in 64 bytes
+};
+
+BoundedLineCase boundedLineCase(const std::vector<std::string>& tokens, const std::vector<std::string>& gaps,
+                                const std::string& end) {
+  BoundedLineCase c;
+  c.text = "lhumerus";
+  for (size_t k = 0; k < tokens.size(); ++k) {
+    c.text += gaps[k];
+    c.text += tokens[k];
+  }
+  c.text += end;
+  c.text += '\n';
+  const size_t length = c.text.size() - 1;
+  c.fits = c.text.size() <= 64;
+  c.text.resize(c.text.size() + 144, '\0');
+  if (!c.fits || !detail::lineMasks(c.text.data(), c.masks)) return c;
+  const std::uint64_t line = (std::uint64_t{1} << length) - 1;
+  c.values = ~c.masks.blank & ~c.masks.newline & line & ~((std::uint64_t{1} << 8) - 1);  // after "lhumerus"
+  return c;
+}
+
+// boundedLine takes a line exactly when it has `count` tokens and boundedDecimal takes each, and then gives each
+// value as from_chars' double times its scale, bit for bit.
+void checkBoundedLine(const std::vector<std::string>& tokens, const std::vector<std::string>& gaps,
+                      const std::string& end, size_t count, int& taken) {
+  const BoundedLineCase c = boundedLineCase(tokens, gaps, end);
+  if (!c.fits) return;
+  double out[40], scale[40];
+  for (size_t k = 0; k < 40; ++k) scale[k] = k % 3 == 0 ? 0.017453292519943295 : (k % 3 == 1 ? 1.0 : 0.056444);
+  const bool got = detail::boundedLine(c.text.data(), c.values, c.masks, count, scale, out);
+  bool expected = tokens.size() == count && end.find_first_not_of(" \t\r") == std::string::npos;
+  for (const std::string& t : tokens) {
+    std::string padded = t + '\n';
+    padded.resize(padded.size() + 80, '\0');
+    double v = 0.0;
+    std::uint64_t dots = 0;
+    for (size_t i = 0; i < t.size(); ++i) dots |= static_cast<std::uint64_t>(t[i] == '.') << i;
+    expected &= !t.empty() && detail::boundedDecimal(padded.data(), static_cast<int>(t.size()), dots, v);
+  }
+  ASSERT_EQ(got, expected) << c.text.c_str() << " count " << count;
+  if (!got) return;
+  ++taken;
+  for (size_t k = 0; k < count; ++k) {
+    double v = 0.0;
+    auto [q, ec] = std::from_chars(tokens[k].data(), tokens[k].data() + tokens[k].size(), v);
+    ASSERT_TRUE(ec == std::errc() && q == tokens[k].data() + tokens[k].size()) << tokens[k];
+    EXPECT_EQ(bits(out[k]), bits(v * scale[k])) << tokens[k] << " in " << c.text.c_str();
+  }
+}
+
+TEST(FastDecimal, BoundedLineEdgeCasesEqualFromChars) {
+  int taken = 0;
+  const std::vector<std::string> one = {" "}, two = {" ", " "}, three = {" ", " ", " "};
+  for (const char* t : {"0", "-0", "-0.0", "1.", ".5", "-.5", "5", "12345678", "-12345678", "1234.5678",
+                        "0.0000001", ".00000001", "-36.306", "59.1761", "00000000", "-9999999.9", "99999999"}) {
+    checkBoundedLine({t}, one, "", 1, taken);
+    checkBoundedLine({"1", t}, two, "\r", 2, taken);
+    checkBoundedLine({t, "-2.5", t}, three, " \t", 3, taken);
+  }
+  EXPECT_EQ(taken, 51);
+  for (const char* t : {"-", ".", "-.", "+1", "123456789", "1.23456789", "-0.00478198", "1e5", "3.97569e-015",
+                        "1.2.3", "1..2", "--1", "1-2", "-1-", "1,5", "0x10", "nan", "inf", "1\xb0" "2", "12:5", "9/8",
+                        "5\v", "1(2"}) {
+    checkBoundedLine({t}, one, "", 1, taken);
+    checkBoundedLine({"1", t}, two, "", 2, taken);
+    checkBoundedLine({t, "1", "2"}, three, "", 3, taken);
+  }
+  EXPECT_EQ(taken, 51);
+  // Token counts other than `count`, text after the values, no values.
+  checkBoundedLine({"1", "2"}, two, "", 1, taken);
+  checkBoundedLine({"1", "2"}, two, "", 3, taken);
+  checkBoundedLine({"1"}, one, "", 2, taken);
+  checkBoundedLine({}, {}, "", 1, taken);
+  checkBoundedLine({"1", "2"}, two, " #", 2, taken);
+  checkBoundedLine({}, {}, "", 0, taken);
+  EXPECT_EQ(taken, 52);
+}
+
+TEST(FastDecimal, RandomBoundedLinesEqualFromChars) {
+  std::mt19937_64 rng(31);
+  const std::string alphabet = "0123456789.-e+x";
+  const std::vector<std::string> gapChoices = {" ", " ", " ", "  ", "\t", " \t ", "\r ", "   "};
+  int taken = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const size_t n = rng() % 8;
+    std::vector<std::string> tokens, gaps;
+    for (size_t k = 0; k < n; ++k) {
+      std::string t;
+      if (rng() % 16 != 0) {  // mostly well-formed: [-]digits[.digits], 1 to 9 digits
+        if (rng() % 2) t += '-';
+        const int digits = 1 + static_cast<int>(rng() % 9), d = static_cast<int>(rng() % (digits + 2));
+        for (int q = 0; q < digits; ++q) {
+          if (q == d) t += '.';
+          t += static_cast<char>('0' + rng() % 10);
+        }
+        if (d == digits) t += '.';
+      } else {
+        const int len = 1 + static_cast<int>(rng() % 6);
+        for (int q = 0; q < len; ++q) t += alphabet[rng() % alphabet.size()];
+      }
+      tokens.push_back(t);
+      gaps.push_back(gapChoices[rng() % gapChoices.size()]);
+    }
+    const size_t count = rng() % 8 == 0 ? rng() % 8 : n;
+    const std::string end = rng() % 4 == 0 ? "\r" : (rng() % 8 == 0 ? " " : "");
+    checkBoundedLine(tokens, gaps, end, count, taken);
+  }
+  EXPECT_GT(taken, 10000);
 }
 
 TEST(FastDecimal, EdgeCasesEqualFromChars) {
