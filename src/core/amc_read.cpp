@@ -15,6 +15,9 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace mm {
 
@@ -62,6 +65,7 @@ class OnePassAmc {
       }
     }
     if (frames_ == 0 || seen_ != dofJoints_) return std::nullopt;
+    finishRow();
     values_.conservativeResize(static_cast<Eigen::Index>(frames_), dofs_);
     return std::move(values_);
   }
@@ -79,6 +83,21 @@ class OnePassAmc {
 #else
     (void)data, (void)bytes;
 #endif
+  }
+  // The row of the frame just read: numerator / divisor * scale for each dof (each an IEEE division then a
+  // multiplication, as one value at a time would give them), two at a time.
+  void finishRow() {
+    const double* num = numerator_.data();
+    const double* div = divisor_.data();
+    const double* scale = scale_.data();
+    const size_t n = static_cast<size_t>(dofs_);
+    size_t i = 0;
+#if defined(__SSE2__)
+    for (; i + 2 <= n; i += 2)
+      _mm_storeu_pd(row_ + i, _mm_mul_pd(_mm_div_pd(_mm_loadu_pd(num + i), _mm_loadu_pd(div + i)),
+                                         _mm_loadu_pd(scale + i)));
+#endif
+    for (; i < n; ++i) row_[i] = num[i] / div[i] * scale[i];
   }
   void skipLine() {
     const void* nl = std::memchr(p_, '\n', static_cast<size_t>(end_ - p_));
@@ -116,11 +135,15 @@ class OnePassAmc {
       first_ = n;
       const double angle = degrees_.value_or(sk_.sourceAnglesInDegrees) ? std::numbers::pi / 180.0 : 1.0;
       scale_.assign(static_cast<size_t>(dofs_), 1.0);
+      numerator_.assign(static_cast<size_t>(dofs_), 0.0);
+      divisor_.assign(static_cast<size_t>(dofs_), 1.0);
       for (const Joint& j : sk_.joints)
         for (size_t k = 0; k < j.channels.size(); ++k)
           scale_[static_cast<size_t>(j.firstDof) + k] = isRotation(j.channels[k]) ? angle : sk_.lengthToMetres;
     } else if (seen_ != dofJoints_ || n != first_ + static_cast<long long>(frames_)) {
       return false;
+    } else {
+      finishRow();
     }
     if (frames_ >= maxFrames_) return false;
     if (frames_ == capacity_) {
@@ -212,15 +235,16 @@ class OnePassAmc {
     const Joint& joint = sk_.joints[static_cast<size_t>(j)];
     const size_t count = joint.channels.size();
     if (count > 0) ++seen_;
-    double* out = row_ + joint.firstDof;
-    const double* scale = scale_.data() + joint.firstDof;
+    double* num = numerator_.data() + joint.firstDof;
+    double* div = divisor_.data() + joint.firstDof;
     size_t k = 0;
     // The usual case: one blank, then a short decimal (shortDecimal), with 32 readable bytes (no end checks).
     for (double v; k < count && end_ - p_ >= 32; ++k) {
       const char* s = detail::shortDecimal(p_ + (*p_ == ' '), v);
       if (!s || !(*s == '\n' || isSep(*s))) break;
       p_ = s;
-      out[k] = v * scale[k];
+      num[k] = v;
+      div[k] = 1.0;
     }
     for (; k < count; ++k) {
       while (p_ != end_ && isSep(*p_)) ++p_;
@@ -233,7 +257,8 @@ class OnePassAmc {
         if (!parseFiniteDouble(p_, stop, v)) return false;
       }
       p_ = stop;
-      out[k] = v * scale[k];
+      num[k] = v;
+      div[k] = 1.0;
     }
     return lineEnds();
   }
@@ -243,7 +268,8 @@ class OnePassAmc {
   // bytes. Token bounds come from byte masks (lineMasks), so the values of a line parse independently of each
   // other (no chain through the end of the previous value) and no byte is looked at twice.
   void usualLines() {
-    while (end_ - p_ >= 128) {  // the 64 bytes of the masks, and shortDecimal may read 40 past a token at 64
+    // The 64 bytes of the masks, and shortDecimal may read 40 past a token at 64; boundedLine reads 8 bytes before.
+    while (end_ - p_ >= 128 && p_ - text_.data() >= 8) {
       const int j = predictedIndex();
       if (j < 0) return;
       const NameKey& key = keys_[static_cast<size_t>(j)];
@@ -257,11 +283,11 @@ class OnePassAmc {
         return;
       const Joint& joint = sk_.joints[static_cast<size_t>(j)];
       const size_t count = joint.channels.size();
-      double* out = row_ + joint.firstDof;
-      const double* scale = scale_.data() + joint.firstDof;
+      double* num = numerator_.data() + joint.firstDof;
+      double* div = divisor_.data() + joint.firstDof;
       const std::uint64_t values = token & ~((std::uint64_t{2} << key.len) - 1);
-      if (!detail::boundedLine(p_, values, masks, count, scale, out) &&
-          !valuesOneByOne(values, masks.dot, count, scale, out))
+      if (!detail::boundedLine(p_, values, masks, count, num, div) &&
+          !valuesOneByOne(values, masks.dot, count, num, div))
         return;
       stamp_[static_cast<size_t>(j)] = static_cast<long long>(frames_);
       previous_ = j;
@@ -272,7 +298,7 @@ class OnePassAmc {
 
   // The values of a usual line that boundedLine did not take, one by one (boundedDecimal, else shortDecimal):
   // whether there were `count` of them, all taken.
-  bool valuesOneByOne(std::uint64_t values, std::uint64_t dots, size_t count, const double* scale, double* out) const {
+  bool valuesOneByOne(std::uint64_t values, std::uint64_t dots, size_t count, double* num, double* div) const {
     std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
     bool ok = true;
     for (size_t k = 0; k < count; ++k) {
@@ -282,7 +308,8 @@ class OnePassAmc {
       ends &= ends - 1;
       double v = 0.0;
       if (!detail::boundedDecimal(p_ + s, e - s, dots >> s, v)) ok &= detail::shortDecimal(p_ + s, v) == p_ + e;
-      out[k] = v * scale[k];
+      num[k] = v;
+      div[k] = 1.0;
     }
     return ok && starts == 0;  // starts != 0: more tokens than values
   }
@@ -297,6 +324,9 @@ class OnePassAmc {
   std::vector<int> successor_;             // the joint that followed each joint last time
   std::vector<long long> stamp_;           // frame in which each joint was last seen
   std::vector<double> scale_;
+  // The current frame's values, each as numerator / divisor (a decimal's mantissa over its signed power of ten, or
+  // the value over 1), divided and scaled into the row at the frame's end (finishRow), many at a time.
+  std::vector<double> numerator_, divisor_;
   RowMatrix values_;
   double* row_ = nullptr;
   size_t maxFrames_, capacity_ = 0, frames_ = 0;

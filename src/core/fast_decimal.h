@@ -243,82 +243,64 @@ inline constexpr double kSignedPow10[32] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  
                                             -1e6, -1e7, -1e8, -1e9, -1e10, -1e11, -1e12, -1e13, -1e14, -1e15};
 
 // All values of one line at once: `values` has a bit for each byte of the value tokens of the line starting at p
-// (the masks from lineMasks, the line shorter than 64 bytes, 80 bytes from p readable). When there are exactly
+// (the masks from lineMasks, the line shorter than 64 bytes, the 8 bytes before p and 64 from p readable; the
+// line's name, at least one byte, and a blank before the values). When there are exactly
 // `count` tokens, each [-]digits[.digits] with 1 to 8 digits (as boundedDecimal takes them), writes token k's
-// value times scale[k] to out[k] (bit for bit from_chars' double times scale[k]) and returns true. Otherwise
-// returns false, out possibly half written (the caller parses the line again).
-// The form is checked for the whole line from the masks (no per-value digit test), and the divisions go two at
-// a time (divpd), their sign in the divisor.
-inline bool boundedLine(const char* p, std::uint64_t values, const LineMasks& masks, size_t count, const double* scale,
-                        double* out) {
+// value as a quotient: mantissa[k] / divisor[k] (one IEEE division) is bit for bit from_chars' double, and
+// returns true. Otherwise returns false, the arrays possibly half written (the caller parses the line again).
+// The form is checked for the whole line from the masks (no per-value digit test), the sign goes in the divisor,
+// and the divisions are left to the caller (to do many at a time, packed).
+inline bool boundedLine(const char* p, std::uint64_t values, const LineMasks& masks, size_t count, double* mantissa,
+                        double* divisor) {
   if constexpr (std::endian::native != std::endian::little) return false;
   if ((values & ~masks.numeric) != 0) return false;  // only digits, dots and minus signs
   std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
   if ((masks.minus & values & ~starts) != 0) return false;  // a minus only at a token's start
   const std::uint64_t stops = masks.dot | ~values;          // where a run of digits ends
   std::uint64_t firstDots = 0;                              // the first dot of each token
-  bool bad = false;
-  static constexpr std::uint64_t kLowBytes[16] = {0,
-                                                  0xFF,
-                                                  0xFFFF,
-                                                  0xFFFFFF,
-                                                  0xFFFFFFFF,
-                                                  0xFFFFFFFFFF,
-                                                  0xFFFFFFFFFFFF,
-                                                  0xFFFFFFFFFFFFFF,
-                                                  ~std::uint64_t{0},
-                                                  ~std::uint64_t{0},
-                                                  ~std::uint64_t{0},
-                                                  ~std::uint64_t{0},
-                                                  ~std::uint64_t{0},
-                                                  ~std::uint64_t{0},
-                                                  ~std::uint64_t{0},
-                                                  ~std::uint64_t{0}};  // the low i bytes set (i < 16)
-  // The next token: its mantissa (below 10^8) and its signed power of ten.
-  const auto next = [&](double& mantissa, double& divisor) {
-    const int s = std::countr_zero(starts), e = std::countr_zero(ends) + 1;
+  unsigned badDigits = 0;
+  static constexpr std::uint64_t kHighBytes[16] = {0,
+                                                   0xFF00000000000000,
+                                                   0xFFFF000000000000,
+                                                   0xFFFFFF0000000000,
+                                                   0xFFFFFFFF00000000,
+                                                   0xFFFFFFFFFF000000,
+                                                   0xFFFFFFFFFFFF0000,
+                                                   0xFFFFFFFFFFFFFF00,
+                                                   ~std::uint64_t{0},
+                                                   ~std::uint64_t{0},
+                                                   ~std::uint64_t{0},
+                                                   ~std::uint64_t{0},
+                                                   ~std::uint64_t{0},
+                                                   ~std::uint64_t{0},
+                                                   ~std::uint64_t{0},
+                                                   ~std::uint64_t{0}};  // the high i bytes set (i < 16)
+  for (size_t k = 0; k < count; ++k) {
+    if (starts == 0) return false;  // fewer tokens than values (ends has as many bits as starts)
+    const int s = __builtin_ctzll(starts), e = __builtin_ctzll(ends) + 1;
     starts &= starts - 1;
     ends &= ends - 1;
     const int negative = static_cast<int>((masks.minus >> s) & 1);
     const int t = s + negative, len = e - t;
-    const int d = std::countr_zero(stops >> t);  // digits before the dot (len when there is none)
+    const int d = __builtin_ctzll(stops >> t);  // digits before the dot (len when there is none; bit e is a stop)
     const int hasDot = d < len;
-    const int n = len - hasDot;  // digits in all
-    bad |= static_cast<unsigned>(n - 1) > 7u;
+    const int n = len - hasDot, f = n - d;  // digits in all, after the dot
+    badDigits |= static_cast<unsigned>(n - 1);  // 8 or more when n is not 1 to 8
     firstDots |= static_cast<std::uint64_t>(hasDot) << ((t + d) & 63);
+    // The 8 bytes that end the token (a) and the 8 before its last byte (b): the f fraction digits are the top f
+    // bytes of a, the d integer digits the next d bytes of b (the dot dropped), so the n digits are at the top.
     std::uint64_t a, b;
-    std::memcpy(&a, p + t, 8);
-    std::memcpy(&b, p + t + 1, 8);
-    const std::uint64_t low = kLowBytes[d & 15];
-    std::uint64_t w = ((a & low) | (b & ~low)) - 0x3030303030303030u;  // the digits, the dot dropped
-    w <<= (8 * (8 - n)) & 63;
+    std::memcpy(&a, p + e - 8, 8);
+    std::memcpy(&b, p + e - 9, 8);
+    const std::uint64_t fraction = kHighBytes[(f + 8 - 8 * hasDot) & 15];  // all of a when there is no dot
+    std::uint64_t w = (((a & fraction) | (b & ~fraction)) ^ 0x3030303030303030u) & kHighBytes[n & 15];
     w = (w * 10) + (w >> 8);
     w = (((w & 0x000000FF000000FFu) * (100 + (1000000ULL << 32))) +
          (((w >> 16) & 0x000000FF000000FFu) * (1 + (10000ULL << 32)))) >> 32;
-    mantissa = static_cast<double>(static_cast<std::int64_t>(w & 0xFFFFFFFFu));
-    divisor = kSignedPow10[16 * negative + ((n - d) & 15)];
-  };
-  size_t k = 0;
-  for (; k + 2 <= count; k += 2) {
-    if (starts == 0 || (starts & (starts - 1)) == 0) return false;  // fewer than two tokens left
-    double m0, d0, m1, d1;
-    next(m0, d0);
-    next(m1, d1);
-#if defined(__SSE2__)
-    const __m128d q = _mm_div_pd(_mm_set_pd(m1, m0), _mm_set_pd(d1, d0));
-    _mm_storeu_pd(out + k, _mm_mul_pd(q, _mm_loadu_pd(scale + k)));
-#else
-    out[k] = m0 / d0 * scale[k];
-    out[k + 1] = m1 / d1 * scale[k + 1];
-#endif
+    mantissa[k] = static_cast<double>(static_cast<std::int64_t>(w & 0xFFFFFFFFu));
+    divisor[k] = kSignedPow10[16 * negative + (f & 15)];
   }
-  if (k < count) {
-    if (starts == 0) return false;
-    double m0, d0;
-    next(m0, d0);
-    out[k] = m0 / d0 * scale[k];
-  }
-  return !bad && starts == 0 && firstDots == (masks.dot & values);  // no token left over, none with two dots
+  return badDigits < 8 && starts == 0 && firstDots == (masks.dot & values);  // no token left over, none with two dots
 }
 
 }  // namespace mm::detail

@@ -122,18 +122,21 @@ TEST(FastDecimal, LineMasksClassifyEveryByte) {
   }
 }
 
-// A line as the AMC reader gives it to boundedLine: the name, then `tokens`, each after `gaps[k]`, then `end`.
+// A line as the AMC reader gives it to boundedLine: `name`, then `tokens`, each after `gaps[k]`, then `end`, in a
+// buffer after the end of a previous line (boundedLine reads up to 8 bytes before the line).
 struct BoundedLineCase {
-  std::string text;
+  static constexpr size_t kBefore = 8;
+  std::string text;  // the previous line's end, then the line
+  const char* line() const { return text.data() + kBefore; }
   std::uint64_t values = 0;
   detail::LineMasks masks;
   bool fits = false;  // the line (with its '\n') fits in 64 bytes
 };
 
 BoundedLineCase boundedLineCase(const std::vector<std::string>& tokens, const std::vector<std::string>& gaps,
-                                const std::string& end) {
+                                const std::string& end, const std::string& name) {
   BoundedLineCase c;
-  c.text = "lhumerus";
+  c.text = name;
   for (size_t k = 0; k < tokens.size(); ++k) {
     c.text += gaps[k];
     c.text += tokens[k];
@@ -143,21 +146,21 @@ BoundedLineCase boundedLineCase(const std::vector<std::string>& tokens, const st
   const size_t length = c.text.size() - 1;
   c.fits = c.text.size() <= 64;
   c.text.resize(c.text.size() + 144, '\0');
-  if (!c.fits || !detail::lineMasks(c.text.data(), c.masks)) return c;
+  c.text = "-9.5 1.\n" + c.text;
+  if (!c.fits || !detail::lineMasks(c.line(), c.masks)) return c;
   const std::uint64_t line = (std::uint64_t{1} << length) - 1;
-  c.values = ~c.masks.blank & ~c.masks.newline & line & ~((std::uint64_t{1} << 8) - 1);  // after "lhumerus"
+  c.values = ~c.masks.blank & ~c.masks.newline & line & ~((std::uint64_t{1} << name.size()) - 1);  // after the name
   return c;
 }
 
 // boundedLine takes a line exactly when it has `count` tokens and boundedDecimal takes each, and then gives each
-// value as from_chars' double times its scale, bit for bit.
+// value as a quotient that is from_chars' double, bit for bit.
 void checkBoundedLine(const std::vector<std::string>& tokens, const std::vector<std::string>& gaps,
-                      const std::string& end, size_t count, int& taken) {
-  const BoundedLineCase c = boundedLineCase(tokens, gaps, end);
+                      const std::string& end, size_t count, int& taken, const std::string& name = "lhumerus") {
+  const BoundedLineCase c = boundedLineCase(tokens, gaps, end, name);
   if (!c.fits) return;
-  double out[40], scale[40];
-  for (size_t k = 0; k < 40; ++k) scale[k] = k % 3 == 0 ? 0.017453292519943295 : (k % 3 == 1 ? 1.0 : 0.056444);
-  const bool got = detail::boundedLine(c.text.data(), c.values, c.masks, count, scale, out);
+  double mantissa[40], divisor[40];
+  const bool got = detail::boundedLine(c.line(), c.values, c.masks, count, mantissa, divisor);
   bool expected = tokens.size() == count && end.find_first_not_of(" \t\r") == std::string::npos;
   for (const std::string& t : tokens) {
     std::string padded = t + '\n';
@@ -167,14 +170,14 @@ void checkBoundedLine(const std::vector<std::string>& tokens, const std::vector<
     for (size_t i = 0; i < t.size(); ++i) dots |= static_cast<std::uint64_t>(t[i] == '.') << i;
     expected &= !t.empty() && detail::boundedDecimal(padded.data(), static_cast<int>(t.size()), dots, v);
   }
-  ASSERT_EQ(got, expected) << c.text.c_str() << " count " << count;
+  ASSERT_EQ(got, expected) << c.line() << " count " << count;
   if (!got) return;
   ++taken;
   for (size_t k = 0; k < count; ++k) {
     double v = 0.0;
     auto [q, ec] = std::from_chars(tokens[k].data(), tokens[k].data() + tokens[k].size(), v);
     ASSERT_TRUE(ec == std::errc() && q == tokens[k].data() + tokens[k].size()) << tokens[k];
-    EXPECT_EQ(bits(out[k]), bits(v * scale[k])) << tokens[k] << " in " << c.text.c_str();
+    EXPECT_EQ(bits(mantissa[k] / divisor[k]), bits(v)) << tokens[k] << " in " << c.line();
   }
 }
 
@@ -183,7 +186,7 @@ TEST(FastDecimal, BoundedLineEdgeCasesEqualFromChars) {
   const std::vector<std::string> one = {" "}, two = {" ", " "}, three = {" ", " ", " "};
   for (const char* t : {"0", "-0", "-0.0", "1.", ".5", "-.5", "5", "12345678", "-12345678", "1234.5678",
                         "0.0000001", ".00000001", "-36.306", "59.1761", "00000000", "-9999999.9", "99999999"}) {
-    checkBoundedLine({t}, one, "", 1, taken);
+    checkBoundedLine({t}, one, "", 1, taken, "a");
     checkBoundedLine({"1", t}, two, "\r", 2, taken);
     checkBoundedLine({t, "-2.5", t}, three, " \t", 3, taken);
   }
@@ -233,7 +236,8 @@ TEST(FastDecimal, RandomBoundedLinesEqualFromChars) {
     }
     const size_t count = rng() % 8 == 0 ? rng() % 8 : n;
     const std::string end = rng() % 4 == 0 ? "\r" : (rng() % 8 == 0 ? " " : "");
-    checkBoundedLine(tokens, gaps, end, count, taken);
+    const char* names[] = {"a", "rfoot", "lhumerus", "lowerback"};
+    checkBoundedLine(tokens, gaps, end, count, taken, names[rng() % 4]);
   }
   EXPECT_GT(taken, 10000);
 }
