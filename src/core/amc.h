@@ -60,8 +60,10 @@ Result<RawAmc> parseAmc(std::string_view text, std::string file, int maxFrames =
 // AMC text -> Motion in one pass, writing values straight into the Motion rows: the same result, bit for bit, and
 // the same errors as buildMotion(parseAmc(text, file), skeleton, fps, name) (anything unusual, including every
 // error, is handed to that two-step path). loadAmc uses it.
+// `code`: the fastest code this CPU runs (AVX-512 where it has it), or the x86-64 baseline only (for tests).
+enum class AmcReadCode { kBest, kBaseline };
 Result<Motion> readAmc(std::string_view text, std::string file, const Skeleton& skeleton, double fps = 120.0,
-                       std::string name = "", int maxFrames = kMaxAmcFrames);
+                       std::string name = "", int maxFrames = kMaxAmcFrames, AmcReadCode code = AmcReadCode::kBest);
 
 // Validates and builds: frames x skeleton.dofCount(), radians and metres. `name` is stored in Motion::name.
 Result<Motion> buildMotion(const RawAmc& raw, const Skeleton& skeleton, double fps = 120.0, std::string name = "");

@@ -28,9 +28,17 @@ inline bool endsToken(const char* p, const char* end) { return p == end || *p ==
 
 class OnePassAmc {
  public:
-  OnePassAmc(std::string_view text, const Skeleton& skeleton, int maxFrames)
+  OnePassAmc(std::string_view text, const Skeleton& skeleton, int maxFrames, AmcReadCode code)
       : p_(text.data()), end_(text.data() + text.size()), sk_(skeleton), text_(text),
-        maxFrames_(static_cast<size_t>(std::clamp(maxFrames, 0, kMaxAmcFrames))) {}
+        maxFrames_(static_cast<size_t>(std::clamp(maxFrames, 0, kMaxAmcFrames))) {
+#if defined(MODEMORPH_AVX512_MASKS)
+    avx512_ = code == AmcReadCode::kBest && __builtin_cpu_supports("avx512f") &&
+              __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("bmi") &&
+              __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
+#else
+    (void)code;
+#endif
+  }
 
   // The motion, or nothing when the two-step path must decide.
   std::optional<RowMatrix> run() {
@@ -84,21 +92,21 @@ class OnePassAmc {
     (void)data, (void)bytes;
 #endif
   }
-  // The row of the frame just read: numerator / divisor * scale for each dof (each an IEEE division then a
-  // multiplication, as one value at a time would give them), two at a time.
+  // The row of the frame just read: each value that boundedLine took from its digit word and divisor, times its
+  // scale (many at a time: digitRow), then those the other paths took, times theirs.
   void finishRow() {
-    const double* num = numerator_.data();
-    const double* div = divisor_.data();
-    const double* scale = scale_.data();
     const size_t n = static_cast<size_t>(dofs_);
-    size_t i = 0;
-#if defined(__SSE2__)
-    for (; i + 2 <= n; i += 2)
-      _mm_storeu_pd(row_ + i, _mm_mul_pd(_mm_div_pd(_mm_loadu_pd(num + i), _mm_loadu_pd(div + i)),
-                                         _mm_loadu_pd(scale + i)));
+#if defined(MODEMORPH_AVX512_MASKS)
+    if (avx512_)
+      detail::digitRowAvx512(digits_.data(), divisor_.data(), scale_.data(), row_, n);
+    else
 #endif
-    for (; i < n; ++i) row_[i] = num[i] / div[i] * scale[i];
+      detail::digitRow(digits_.data(), divisor_.data(), scale_.data(), row_, n);
+    for (const Taken& t : taken_) row_[t.dof] = t.value * scale_[t.dof];
+    taken_.clear();
   }
+  // A value found by a path other than boundedLine (it overrides the dof's digit word at the frame's end).
+  void put(size_t dof, double v) { taken_.push_back({dof, v}); }
   void skipLine() {
     const void* nl = std::memchr(p_, '\n', static_cast<size_t>(end_ - p_));
     p_ = nl ? static_cast<const char*>(nl) + 1 : end_;
@@ -135,8 +143,9 @@ class OnePassAmc {
       first_ = n;
       const double angle = degrees_.value_or(sk_.sourceAnglesInDegrees) ? std::numbers::pi / 180.0 : 1.0;
       scale_.assign(static_cast<size_t>(dofs_), 1.0);
-      numerator_.assign(static_cast<size_t>(dofs_), 0.0);
+      digits_.assign(static_cast<size_t>(dofs_), 0);
       divisor_.assign(static_cast<size_t>(dofs_), 1.0);
+      taken_.reserve(static_cast<size_t>(dofs_));
       for (const Joint& j : sk_.joints)
         for (size_t k = 0; k < j.channels.size(); ++k)
           scale_[static_cast<size_t>(j.firstDof) + k] = isRotation(j.channels[k]) ? angle : sk_.lengthToMetres;
@@ -235,16 +244,14 @@ class OnePassAmc {
     const Joint& joint = sk_.joints[static_cast<size_t>(j)];
     const size_t count = joint.channels.size();
     if (count > 0) ++seen_;
-    double* num = numerator_.data() + joint.firstDof;
-    double* div = divisor_.data() + joint.firstDof;
+    const size_t first = static_cast<size_t>(joint.firstDof);
     size_t k = 0;
     // The usual case: one blank, then a short decimal (shortDecimal), with 32 readable bytes (no end checks).
     for (double v; k < count && end_ - p_ >= 32; ++k) {
       const char* s = detail::shortDecimal(p_ + (*p_ == ' '), v);
       if (!s || !(*s == '\n' || isSep(*s))) break;
       p_ = s;
-      num[k] = v;
-      div[k] = 1.0;
+      put(first + k, v);
     }
     for (; k < count; ++k) {
       while (p_ != end_ && isSep(*p_)) ++p_;
@@ -257,8 +264,7 @@ class OnePassAmc {
         if (!parseFiniteDouble(p_, stop, v)) return false;
       }
       p_ = stop;
-      num[k] = v;
-      div[k] = 1.0;
+      put(first + k, v);
     }
     return lineEnds();
   }
@@ -268,26 +274,44 @@ class OnePassAmc {
   // bytes. Token bounds come from byte masks (lineMasks), so the values of a line parse independently of each
   // other (no chain through the end of the previous value) and no byte is looked at twice.
   void usualLines() {
+#if defined(MODEMORPH_AVX512_MASKS)
+    if (avx512_) return usualLinesAvx512();
+#endif
+    usualLinesOf<false>();
+  }
+#if defined(MODEMORPH_AVX512_MASKS)
+  // The same, compiled for AVX-512BW (the masks of a line in one compare per class) and BMI (bit scans without
+  // zero checks): inlined here, the code of usualLinesOf and of what it calls may use them.
+  MODEMORPH_AVX512_TARGET void usualLinesAvx512() { usualLinesOf<true>(); }
+#endif
+  template <bool kAvx512>
+  [[gnu::always_inline]] inline void usualLinesOf() {
     // The 64 bytes of the masks, and shortDecimal may read 40 past a token at 64; boundedLine reads 8 bytes before.
     while (end_ - p_ >= 128 && p_ - text_.data() >= 8) {
       const int j = predictedIndex();
       if (j < 0) return;
       const NameKey& key = keys_[static_cast<size_t>(j)];
       detail::LineMasks masks;
-      if (key.len == 0 || stamp_[static_cast<size_t>(j)] == static_cast<long long>(frames_) ||
-          !detail::lineMasks(p_, masks))
+      if (key.len == 0 || stamp_[static_cast<size_t>(j)] == static_cast<long long>(frames_)) return;
+#if defined(MODEMORPH_AVX512_MASKS)
+      if constexpr (kAvx512) {
+        if (!detail::lineMasksAvx512(p_, masks)) return;
+      } else if (!detail::lineMasks(p_, masks)) {
         return;
+      }
+#else
+      if (!detail::lineMasks(p_, masks)) return;
+#endif
       const int length = std::countr_zero(masks.newline);
       const std::uint64_t token = ~masks.blank & ~masks.newline & ((std::uint64_t{1} << length) - 1);
       if (!startsWithKey(p_, key) || ((token >> key.len) & 1) != 0)  // the name, ending where its spelling ends
         return;
       const Joint& joint = sk_.joints[static_cast<size_t>(j)];
       const size_t count = joint.channels.size();
-      double* num = numerator_.data() + joint.firstDof;
-      double* div = divisor_.data() + joint.firstDof;
+      const size_t first = static_cast<size_t>(joint.firstDof);
       const std::uint64_t values = token & ~((std::uint64_t{2} << key.len) - 1);
-      if (!detail::boundedLine(p_, values, masks, count, num, div) &&
-          !valuesOneByOne(values, masks.dot, count, num, div))
+      if (!detail::boundedLine(p_, values, masks, count, digits_.data() + first, divisor_.data() + first) &&
+          !valuesOneByOne(values, masks.dot, count, first))
         return;
       stamp_[static_cast<size_t>(j)] = static_cast<long long>(frames_);
       previous_ = j;
@@ -298,7 +322,7 @@ class OnePassAmc {
 
   // The values of a usual line that boundedLine did not take, one by one (boundedDecimal, else shortDecimal):
   // whether there were `count` of them, all taken.
-  bool valuesOneByOne(std::uint64_t values, std::uint64_t dots, size_t count, double* num, double* div) const {
+  [[gnu::noinline]] bool valuesOneByOne(std::uint64_t values, std::uint64_t dots, size_t count, size_t first) {
     std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
     bool ok = true;
     for (size_t k = 0; k < count; ++k) {
@@ -308,8 +332,7 @@ class OnePassAmc {
       ends &= ends - 1;
       double v = 0.0;
       if (!detail::boundedDecimal(p_ + s, e - s, dots >> s, v)) ok &= detail::shortDecimal(p_ + s, v) == p_ + e;
-      num[k] = v;
-      div[k] = 1.0;
+      put(first + k, v);
     }
     return ok && starts == 0;  // starts != 0: more tokens than values
   }
@@ -324,22 +347,31 @@ class OnePassAmc {
   std::vector<int> successor_;             // the joint that followed each joint last time
   std::vector<long long> stamp_;           // frame in which each joint was last seen
   std::vector<double> scale_;
-  // The current frame's values, each as numerator / divisor (a decimal's mantissa over its signed power of ten, or
-  // the value over 1), divided and scaled into the row at the frame's end (finishRow), many at a time.
-  std::vector<double> numerator_, divisor_;
+  // The current frame's values as boundedLine gives them (a digit word and a signed power of ten for each dof),
+  // and those the other paths found; into the row at the frame's end (finishRow).
+  struct Taken {
+    size_t dof;
+    double value;
+  };
+  std::vector<std::uint64_t> digits_;
+  std::vector<double> divisor_;
+  std::vector<Taken> taken_;
   RowMatrix values_;
   double* row_ = nullptr;
   size_t maxFrames_, capacity_ = 0, frames_ = 0;
   long long first_ = 0;
   int dofs_ = 0, dofJoints_ = 0, seen_ = 0, previous_ = -1, frameStart_ = -1;
+#if defined(MODEMORPH_AVX512_MASKS)
+  bool avx512_ = false;  // usualLinesAvx512 and digitRowAvx512 (the CPU has them)
+#endif
 };
 
 }  // namespace
 
 Result<Motion> readAmc(std::string_view text, std::string file, const Skeleton& skeleton, double fps, std::string name,
-                       int maxFrames) {
+                       int maxFrames, AmcReadCode code) {
   if (fps > 0.0 && fps <= 1e6) {
-    if (std::optional<RowMatrix> values = OnePassAmc(text, skeleton, maxFrames).run()) {
+    if (std::optional<RowMatrix> values = OnePassAmc(text, skeleton, maxFrames, code).run()) {
       Motion m;
       m.values = std::move(*values);
       m.fps = fps;

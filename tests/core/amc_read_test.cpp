@@ -25,18 +25,21 @@ Skeleton smallSkeleton() {
 // Both paths on `text`: equal results (values compared bit for bit) or equal errors.
 void expectSameAsTwoStep(const std::string& text, const Skeleton& skeleton, const std::string& what,
                          int maxFrames = kMaxAmcFrames) {
-  Result<Motion> one = readAmc(text, "t.amc", skeleton, 120.0, "n", maxFrames);
   Result<RawAmc> raw = parseAmc(text, "t.amc", maxFrames);
   Result<Motion> two = raw ? buildMotion(*raw, skeleton, 120.0, "n") : Result<Motion>(raw.error());
-  ASSERT_EQ(one.ok(), two.ok()) << what << ": " << (one ? two.error().what() : one.error().what());
-  if (!one) {
-    EXPECT_EQ(one.error().what(), two.error().what()) << what;
-    return;
+  for (const AmcReadCode code : {AmcReadCode::kBest, AmcReadCode::kBaseline}) {  // AVX-512 where the CPU has it
+    const std::string label = what + (code == AmcReadCode::kBest ? " (best code)" : " (baseline code)");
+    Result<Motion> one = readAmc(text, "t.amc", skeleton, 120.0, "n", maxFrames, code);
+    ASSERT_EQ(one.ok(), two.ok()) << label << ": " << (one ? two.error().what() : one.error().what());
+    if (!one) {
+      EXPECT_EQ(one.error().what(), two.error().what()) << label;
+      continue;
+    }
+    ASSERT_EQ(one->values.rows(), two->values.rows()) << label;
+    ASSERT_EQ(one->values.cols(), two->values.cols()) << label;
+    EXPECT_EQ(std::memcmp(one->values.data(), two->values.data(), sizeof(double) * one->values.size()), 0) << label;
+    EXPECT_EQ(one->name, "n");
   }
-  ASSERT_EQ(one->values.rows(), two->values.rows()) << what;
-  ASSERT_EQ(one->values.cols(), two->values.cols()) << what;
-  EXPECT_EQ(std::memcmp(one->values.data(), two->values.data(), sizeof(double) * one->values.size()), 0) << what;
-  EXPECT_EQ(one->name, "n");
 }
 
 std::string smallText() {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -107,6 +108,18 @@ TEST(FastDecimal, LineMasksClassifyEveryByte) {
     for (char& c : line) c = alphabet[rng() % alphabet.size()];
     detail::LineMasks m;
     const bool found = detail::lineMasks(line.data(), m);
+#if defined(MODEMORPH_AVX512_MASKS)
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw")) {
+      detail::LineMasks wide;
+      ASSERT_EQ(detail::lineMasksAvx512(line.data(), wide), found);
+      const std::uint64_t upTo = found ? (std::uint64_t{2} << std::countr_zero(m.newline)) - 1 : 0;
+      EXPECT_EQ(wide.blank & upTo, m.blank & upTo);
+      EXPECT_EQ(wide.newline & upTo, m.newline & upTo);
+      EXPECT_EQ(wide.dot & upTo, m.dot & upTo);
+      EXPECT_EQ(wide.minus & upTo, m.minus & upTo);
+      EXPECT_EQ(wide.numeric & upTo, m.numeric & upTo);
+    }
+#endif
     const size_t nl = line.find('\n');
     ASSERT_EQ(found, nl != std::string::npos);
     if (!found) continue;
@@ -159,8 +172,9 @@ void checkBoundedLine(const std::vector<std::string>& tokens, const std::vector<
                       const std::string& end, size_t count, int& taken, const std::string& name = "lhumerus") {
   const BoundedLineCase c = boundedLineCase(tokens, gaps, end, name);
   if (!c.fits) return;
-  double mantissa[40], divisor[40];
-  const bool got = detail::boundedLine(c.line(), c.values, c.masks, count, mantissa, divisor);
+  std::uint64_t digits[40];
+  double divisor[40];
+  const bool got = detail::boundedLine(c.line(), c.values, c.masks, count, digits, divisor);
   bool expected = tokens.size() == count && end.find_first_not_of(" \t\r") == std::string::npos;
   for (const std::string& t : tokens) {
     std::string padded = t + '\n';
@@ -177,7 +191,8 @@ void checkBoundedLine(const std::vector<std::string>& tokens, const std::vector<
     double v = 0.0;
     auto [q, ec] = std::from_chars(tokens[k].data(), tokens[k].data() + tokens[k].size(), v);
     ASSERT_TRUE(ec == std::errc() && q == tokens[k].data() + tokens[k].size()) << tokens[k];
-    EXPECT_EQ(bits(mantissa[k] / divisor[k]), bits(v)) << tokens[k] << " in " << c.line();
+    const double m = static_cast<double>(static_cast<std::int64_t>(detail::digitWordValue(digits[k])));
+    EXPECT_EQ(bits(m / divisor[k]), bits(v)) << tokens[k] << " in " << c.line();
   }
 }
 
@@ -240,6 +255,44 @@ TEST(FastDecimal, RandomBoundedLinesEqualFromChars) {
     checkBoundedLine(tokens, gaps, end, count, taken, names[rng() % 4]);
   }
   EXPECT_GT(taken, 10000);
+}
+
+// digitRow (and its AVX-512 form where the CPU has it) against one value at a time: random digit words (including
+// the extremes 0 and 99999999), divisors and scales, every row length up to 70 (the tails).
+TEST(FastDecimal, DigitRowEqualsOneValueAtATime) {
+  std::mt19937_64 rng(41);
+  for (int round = 0; round < 300; ++round) {
+    const size_t n = static_cast<size_t>(round % 71);
+    std::vector<std::uint64_t> digits(n);
+    std::vector<double> divisor(n), scale(n), expected(n), got(n, -1.0);
+    for (size_t i = 0; i < n; ++i) {
+      std::uint64_t w = 0;
+      const int choice = static_cast<int>(rng() % 8);
+      const int count = 1 + static_cast<int>(rng() % 8);  // digits, at the top
+      for (int b = 8 - count; b < 8; ++b) {
+        const std::uint64_t digit = choice == 0 ? 0 : (choice == 1 ? 9 : rng() % 10);
+        w |= digit << (8 * b);
+      }
+      digits[i] = w;
+      divisor[i] = detail::kSignedPow10[rng() % 32];
+      scale[i] = rng() % 2 ? 0.017453292519943295 : 0.056444 * static_cast<double>(rng() % 100);
+      const auto value = static_cast<double>(static_cast<std::int64_t>(detail::digitWordValue(w)));
+      expected[i] = value / divisor[i] * scale[i];
+    }
+    detail::digitRow(digits.data(), divisor.data(), scale.data(), got.data(), n);
+    for (size_t i = 0; i < n; ++i) ASSERT_EQ(bits(got[i]), bits(expected[i])) << i << " of " << n;
+#if defined(MODEMORPH_AVX512_MASKS)
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw")) {
+      std::vector<double> wide(n + 1, -1.0);
+      detail::digitRowAvx512(digits.data(), divisor.data(), scale.data(), wide.data(), n);
+      for (size_t i = 0; i < n; ++i) ASSERT_EQ(bits(wide[i]), bits(expected[i])) << i << " of " << n;
+      EXPECT_EQ(wide[n], -1.0);  // nothing written past the row
+    }
+#endif
+  }
+  EXPECT_EQ(detail::digitWordValue(0x0908070605040302u), 23456789u);  // byte 0 the most significant digit
+  EXPECT_EQ(detail::digitWordValue(0x0909090909090909u), 99999999u);
+  EXPECT_EQ(detail::digitWordValue(0x0500000000000000u), 5u);
 }
 
 TEST(FastDecimal, EdgeCasesEqualFromChars) {
