@@ -72,11 +72,11 @@ const Corpus& corpus() {
   return c;
 }
 
-// The one-pass reader that loadAmc uses.
-size_t parseAll(const Corpus& c) {
+// The one-pass reader that loadAmc uses (with `code`: the best this CPU has, or the x86-64 baseline only).
+size_t parseAll(const Corpus& c, mm::AmcReadCode code = mm::AmcReadCode::kBest) {
   size_t frames = 0;
   for (const AmcFile& f : c.files) {
-    mm::Result<mm::Motion> m = mm::readAmc(f.bytes, f.path.string(), *f.skeleton);
+    mm::Result<mm::Motion> m = mm::readAmc(f.bytes, f.path.string(), *f.skeleton, 120.0, "", mm::kMaxAmcFrames, code);
     if (m) frames += static_cast<size_t>(m->frameCount());
   }
   return frames;
@@ -126,6 +126,13 @@ void BM_ParseAmc(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.totalBytes));
 }
 BENCHMARK(BM_ParseAmc)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ParseAmcBaselineCode(benchmark::State& state) {
+  const Corpus& c = corpus();
+  for (auto _ : state) benchmark::DoNotOptimize(parseAll(c, mm::AmcReadCode::kBaseline));
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(c.totalBytes));
+}
+BENCHMARK(BM_ParseAmcBaselineCode)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ParseAmcTwoStep(benchmark::State& state) {
   const Corpus& c = corpus();
@@ -194,6 +201,7 @@ void printSummary() {
   size_t frames = 0, lines = 0;
   size_t framesTwoStep = 0;
   const Timing parse = best(5, RUSAGE_SELF, [&] { frames = parseAll(c); });
+  const Timing baseline = best(5, RUSAGE_SELF, [&] { parseAll(c, mm::AmcReadCode::kBaseline); });
   const Timing twoStep = best(5, RUSAGE_SELF, [&] { framesTwoStep = parseAllTwoStep(c); });
   const Timing memLines = best(5, RUSAGE_SELF, [&] { lines = countLines(c); });
   const Timing wc = best(5, RUSAGE_CHILDREN, [&] { runWc(c); });
@@ -205,12 +213,14 @@ void printSummary() {
                 t.cpu > 0 ? mb / t.cpu : 0.0, t.user);
   };
   row("readAmc (one pass)", parse);
+  row("readAmc, baseline code", baseline);
   row("parseAmc + buildMotion", twoStep);
   row("'\\n' count in memory", memLines);
   row("wc -l over the files", wc);
   std::printf("  parse speed / wc -l speed: %.3f wall-clock, %.3f cpu (goal >= 0.333 wall-clock)\n",
               wc.wall / parse.wall, parse.cpu > 0 ? wc.cpu / parse.cpu : 0.0);
   std::printf("  parse speed / wc -l speed, user cpu only: %.3f\n", parse.user > 0 ? wc.user / parse.user : 0.0);
+  std::printf("  parse speed / wc -l speed, x86-64 baseline code only: %.3f wall-clock\n", wc.wall / baseline.wall);
   std::printf("  parse speed / in-memory line count: %.3f wall-clock\n", memLines.wall / parse.wall);
   std::printf("  two-step path / wc -l speed: %.3f wall-clock, %.3f cpu (%zu frames)\n", wc.wall / twoStep.wall,
               twoStep.cpu > 0 ? wc.cpu / twoStep.cpu : 0.0, framesTwoStep);
