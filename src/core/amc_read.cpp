@@ -320,7 +320,7 @@ class OnePassAmc {
     }
   }
 
-  // The values of a usual line that boundedLine did not take, one by one (boundedDecimal, else shortDecimal):
+  // The values of a usual line that boundedLine did not take, one by one (shortDecimal, else boundedDecimal):
   // whether there were `count` of them, all taken.
   [[gnu::noinline]] bool valuesOneByOne(std::uint64_t values, std::uint64_t dots, size_t count, size_t first) {
     std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
@@ -331,7 +331,8 @@ class OnePassAmc {
       starts &= starts - 1;
       ends &= ends - 1;
       double v = 0.0;
-      if (!detail::boundedDecimal(p_ + s, e - s, dots >> s, v)) ok &= detail::shortDecimal(p_ + s, v) == p_ + e;
+      // shortDecimal first: these lines are mostly those with exponents (boundedDecimal takes 8-digit integers).
+      if (detail::shortDecimal(p_ + s, v) != p_ + e) ok &= detail::boundedDecimal(p_ + s, e - s, dots >> s, v);
       put(first + k, v);
     }
     return ok && starts == 0;  // starts != 0: more tokens than values
