@@ -287,7 +287,10 @@ inline bool boundedLine(const char* p, std::uint64_t values, const LineMasks& ma
   std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
   if ((masks.minus & values & ~starts) != 0) return false;  // a minus only at a token's start
   const std::uint64_t stops = masks.dot | ~values;          // where a run of digits ends
-  std::uint64_t firstDots = 0;                              // the first dot of each token
+  // At most one dot per token: adding a token's start bit to its bytes other than dots carries up to its first
+  // dot (or its end), so the dots that sum hits are the first ones (tokens are apart, the carries do not meet).
+  const std::uint64_t dots = masks.dot & values;
+  if ((((values & ~dots) + starts) & dots) != dots) return false;
   unsigned badDigits = 0;
   static constexpr std::uint64_t kHighBytes[16] = {0,
                                                    0xFF00000000000000,
@@ -316,17 +319,16 @@ inline bool boundedLine(const char* p, std::uint64_t values, const LineMasks& ma
     const int hasDot = d < len;
     const int n = len - hasDot, f = n - d;  // digits in all, after the dot
     badDigits |= static_cast<unsigned>(n - 1);  // 8 or more when n is not 1 to 8
-    firstDots |= static_cast<std::uint64_t>(hasDot) << ((t + d) & 63);
     // The 8 bytes that end the token (a) and the 8 before its last byte (b): the f fraction digits are the top f
     // bytes of a, the d integer digits the next d bytes of b (the dot dropped), so the n digits are at the top.
     std::uint64_t a, b;
     std::memcpy(&a, p + e - 8, 8);
     std::memcpy(&b, p + e - 9, 8);
-    const std::uint64_t fraction = kHighBytes[(f + 8 - 8 * hasDot) & 15];  // all of a when there is no dot
+    const std::uint64_t fraction = kHighBytes[f & 15] | (hasDot - std::uint64_t{1});  // all of a without a dot
     digits[k] = (((a & fraction) | (b & ~fraction)) ^ 0x3030303030303030u) & kHighBytes[n & 15];
     divisor[k] = kSignedPow10[16 * negative + (f & 15)];
   }
-  return badDigits < 8 && starts == 0 && firstDots == (masks.dot & values);  // no token left over, none with two dots
+  return badDigits < 8 && starts == 0;  // no token left over
 }
 
 // out[i] = digitWordValue(digits[i]) / divisor[i] * scale[i] for i < n: an exact integer, then one IEEE division
