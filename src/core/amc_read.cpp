@@ -47,8 +47,10 @@ class OnePassAmc {
     const size_t joints = sk_.joints.size();
     spelling_.assign(joints, {});
     keys_.assign(joints, {});
-    successor_.assign(joints, -1);
-    stamp_.assign(joints, -1);
+    for (size_t j = 0; j < joints; ++j) {
+      keys_[j].count = sk_.joints[j].channels.size();
+      keys_[j].first = static_cast<size_t>(sk_.joints[j].firstDof);
+    }
     for (const Joint& j : sk_.joints) dofJoints_ += j.channels.empty() ? 0 : 1;
     // Real AMC values take 9 bytes or more, so this is usually enough; otherwise the rows grow by half.
     capacity_ = std::min<size_t>(text_.size() / (static_cast<size_t>(dofs_) * 8) + 16, maxFrames_ + 1);
@@ -176,10 +178,15 @@ class OnePassAmc {
     return j;
   }
 
-  // A joint's spelling as two masked 8-byte words, for names of 1 to 16 bytes (len 0: compare with memcmp).
+  // What a bone line needs of its joint, in one place: the joint's spelling as two masked 8-byte words, for names
+  // of 1 to 16 bytes (len 0: compare with memcmp); its values and first dof; the frame in which it was last seen;
+  // the joint that followed it last time (-1: none yet).
   struct NameKey {
     std::uint64_t word[2] = {0, 0}, mask[2] = {0, 0};
     size_t len = 0;
+    size_t count = 0, first = 0;
+    long long stamp = -1;
+    int successor = -1;
   };
   static std::uint64_t load8(const char* p) {
     std::uint64_t v;
@@ -189,7 +196,8 @@ class OnePassAmc {
   void setSpelling(int j, std::string_view name) {
     spelling_[static_cast<size_t>(j)] = name;
     NameKey& k = keys_[static_cast<size_t>(j)];
-    k = {};
+    k.word[0] = k.word[1] = k.mask[0] = k.mask[1] = 0;
+    k.len = 0;
     if (name.size() > 16 || std::endian::native != std::endian::little) return;
     char bytes[16] = {};
     std::memcpy(bytes, name.data(), name.size());
@@ -202,7 +210,7 @@ class OnePassAmc {
   }
 
   // The joint that followed the previous one last time (the first of the last frame at a frame's start), or -1.
-  int predictedIndex() const { return previous_ < 0 ? frameStart_ : successor_[static_cast<size_t>(previous_)]; }
+  int predictedIndex() const { return previous_ < 0 ? frameStart_ : keys_[static_cast<size_t>(previous_)].successor; }
 
   // Whether the 16 bytes at p start with the spelling of key (key.len > 0).
   static bool startsWithKey(const char* p, const NameKey& key) {
@@ -236,10 +244,10 @@ class OnePassAmc {
       j = joint(std::string_view(p_, static_cast<size_t>(e - p_)));
     }
     p_ = e;
-    if (j < 0 || stamp_[static_cast<size_t>(j)] == static_cast<long long>(frames_)) return false;
-    stamp_[static_cast<size_t>(j)] = static_cast<long long>(frames_);
+    if (j < 0 || keys_[static_cast<size_t>(j)].stamp == static_cast<long long>(frames_)) return false;
+    keys_[static_cast<size_t>(j)].stamp = static_cast<long long>(frames_);
     if (previous_ < 0) frameStart_ = j;
-    else successor_[static_cast<size_t>(previous_)] = j;
+    else keys_[static_cast<size_t>(previous_)].successor = j;
     previous_ = j;
     const Joint& joint = sk_.joints[static_cast<size_t>(j)];
     const size_t count = joint.channels.size();
@@ -292,7 +300,7 @@ class OnePassAmc {
       if (j < 0) return;
       const NameKey& key = keys_[static_cast<size_t>(j)];
       detail::LineMasks masks;
-      if (key.len == 0 || stamp_[static_cast<size_t>(j)] == static_cast<long long>(frames_)) return;
+      if (key.len == 0 || keys_[static_cast<size_t>(j)].stamp == static_cast<long long>(frames_)) return;
 #if defined(MODEMORPH_AVX512_MASKS)
       if constexpr (kAvx512) {
         if (!detail::lineMasksAvx512(p_, masks)) return;
@@ -306,14 +314,12 @@ class OnePassAmc {
       const std::uint64_t token = ~masks.blank & ~masks.newline & ((std::uint64_t{1} << length) - 1);
       if (!startsWithKey(p_, key) || ((token >> key.len) & 1) != 0)  // the name, ending where its spelling ends
         return;
-      const Joint& joint = sk_.joints[static_cast<size_t>(j)];
-      const size_t count = joint.channels.size();
-      const size_t first = static_cast<size_t>(joint.firstDof);
+      const size_t count = key.count, first = key.first;
       const std::uint64_t values = token & ~((std::uint64_t{2} << key.len) - 1);
       if (!detail::boundedLine(p_, values, masks, count, digits_.data() + first, divisor_.data() + first) &&
           !valuesOneByOne(values, masks.dot, count, first))
         return;
-      stamp_[static_cast<size_t>(j)] = static_cast<long long>(frames_);
+      keys_[static_cast<size_t>(j)].stamp = static_cast<long long>(frames_);
       previous_ = j;
       if (count > 0) ++seen_;
       p_ += length + 1;
@@ -344,9 +350,7 @@ class OnePassAmc {
   std::string_view text_;
   std::optional<bool> degrees_;
   std::vector<std::string_view> spelling_;  // the file's spelling of each joint seen so far
-  std::vector<NameKey> keys_;               // the same, for the word compare
-  std::vector<int> successor_;             // the joint that followed each joint last time
-  std::vector<long long> stamp_;           // frame in which each joint was last seen
+  std::vector<NameKey> keys_;               // the same, for the word compare, and more of each joint
   std::vector<double> scale_;
   // The current frame's values as boundedLine gives them (a digit word and a signed power of ten for each dof),
   // and those the other paths found; into the row at the frame's end (finishRow).
