@@ -94,20 +94,20 @@ class OnePassAmc {
     (void)data, (void)bytes;
 #endif
   }
-  // The row of the frame just read: each value that boundedLine took from its digit word and divisor, times its
+  // The row of the frame just read: each value that boundedLine took from its value word, times its
   // scale (many at a time: digitRow), then those the other paths took, times theirs.
   void finishRow() {
     const size_t n = static_cast<size_t>(dofs_);
 #if defined(MODEMORPH_AVX512_MASKS)
     if (avx512_)
-      detail::digitRowAvx512(digits_.data(), divisor_.data(), scale_.data(), row_, n);
+      detail::digitRowAvx512(words_.data(), scale_.data(), row_, n);
     else
 #endif
-      detail::digitRow(digits_.data(), divisor_.data(), scale_.data(), row_, n);
+      detail::digitRow(words_.data(), scale_.data(), row_, n);
     for (const Taken& t : taken_) row_[t.dof] = t.value * scale_[t.dof];
     taken_.clear();
   }
-  // A value found by a path other than boundedLine (it overrides the dof's digit word at the frame's end).
+  // A value found by a path other than boundedLine (it overrides the dof's value word at the frame's end).
   void put(size_t dof, double v) { taken_.push_back({dof, v}); }
   void skipLine() {
     const void* nl = std::memchr(p_, '\n', static_cast<size_t>(end_ - p_));
@@ -145,8 +145,7 @@ class OnePassAmc {
       first_ = n;
       const double angle = degrees_.value_or(sk_.sourceAnglesInDegrees) ? std::numbers::pi / 180.0 : 1.0;
       scale_.assign(static_cast<size_t>(dofs_), 1.0);
-      digits_.assign(static_cast<size_t>(dofs_), 0);
-      divisor_.assign(static_cast<size_t>(dofs_), 1.0);
+      words_.assign(static_cast<size_t>(dofs_), 0);
       taken_.reserve(static_cast<size_t>(dofs_));
       for (const Joint& j : sk_.joints)
         for (size_t k = 0; k < j.channels.size(); ++k)
@@ -316,7 +315,7 @@ class OnePassAmc {
         return;
       const size_t count = key.count, first = key.first;
       const std::uint64_t values = token & ~((std::uint64_t{2} << key.len) - 1);
-      if (!detail::boundedLine(p_, values, masks, count, digits_.data() + first, divisor_.data() + first) &&
+      if (!detail::boundedLine(p_, values, masks, count, words_.data() + first) &&
           !valuesOneByOne(values, masks.dot, count, first))
         return;
       keys_[static_cast<size_t>(j)].stamp = static_cast<long long>(frames_);
@@ -352,14 +351,13 @@ class OnePassAmc {
   std::vector<std::string_view> spelling_;  // the file's spelling of each joint seen so far
   std::vector<NameKey> keys_;               // the same, for the word compare, and more of each joint
   std::vector<double> scale_;
-  // The current frame's values as boundedLine gives them (a digit word and a signed power of ten for each dof),
+  // The current frame's values as boundedLine gives them (a value word for each dof),
   // and those the other paths found; into the row at the frame's end (finishRow).
   struct Taken {
     size_t dof;
     double value;
   };
-  std::vector<std::uint64_t> digits_;
-  std::vector<double> divisor_;
+  std::vector<std::uint64_t> words_;
   std::vector<Taken> taken_;
   RowMatrix values_;
   double* row_ = nullptr;

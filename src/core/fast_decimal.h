@@ -258,30 +258,40 @@ inline bool boundedDecimal(const char* t, int len, std::uint64_t dots, double& o
   return true;
 }
 
-// Powers of ten with a sign: kSignedPow10[16 * negative + k] = (negative ? -1 : 1) * 10^k. Dividing by -10^k
-// gives exactly -(m / 10^k) (IEEE rounding is symmetric), -0.0 for m = 0 included, so the sign costs nothing.
-inline constexpr double kSignedPow10[32] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10,
-                                            1e11, 1e12, 1e13, 1e14, 1e15, -1e0, -1e1, -1e2, -1e3, -1e4, -1e5,
-                                            -1e6, -1e7, -1e8, -1e9, -1e10, -1e11, -1e12, -1e13, -1e14, -1e15};
+// A value word: a decimal of at most 8 digits as boundedLine gives it. Its 8 bytes hold the digits in their low
+// nibbles, the most significant first (byte 0, the lowest byte on a little-endian machine), leading zero bytes
+// for fewer digits; the high nibble of byte 7 holds the number of digits after the dot (0 to 8), bit 52 the sign.
+inline constexpr std::uint64_t kDigitNibbles = 0x0F0F0F0F0F0F0F0Fu;
+inline constexpr int kFractionShift = 60, kSignShift = 52;
 
-// The value of a digit word: 8 bytes, each a digit value 0 to 9, the most significant first (byte 0, the lowest
-// byte on a little-endian machine), leading zero bytes for fewer digits (as boundedLine gives them).
+// The digits of a value word as an integer (below 10^8).
 inline std::uint64_t digitWordValue(std::uint64_t w) {
+  w &= kDigitNibbles;
   w = (w * 10) + (w >> 8);
   return (((w & 0x000000FF000000FFu) * (100 + (1000000ULL << 32))) +
           (((w >> 16) & 0x000000FF000000FFu) * (1 + (10000ULL << 32)))) >> 32;
+}
+// The divisor of a value word: 10^fraction digits, negative for a negative value (dividing by -10^k gives exactly
+// -(m / 10^k), IEEE rounding being symmetric, and -0.0 for m = 0).
+inline double wordDivisor(std::uint64_t w) {
+  const double p = kPow10[w >> kFractionShift];
+  return ((w >> kSignShift) & 1) != 0 ? -p : p;
+}
+// The value: one IEEE division of an integer below 2^53 by an exact power of ten (Clinger), so from_chars' double.
+inline double wordValue(std::uint64_t w) {
+  return static_cast<double>(static_cast<std::int64_t>(digitWordValue(w))) / wordDivisor(w);
 }
 
 // All values of one line at once: `values` has a bit for each byte of the value tokens of the line starting at p
 // (the masks from lineMasks, the line shorter than 64 bytes, the 8 bytes before p and 64 from p readable; the
 // line's name, at least one byte, and a blank before the values). When there are exactly `count` tokens, each
-// [-]digits[.digits] with 1 to 8 digits (as boundedDecimal takes them), writes token k's value as a quotient:
-// digitWordValue(digits[k]) / divisor[k] (one IEEE division) is bit for bit from_chars' double, and returns true.
-// Otherwise returns false, the arrays possibly half written (the caller parses the line again).
-// The form is checked for the whole line from the masks (no per-value digit test), the sign goes in the divisor,
-// and the digit words' values and the divisions are left to the caller (to do many at a time, packed: digitRow).
+// [-]digits[.digits] with 1 to 8 digits (as boundedDecimal takes them), writes token k's value word to words[k]
+// (wordValue(words[k]) is bit for bit from_chars' double) and returns true. Otherwise returns false, `words`
+// possibly half written (the caller parses the line again). The form is checked for the whole line from the masks
+// (no per-value digit test); the digits' values and the divisions are left to the caller (many at a time, packed:
+// digitRow).
 inline bool boundedLine(const char* p, std::uint64_t values, const LineMasks& masks, size_t count,
-                        std::uint64_t* digits, double* divisor) {
+                        std::uint64_t* words) {
   if constexpr (std::endian::native != std::endian::little) return false;
   if ((values & ~masks.numeric) != 0) return false;  // only digits, dots and minus signs
   std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
@@ -325,55 +335,63 @@ inline bool boundedLine(const char* p, std::uint64_t values, const LineMasks& ma
     std::memcpy(&a, p + e - 8, 8);
     std::memcpy(&b, p + e - 9, 8);
     const std::uint64_t fraction = kHighBytes[f & 15] | (hasDot - std::uint64_t{1});  // all of a without a dot
-    digits[k] = (((a & fraction) | (b & ~fraction)) ^ 0x3030303030303030u) & kHighBytes[n & 15];
-    divisor[k] = kSignedPow10[16 * negative + (f & 15)];
+    words[k] = ((((a & fraction) | (b & ~fraction)) ^ 0x3030303030303030u) & kHighBytes[n & 15]) |
+               (static_cast<std::uint64_t>(f & 15) << kFractionShift) |
+               (static_cast<std::uint64_t>(negative) << kSignShift);
   }
   return badDigits < 8 && starts == 0;  // no token left over
 }
 
-// out[i] = digitWordValue(digits[i]) / divisor[i] * scale[i] for i < n: an exact integer, then one IEEE division
-// and one multiplication, the same bits however many lanes do it. The digit words go to integers in SIMD (pairs of
-// digits, then fours, then eights), and to doubles exactly (the value is below 2^52: its bits under 2^52's
-// exponent, minus 2^52).
-inline void digitRow(const std::uint64_t* digits, const double* divisor, const double* scale, double* out, size_t n) {
+// out[i] = wordValue(words[i]) * scale[i] for i < n: an exact integer, one IEEE division and one multiplication,
+// the same bits however many lanes do it. The digits go to integers in SIMD (pairs of digits, then fours, then
+// eights), and to doubles exactly (the value is below 2^52: its bits under 2^52's exponent, minus 2^52).
+inline void digitRow(const std::uint64_t* words, const double* scale, double* out, size_t n) {
   size_t i = 0;
 #if defined(__SSE2__)
-  const __m128i lowBytes = _mm_set1_epi16(0x00FF), ten = _mm_set1_epi16(10), hundredOne = _mm_set1_epi32(0x00010064);
+  const __m128i nibbles = _mm_set1_epi64x(static_cast<long long>(kDigitNibbles)), lowBytes = _mm_set1_epi16(0x00FF);
+  const __m128i ten = _mm_set1_epi16(10), hundredOne = _mm_set1_epi32(0x00010064);
   const __m128i tenThousand = _mm_set1_epi64x(10000), exponent = _mm_set1_epi64x(0x4330000000000000);
   const __m128d two52 = _mm_set1_pd(4503599627370496.0);
   for (; i + 2 <= n; i += 2) {
-    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(digits + i));
+    const __m128i x = _mm_and_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(words + i)), nibbles);
     const __m128i pairs = _mm_add_epi16(_mm_mullo_epi16(_mm_and_si128(x, lowBytes), ten), _mm_srli_epi16(x, 8));
     const __m128i fours = _mm_madd_epi16(pairs, hundredOne);
     const __m128i eights = _mm_add_epi64(_mm_mul_epu32(fours, tenThousand), _mm_srli_epi64(fours, 32));
     const __m128d m = _mm_sub_pd(_mm_castsi128_pd(_mm_or_si128(eights, exponent)), two52);
-    _mm_storeu_pd(out + i, _mm_mul_pd(_mm_div_pd(m, _mm_loadu_pd(divisor + i)), _mm_loadu_pd(scale + i)));
+    const __m128d divisor = _mm_set_pd(wordDivisor(words[i + 1]), wordDivisor(words[i]));
+    _mm_storeu_pd(out + i, _mm_mul_pd(_mm_div_pd(m, divisor), _mm_loadu_pd(scale + i)));
   }
 #endif
-  for (; i < n; ++i)
-    out[i] = static_cast<double>(static_cast<std::int64_t>(digitWordValue(digits[i]))) / divisor[i] * scale[i];
+  for (; i < n; ++i) out[i] = wordValue(words[i]) * scale[i];
 }
 
 #if defined(MODEMORPH_AVX512_MASKS)
-// digitRow eight at a time (AVX-512BW), the same bits.
-MODEMORPH_AVX512_TARGET inline void digitRowAvx512(const std::uint64_t* digits, const double* divisor,
-                                                   const double* scale, double* out, size_t n) {
+// digitRow eight at a time (AVX-512), the same bits; the divisors by a permute from a table of powers of ten.
+MODEMORPH_AVX512_TARGET inline void digitRowAvx512(const std::uint64_t* words, const double* scale, double* out,
+                                                   size_t n) {
+  const __m512i nibbles = _mm512_set1_epi64(static_cast<long long>(kDigitNibbles));
   const __m512i lowBytes = _mm512_set1_epi16(0x00FF), ten = _mm512_set1_epi16(10);
   const __m512i hundredOne = _mm512_set1_epi32(0x00010064), tenThousand = _mm512_set1_epi64(10000);
   const __m512i exponent = _mm512_set1_epi64(0x4330000000000000);
-  const __m512d two52 = _mm512_set1_pd(4503599627370496.0), one = _mm512_set1_pd(1.0);
+  const __m512i signBit = _mm512_set1_epi64(static_cast<long long>(std::uint64_t{1} << kSignShift));
+  const __m512d two52 = _mm512_set1_pd(4503599627370496.0);
+  const __m512d powLow = _mm512_loadu_pd(kPow10), powHigh = _mm512_loadu_pd(kPow10 + 8);
   for (size_t i = 0; i < n; i += 8) {
     const __mmask8 k = n - i >= 8 ? __mmask8(0xFF) : static_cast<__mmask8>((1u << (n - i)) - 1);
-    const __m512i x = _mm512_maskz_loadu_epi64(k, digits + i);
+    const __m512i w = _mm512_maskz_loadu_epi64(k, words + i);  // zero words past n: divisor 1, no NaN
+    // (the zero-masked forms: GCC 12's plain _mm512_mul_epu32 and _mm512_srli_epi64 trip -Wmaybe-uninitialized)
+    const __m512i fraction = _mm512_maskz_srli_epi64(0xFF, w, kFractionShift);
+    const __m512i sign = _mm512_maskz_slli_epi64(0xFF, _mm512_and_si512(w, signBit), 63 - kSignShift);
+    const __m512d divisor = _mm512_castsi512_pd(
+        _mm512_xor_si512(_mm512_castpd_si512(_mm512_permutex2var_pd(powLow, fraction, powHigh)), sign));
+    const __m512i x = _mm512_and_si512(w, nibbles);
     const __m512i pairs =
         _mm512_add_epi16(_mm512_mullo_epi16(_mm512_and_si512(x, lowBytes), ten), _mm512_srli_epi16(x, 8));
     const __m512i fours = _mm512_madd_epi16(pairs, hundredOne);
-    // (the zero-masked forms: GCC 12's plain _mm512_mul_epu32 and _mm512_srli_epi64 trip -Wmaybe-uninitialized)
     const __m512i eights = _mm512_add_epi64(_mm512_maskz_mul_epu32(0xFF, fours, tenThousand),
                                             _mm512_maskz_srli_epi64(0xFF, fours, 32));
     const __m512d m = _mm512_sub_pd(_mm512_castsi512_pd(_mm512_or_si512(eights, exponent)), two52);
-    const __m512d q = _mm512_div_pd(m, _mm512_mask_loadu_pd(one, k, divisor + i));
-    _mm512_mask_storeu_pd(out + i, k, _mm512_mul_pd(q, _mm512_maskz_loadu_pd(k, scale + i)));
+    _mm512_mask_storeu_pd(out + i, k, _mm512_mul_pd(_mm512_div_pd(m, divisor), _mm512_maskz_loadu_pd(k, scale + i)));
   }
 }
 #endif

@@ -172,9 +172,8 @@ void checkBoundedLine(const std::vector<std::string>& tokens, const std::vector<
                       const std::string& end, size_t count, int& taken, const std::string& name = "lhumerus") {
   const BoundedLineCase c = boundedLineCase(tokens, gaps, end, name);
   if (!c.fits) return;
-  std::uint64_t digits[40];
-  double divisor[40];
-  const bool got = detail::boundedLine(c.line(), c.values, c.masks, count, digits, divisor);
+  std::uint64_t words[40];
+  const bool got = detail::boundedLine(c.line(), c.values, c.masks, count, words);
   bool expected = tokens.size() == count && end.find_first_not_of(" \t\r") == std::string::npos;
   for (const std::string& t : tokens) {
     std::string padded = t + '\n';
@@ -191,8 +190,7 @@ void checkBoundedLine(const std::vector<std::string>& tokens, const std::vector<
     double v = 0.0;
     auto [q, ec] = std::from_chars(tokens[k].data(), tokens[k].data() + tokens[k].size(), v);
     ASSERT_TRUE(ec == std::errc() && q == tokens[k].data() + tokens[k].size()) << tokens[k];
-    const double m = static_cast<double>(static_cast<std::int64_t>(detail::digitWordValue(digits[k])));
-    EXPECT_EQ(bits(m / divisor[k]), bits(v)) << tokens[k] << " in " << c.line();
+    EXPECT_EQ(bits(detail::wordValue(words[k])), bits(v)) << tokens[k] << " in " << c.line();
   }
 }
 
@@ -257,14 +255,15 @@ TEST(FastDecimal, RandomBoundedLinesEqualFromChars) {
   EXPECT_GT(taken, 10000);
 }
 
-// digitRow (and its AVX-512 form where the CPU has it) against one value at a time: random digit words (including
-// the extremes 0 and 99999999), divisors and scales, every row length up to 70 (the tails).
+// digitRow (and its AVX-512 form where the CPU has it) against one value at a time: random value words (digits
+// including the extremes 0 and 99999999, fraction digits 0 to 8, both signs) and scales, every row length up to
+// 70 (the tails).
 TEST(FastDecimal, DigitRowEqualsOneValueAtATime) {
   std::mt19937_64 rng(41);
   for (int round = 0; round < 300; ++round) {
     const size_t n = static_cast<size_t>(round % 71);
-    std::vector<std::uint64_t> digits(n);
-    std::vector<double> divisor(n), scale(n), expected(n), got(n, -1.0);
+    std::vector<std::uint64_t> words(n);
+    std::vector<double> scale(n), expected(n), got(n, -1.0);
     for (size_t i = 0; i < n; ++i) {
       std::uint64_t w = 0;
       const int choice = static_cast<int>(rng() % 8);
@@ -273,18 +272,18 @@ TEST(FastDecimal, DigitRowEqualsOneValueAtATime) {
         const std::uint64_t digit = choice == 0 ? 0 : (choice == 1 ? 9 : rng() % 10);
         w |= digit << (8 * b);
       }
-      digits[i] = w;
-      divisor[i] = detail::kSignedPow10[rng() % 32];
+      w |= (rng() % 9) << detail::kFractionShift;
+      w |= (rng() % 2) << detail::kSignShift;
+      words[i] = w;
       scale[i] = rng() % 2 ? 0.017453292519943295 : 0.056444 * static_cast<double>(rng() % 100);
-      const auto value = static_cast<double>(static_cast<std::int64_t>(detail::digitWordValue(w)));
-      expected[i] = value / divisor[i] * scale[i];
+      expected[i] = detail::wordValue(w) * scale[i];
     }
-    detail::digitRow(digits.data(), divisor.data(), scale.data(), got.data(), n);
+    detail::digitRow(words.data(), scale.data(), got.data(), n);
     for (size_t i = 0; i < n; ++i) ASSERT_EQ(bits(got[i]), bits(expected[i])) << i << " of " << n;
 #if defined(MODEMORPH_AVX512_MASKS)
     if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw")) {
       std::vector<double> wide(n + 1, -1.0);
-      detail::digitRowAvx512(digits.data(), divisor.data(), scale.data(), wide.data(), n);
+      detail::digitRowAvx512(words.data(), scale.data(), wide.data(), n);
       for (size_t i = 0; i < n; ++i) ASSERT_EQ(bits(wide[i]), bits(expected[i])) << i << " of " << n;
       EXPECT_EQ(wide[n], -1.0);  // nothing written past the row
     }
@@ -293,6 +292,8 @@ TEST(FastDecimal, DigitRowEqualsOneValueAtATime) {
   EXPECT_EQ(detail::digitWordValue(0x0908070605040302u), 23456789u);  // byte 0 the most significant digit
   EXPECT_EQ(detail::digitWordValue(0x0909090909090909u), 99999999u);
   EXPECT_EQ(detail::digitWordValue(0x0500000000000000u), 5u);
+  EXPECT_EQ(detail::wordValue(0x1500000000000000u | (std::uint64_t{1} << detail::kSignShift)), -0.5);
+  EXPECT_EQ(bits(detail::wordValue(std::uint64_t{1} << detail::kSignShift)), bits(-0.0));
 }
 
 TEST(FastDecimal, EdgeCasesEqualFromChars) {
