@@ -9,14 +9,12 @@
 #include <optional>
 
 #include "core/amc.h"
+#include "core/decimal_lines.h"
 #include "core/fast_decimal.h"
 #include "core/text_scan.h"
 
 #if defined(__linux__)
 #include <sys/mman.h>
-#endif
-#if defined(__SSE2__)
-#include <emmintrin.h>
 #endif
 
 namespace mm {
