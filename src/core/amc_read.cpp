@@ -314,13 +314,22 @@ class OnePassAmc {
       const size_t count = key.count, first = key.first;
       const std::uint64_t values = token & ~((std::uint64_t{2} << key.len) - 1);
       if (!detail::boundedLine(p_, values, masks, count, words_.data() + first) &&
-          !valuesOneByOne(values, masks.dot, count, first))
+          !exponentValues(values, masks, count, first) && !valuesOneByOne(values, masks.dot, count, first))
         return;
       keys_[static_cast<size_t>(j)].stamp = static_cast<long long>(frames_);
       previous_ = j;
       if (count > 0) ++seen_;
       p_ += length + 1;
     }
+  }
+
+  // The values of a usual line with exponents (exponentLine), out of the loop of usualLines.
+  [[gnu::noinline]] bool exponentValues(std::uint64_t values, const detail::LineMasks& masks, size_t count,
+                                        size_t first) {
+    double v[32];
+    if (!detail::exponentLine(p_, values, masks, count, v)) return false;
+    for (size_t k = 0; k < count; ++k) put(first + k, v[k]);
+    return true;
   }
 
   // The values of a usual line that boundedLine did not take, one by one (shortDecimal, else boundedDecimal):

@@ -113,6 +113,11 @@ TEST(AmcRead, LongTextWithUnusualLinesMatchesTwoStep) {
   expectSameAsTwoStep(replacedMid(t, " 30\n", "\n"), s, "long: one value missing");
   expectSameAsTwoStep(replacedMid(t, " 30\n", " 3.0.1\n"), s, "long: two dots");
   expectSameAsTwoStep(replacedMid(t, " 30\n", " 3-1\n"), s, "long: minus inside");
+  expectSameAsTwoStep(replaced(t, " 17.25 ", " -1.16413e-014 "), s, "long: exponents");
+  expectSameAsTwoStep(replaced(t, " 30\n", " 2.5E+1\n"), s, "long: exponent with a plus");
+  expectSameAsTwoStep(replaced(t, " 30\n", " 3e1\n"), s, "long: exponent above the fraction digits");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " 3e-1-\n"), s, "long: broken exponent");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " 3e\n"), s, "long: exponent without digits");
   expectSameAsTwoStep(replaced(t, " 30\n", " -12345678\n"), s, "long: 8 digits");
   expectSameAsTwoStep(replaced(t, " 30\n", " -1234.5678\n"), s, "long: 8 digits and a dot");
   expectSameAsTwoStep(replaced(t, " 17.25 ", " -0 "), s, "long: minus zero");

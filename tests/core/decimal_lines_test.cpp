@@ -1,6 +1,6 @@
 // The whole-line decimal paths of decimal_lines.h: lineMasks (and its AVX-512 form) against a bytewise
 // classification; boundedLine against boundedDecimal and std::from_chars on fixed and random lines (spacing, counts,
-// the limits); digitRow (and its AVX-512 form) against one value at a time. Bit for bit.
+// the limits); exponentLine likewise; digitRow (and its AVX-512 form) against one value at a time. Bit for bit.
 #include "core/decimal_lines.h"
 
 #include <gtest/gtest.h>
@@ -177,6 +177,64 @@ TEST(DecimalLines, RandomBoundedLinesEqualFromChars) {
     checkBoundedLine(tokens, gaps, end, count, taken, names[rng() % 4]);
   }
   EXPECT_GT(taken, 10000);
+}
+
+// exponentLine: what it takes is from_chars' double bit for bit; it takes the usual exponent forms and refuses
+// what is not a decimal, or a power of ten it cannot divide by exactly.
+bool exponentLineSameAsFromChars(const std::vector<std::string>& tokens, const std::string& end, size_t count) {
+  std::vector<std::string> gaps(tokens.size(), " ");
+  const BoundedLineCase c = boundedLineCase(tokens, gaps, end, "rclavicle");
+  if (!c.fits) return false;
+  double out[40];
+  if (!detail::exponentLine(c.line(), c.values, c.masks, count, out)) return false;
+  EXPECT_EQ(tokens.size(), count) << c.line();
+  for (size_t k = 0; k < count && k < tokens.size(); ++k) {
+    double v = 0.0;
+    auto [q, ec] = std::from_chars(tokens[k].data(), tokens[k].data() + tokens[k].size(), v);
+    EXPECT_TRUE(ec == std::errc() && q == tokens[k].data() + tokens[k].size()) << tokens[k];
+    EXPECT_EQ(bits(out[k]), bits(v)) << tokens[k] << " in " << c.line();
+  }
+  return true;
+}
+
+TEST(DecimalLines, ExponentLinesEqualFromChars) {
+  for (const char* t : {"-1.16413e-014", "2.38542e-014", "7.62852E-016", "1.5e-3", "-0.0e-5", "12345678e-14",
+                        "1.2345678e-9", "5e0", "5e+0", "1.5e1", "0.000001e-016", "3", "-2.5", "9.9e-13", ".5e-2",
+                        "5.e-2", "-0", "1e-022", "-12345678.e-14"})
+    EXPECT_TRUE(exponentLineSameAsFromChars({"1", t, t}, "\r", 3)) << t;
+  for (const char* t : {"1e5", "1.5e2", "1e-23", "1e", "1e-", "1e+", "1e-0001", "1.2.3e-5", "--1e-5", "1-e5",
+                        "+1e-5", "123456789e-20", "1e-5x", "e-5", ".e-5", "-e-5", "1e-5e-5", "1E-5.0", "nan", "1e--5",
+                        "1e+-5", "1e5-", "-", ".", "1.2.3", "1\xb0" "2", "1e-1.5", "1,5e-3"})
+    EXPECT_FALSE(exponentLineSameAsFromChars({"1", t}, "", 2)) << t;
+  EXPECT_FALSE(exponentLineSameAsFromChars({"1e-5", "2e-5"}, "", 1));
+  EXPECT_FALSE(exponentLineSameAsFromChars({"1e-5"}, "", 2));
+  EXPECT_FALSE(exponentLineSameAsFromChars({"1e-5"}, " #", 1));
+  std::mt19937_64 rng(59);
+  int taken = 0;
+  for (int i = 0; i < 40000; ++i) {
+    std::vector<std::string> tokens;
+    const size_t n = 1 + rng() % 4;
+    for (size_t k = 0; k < n; ++k) {
+      std::string t;
+      if (rng() % 2) t += '-';
+      const int digits = 1 + static_cast<int>(rng() % 9), d = static_cast<int>(rng() % (digits + 1));
+      for (int q = 0; q < digits; ++q) {
+        if (q == d && rng() % 4 != 0) t += '.';
+        t += static_cast<char>('0' + rng() % 10);
+      }
+      if (rng() % 4 != 0) {
+        t += rng() % 2 ? 'e' : 'E';
+        const int sign = static_cast<int>(rng() % 3);
+        if (sign > 0) t += sign == 1 ? '-' : '+';
+        const int ed = 1 + static_cast<int>(rng() % 4);
+        for (int q = 0; q < ed; ++q) t += static_cast<char>('0' + rng() % (q == 0 ? 3 : 10));
+      }
+      if (rng() % 32 == 0) t[rng() % t.size()] = "e-+.x"[rng() % 5];  // now and then a broken one
+      tokens.push_back(t);
+    }
+    taken += exponentLineSameAsFromChars(tokens, rng() % 2 ? "\r" : "", n);
+  }
+  EXPECT_GT(taken, 3000);
 }
 
 // digitRow (and its AVX-512 form where the CPU has it) against one value at a time: random value words (digits
