@@ -34,7 +34,7 @@ struct LineMasks {
 // The masks of 32 bytes from p (all readable), OR-ed in shifted by `shift` (0 or 32). False where SSE2 is missing
 // (then the callers scan bytewise). Token bounds found this way do not depend on the values being parsed, so the
 // parses of one line overlap.
-inline bool lineMasks32(const char* p, int shift, LineMasks& m) {
+[[gnu::always_inline]] inline bool lineMasks32(const char* p, int shift, LineMasks& m) {
 #if defined(__SSE2__)
   const __m128i space = _mm_set1_epi8(' '), tab = _mm_set1_epi8('\t'), cr = _mm_set1_epi8('\r');
   const __m128i lf = _mm_set1_epi8('\n'), period = _mm_set1_epi8('.'), dash = _mm_set1_epi8('-');
@@ -63,7 +63,7 @@ inline bool lineMasks32(const char* p, int shift, LineMasks& m) {
 // The masks up to the first '\n', for a line of at most 64 bytes (the 64 bytes from p readable): those of the
 // first 32 bytes, and of the next 32 only when the line goes on (bits after the '\n' may be missing). False when
 // there is no '\n' in the 64 bytes or no SSE2.
-inline bool lineMasks(const char* p, LineMasks& m) {
+[[gnu::always_inline]] inline bool lineMasks(const char* p, LineMasks& m) {
   m = {};
   if (!lineMasks32(p, 0, m)) return false;
   if (m.newline == 0) lineMasks32(p + 32, 32, m);
@@ -118,7 +118,7 @@ inline double wordValue(std::uint64_t w) {
 // possibly half written (the caller parses the line again). The form is checked for the whole line from the masks
 // (no per-value digit test); the digits' values and the divisions are left to the caller (many at a time, packed:
 // digitRow).
-inline bool boundedLine(const char* p, std::uint64_t values, const LineMasks& masks, size_t count,
+[[gnu::always_inline]] inline bool boundedLine(const char* p, std::uint64_t values, const LineMasks& masks, size_t count,
                         std::uint64_t* words) {
   if constexpr (std::endian::native != std::endian::little) return false;
   if ((values & ~masks.numeric) != 0) return false;  // only digits, dots and minus signs

@@ -96,7 +96,7 @@ void checkBoundedLine(const std::vector<std::string>& tokens, const std::vector<
                       const std::string& end, size_t count, int& taken, const std::string& name = "lhumerus") {
   const BoundedLineCase c = boundedLineCase(tokens, gaps, end, name);
   if (!c.fits) return;
-  std::uint64_t words[40];
+  std::uint64_t words[40] = {};
   const bool got = detail::boundedLine(c.line(), c.values, c.masks, count, words);
   bool expected = tokens.size() == count && end.find_first_not_of(" \t\r") == std::string::npos;
   for (const std::string& t : tokens) {
