@@ -5,6 +5,7 @@
 
 #include "core/amc_one_pass.h"
 #include "core/decimal_lines.h"
+#include "core/exponent_line.h"
 #include "core/fast_decimal.h"
 
 namespace mm::detail {

@@ -2,6 +2,7 @@
 // classification; boundedLine against boundedDecimal and std::from_chars on fixed and random lines (spacing, counts,
 // the limits); exponentLine likewise; digitRow (and its AVX-512 form) against one value at a time. Bit for bit.
 #include "core/decimal_lines.h"
+#include "core/exponent_line.h"
 
 #include <gtest/gtest.h>
 
