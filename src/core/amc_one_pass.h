@@ -1,4 +1,4 @@
-// The one-pass AMC reader behind readAmc (amc_read.cpp; its line loop in amc_read_lines.cpp). Internal to the
+// The one-pass AMC reader behind readAmc (amc_read.cpp; its line loop in amc_usual_lines.h). Internal to the
 // core (namespace mm::detail).
 #pragma once
 
@@ -65,7 +65,7 @@ class OnePassAmc {
   // A value found by a path other than boundedLine (it overrides the dof's value word at the frame's end).
   void put(size_t dof, double v) { taken_.push_back({dof, v}); }
 
-  // amc_read.cpp: the text outside the usual bone lines.
+  // The text outside the usual bone lines.
   static void adviseHugePages(void* data, size_t bytes);
   void skipLine();
   const char* tokenEnd(const char* q) const;
@@ -77,7 +77,7 @@ class OnePassAmc {
   int predictedJoint(const char*& e) const;  // the joint that usually comes next, spelled as before, or -1
   bool boneLine();
 
-  // amc_read_lines.cpp: the usual bone lines, their values, the rows.
+  // The usual bone lines, their values, the rows.
   void finishRow();
   void usualLines();  // the usual bone lines (amc_usual_lines.h) with the code for this CPU
   void usualLinesBaseline();

@@ -1,4 +1,4 @@
-// The loop of OnePassAmc::usualLines (amc_one_pass.h), included twice by amc_read_lines.cpp, once for the
+// The loop of OnePassAmc::usualLines (amc_one_pass.h), included twice by amc_read.cpp, once for the
 // x86-64 baseline and once for AVX-512 (a copy compiled for that target, so that lineMasksAvx512 and the rest are
 // inlined into it): MODEMORPH_USUAL_LINES names the member function, MODEMORPH_USUAL_LINES_TARGET is its target
 // attribute (empty for the baseline) and MODEMORPH_USUAL_LINES_AVX512 (0 or 1) picks the line masks. No include
