@@ -220,6 +220,9 @@ bool OnePassAmc::boneLine() {
 // The usual bone lines: a line's values from byte masks of the whole line (decimal_lines.h), with AVX-512 where
 // the CPU has it; a frame's row from the value words at its end.
 
+}  // namespace detail
+}  // namespace mm
+
 #define MODEMORPH_USUAL_LINES usualLinesBaseline
 #define MODEMORPH_USUAL_LINES_TARGET
 #define MODEMORPH_USUAL_LINES_AVX512 0
@@ -237,6 +240,9 @@ bool OnePassAmc::boneLine() {
 #undef MODEMORPH_USUAL_LINES_TARGET
 #undef MODEMORPH_USUAL_LINES_AVX512
 #endif
+
+namespace mm {
+namespace detail {
 
 void OnePassAmc::usualLines() {
 #if defined(MODEMORPH_AVX512_MASKS)

@@ -2,12 +2,18 @@
 // x86-64 baseline and once for AVX-512 (a copy compiled for that target, so that lineMasksAvx512 and the rest are
 // inlined into it): MODEMORPH_USUAL_LINES names the member function, MODEMORPH_USUAL_LINES_TARGET is its target
 // attribute (empty for the baseline) and MODEMORPH_USUAL_LINES_AVX512 (0 or 1) picks the line masks. No include
-// guard, on purpose.
+// guard, on purpose; included alone (the header check) it defines nothing.
 //
 // Bone lines of the usual form, one after another, until one is not (p_ is then at its start): the predicted
 // joint, spelled as before, and its values, each a short decimal, blanks between them, the whole line within 64
 // bytes. Token bounds come from byte masks (lineMasks), so the values of a line parse independently of each
 // other (no chain through the end of the previous value) and no byte is looked at twice.
+#include "core/amc_one_pass.h"
+#include "core/decimal_lines.h"
+
+#if defined(MODEMORPH_USUAL_LINES)
+namespace mm::detail {
+
 MODEMORPH_USUAL_LINES_TARGET void OnePassAmc::MODEMORPH_USUAL_LINES() {
   // The 64 bytes of the masks, and shortDecimal may read 40 past a token at 64; boundedLine reads 8 bytes before.
   while (end_ - p_ >= 128 && p_ - text_.data() >= 8) {
@@ -36,3 +42,6 @@ MODEMORPH_USUAL_LINES_TARGET void OnePassAmc::MODEMORPH_USUAL_LINES() {
     p_ += length + 1;
   }
 }
+
+}  // namespace mm::detail
+#endif
