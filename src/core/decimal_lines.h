@@ -1,6 +1,7 @@
 // The AMC reader's whole-line decimal paths: byte-class masks of a line (SSE2, and AVX-512BW behind a CPU check),
 // all value tokens of a line at once into value words (boundedLine), and a frame's value words into doubles many at a
-// time (digitRow). Bit for bit what std::from_chars gives. Internal to the core readers (namespace mm::detail).
+// time (digitRow); lines with exponents: exponent_line.h. Bit for bit what std::from_chars gives. Internal to the
+// core readers (namespace mm::detail).
 #pragma once
 
 #include <bit>
@@ -118,8 +119,8 @@ inline double wordValue(std::uint64_t w) {
 // possibly half written (the caller parses the line again). The form is checked for the whole line from the masks
 // (no per-value digit test); the digits' values and the divisions are left to the caller (many at a time, packed:
 // digitRow).
-[[gnu::always_inline]] inline bool boundedLine(const char* p, std::uint64_t values, const LineMasks& masks, size_t count,
-                        std::uint64_t* words) {
+[[gnu::always_inline]] inline bool boundedLine(const char* p, std::uint64_t values, const LineMasks& masks,
+                                               size_t count, std::uint64_t* words) {
   if constexpr (std::endian::native != std::endian::little) return false;
   if ((values & ~masks.numeric) != 0) return false;  // only digits, dots and minus signs
   std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
