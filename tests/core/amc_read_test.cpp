@@ -25,18 +25,21 @@ Skeleton smallSkeleton() {
 // Both paths on `text`: equal results (values compared bit for bit) or equal errors.
 void expectSameAsTwoStep(const std::string& text, const Skeleton& skeleton, const std::string& what,
                          int maxFrames = kMaxAmcFrames) {
-  Result<Motion> one = readAmc(text, "t.amc", skeleton, 120.0, "n", maxFrames);
   Result<RawAmc> raw = parseAmc(text, "t.amc", maxFrames);
   Result<Motion> two = raw ? buildMotion(*raw, skeleton, 120.0, "n") : Result<Motion>(raw.error());
-  ASSERT_EQ(one.ok(), two.ok()) << what << ": " << (one ? two.error().what() : one.error().what());
-  if (!one) {
-    EXPECT_EQ(one.error().what(), two.error().what()) << what;
-    return;
+  for (const AmcReadCode code : {AmcReadCode::kBest, AmcReadCode::kBaseline}) {  // AVX-512 where the CPU has it
+    const std::string label = what + (code == AmcReadCode::kBest ? " (best code)" : " (baseline code)");
+    Result<Motion> one = readAmc(text, "t.amc", skeleton, 120.0, "n", maxFrames, code);
+    ASSERT_EQ(one.ok(), two.ok()) << label << ": " << (one ? two.error().what() : one.error().what());
+    if (!one) {
+      EXPECT_EQ(one.error().what(), two.error().what()) << label;
+      continue;
+    }
+    ASSERT_EQ(one->values.rows(), two->values.rows()) << label;
+    ASSERT_EQ(one->values.cols(), two->values.cols()) << label;
+    EXPECT_EQ(std::memcmp(one->values.data(), two->values.data(), sizeof(double) * one->values.size()), 0) << label;
+    EXPECT_EQ(one->name, "n");
   }
-  ASSERT_EQ(one->values.rows(), two->values.rows()) << what;
-  ASSERT_EQ(one->values.cols(), two->values.cols()) << what;
-  EXPECT_EQ(std::memcmp(one->values.data(), two->values.data(), sizeof(double) * one->values.size()), 0) << what;
-  EXPECT_EQ(one->name, "n");
 }
 
 std::string smallText() {
@@ -110,6 +113,20 @@ TEST(AmcRead, LongTextWithUnusualLinesMatchesTwoStep) {
   expectSameAsTwoStep(replacedMid(t, " 30\n", "\n"), s, "long: one value missing");
   expectSameAsTwoStep(replacedMid(t, " 30\n", " 3.0.1\n"), s, "long: two dots");
   expectSameAsTwoStep(replacedMid(t, " 30\n", " 3-1\n"), s, "long: minus inside");
+  expectSameAsTwoStep(replaced(t, " 17.25 ", " -1.16413e-014 "), s, "long: exponents");
+  expectSameAsTwoStep(replaced(t, " 30\n", " 2.5E+1\n"), s, "long: exponent with a plus");
+  expectSameAsTwoStep(replaced(t, " 30\n", " 3e1\n"), s, "long: exponent above the fraction digits");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " 3e-1-\n"), s, "long: broken exponent");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " 3e\n"), s, "long: exponent without digits");
+  expectSameAsTwoStep(replaced(t, " 30\n", " -12345678\n"), s, "long: 8 digits");
+  expectSameAsTwoStep(replaced(t, " 30\n", " -1234.5678\n"), s, "long: 8 digits and a dot");
+  expectSameAsTwoStep(replaced(t, " 17.25 ", " -0 "), s, "long: minus zero");
+  expectSameAsTwoStep(replaced(t, " 17.25 2 ", "    17.25\t\t2  "), s, "long: runs of blanks and tabs");
+  expectSameAsTwoStep(replaced(t, " 30\n", " 30 \r\n"), s, "long: blank and CR at the end");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " 3..0\n"), s, "long: two dots in a row");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " --3\n"), s, "long: two minus signs");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " -\n"), s, "long: a lone minus");
+  expectSameAsTwoStep(replacedMid(t, " 30\n", " .\n"), s, "long: a lone dot");
   expectSameAsTwoStep(replacedMid(t, "\nltibia", "\nltibia 1\nltibia"), s, "long: a bone twice");
   expectSameAsTwoStep(replacedMid(t, "ltibia ", "ltibiax "), s, "long: a longer name starting with a bone's");
   expectSameAsTwoStep(replacedMid(t, "ltibia ", "ltibi "), s, "long: a shorter name");

@@ -1,6 +1,5 @@
 // shortDecimal and boundedDecimal (the AMC reader's no-end-check decimal paths) against std::from_chars: bit for
 // bit, on fixed edge cases, on random short decimals, and on every numeric token of every AMC file of the data root.
-// lineMasks against a bytewise classification.
 #include "core/fast_decimal.h"
 
 #include <gtest/gtest.h>
@@ -96,27 +95,6 @@ TEST(FastDecimal, RandomBoundedDecimalsEqualFromChars) {
     taken += boundedSameAsFromChars(t);
   }
   EXPECT_GT(taken, 40000);
-}
-
-TEST(FastDecimal, LineMasksClassifyEveryByte) {
-  std::mt19937_64 rng(5);
-  const std::string alphabet = " \t\r\n.-0123456789abc,";
-  for (int i = 0; i < 2000; ++i) {
-    std::string line(64, ' ');
-    for (char& c : line) c = alphabet[rng() % alphabet.size()];
-    std::uint64_t blank = 0, newline = 0, dot = 0;
-    const bool found = detail::lineMasks(line.data(), blank, newline, dot);
-    const size_t nl = line.find('\n');
-    ASSERT_EQ(found, nl != std::string::npos);
-    if (!found) continue;
-    // Bits are exact up to and including the first newline (the masks of later bytes may be missing).
-    for (size_t k = 0; k <= nl; ++k) {
-      const char c = line[k];
-      EXPECT_EQ((blank >> k) & 1, static_cast<std::uint64_t>(c == ' ' || c == '\t' || c == '\r')) << k;
-      EXPECT_EQ((newline >> k) & 1, static_cast<std::uint64_t>(c == '\n')) << k;
-      EXPECT_EQ((dot >> k) & 1, static_cast<std::uint64_t>(c == '.')) << k;
-    }
-  }
 }
 
 TEST(FastDecimal, EdgeCasesEqualFromChars) {
