@@ -18,7 +18,7 @@ std::string lower(std::string_view s) {
 }
 
 constexpr int kRootIndex = -1;
-constexpr int kUnknown = -2;
+constexpr int kUnknownBone = -2;
 
 }  // namespace
 
@@ -29,7 +29,7 @@ Result<AsfTree> resolveHierarchy(const RawAsf& raw) {
   auto find = [&](const std::string& name) {
     if (lowerEquals(name, "root")) return kRootIndex;
     auto it = index.find(lower(name));
-    return it == index.end() ? kUnknown : it->second;
+    return it == index.end() ? kUnknownBone : it->second;
   };
   if (!raw.hasHierarchy)
     return makeError(f, raw.lastLine, 1,
@@ -37,18 +37,18 @@ Result<AsfTree> resolveHierarchy(const RawAsf& raw) {
 
   const size_t n = raw.bones.size();
   AsfTree tree;
-  tree.parent.assign(n, kUnknown);
+  tree.parent.assign(n, kUnknownBone);
   std::vector<int> edgeLine(n, 0);
   std::vector<std::vector<int>> children(n + 1);  // children[n] = the root's
   for (const RawAsfHierarchyEntry& e : raw.hierarchy) {
     const int p = find(e.parent);
-    if (p == kUnknown)
+    if (p == kUnknownBone)
       return makeError(f, e.line, e.columns[0],
                        "unknown bone '" + printable(e.parent) + "' in the hierarchy; expected root or a bone of :bonedata");
     for (size_t k = 0; k < e.children.size(); ++k) {
       const int c = find(e.children[k]);
       const int col = e.columns[k + 1];
-      if (c == kUnknown)
+      if (c == kUnknownBone)
         return makeError(f, e.line, col,
                          "unknown bone '" + printable(e.children[k]) + "' in the hierarchy; expected a bone of :bonedata");
       if (c == kRootIndex)
@@ -57,7 +57,7 @@ Result<AsfTree> resolveHierarchy(const RawAsf& raw) {
       if (c == p)
         return makeError(f, e.line, col, "cyclic hierarchy: bone '" + printable(e.parent) + "' is its own child");
       const size_t cu = static_cast<size_t>(c);
-      if (tree.parent[cu] != kUnknown)
+      if (tree.parent[cu] != kUnknownBone)
         return makeError(f, e.line, col, "bone '" + printable(e.children[k]) + "' already has a parent (line " +
                                              std::to_string(edgeLine[cu]) + "); expected one parent per bone");
       tree.parent[cu] = p;

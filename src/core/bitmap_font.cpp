@@ -66,13 +66,13 @@ constexpr Glyph kGlyphs[] = {
     {' ', {0, 0, 0, 0, 0, 0, 0}},
 };
 
-constexpr Glyph kUnknown{'?', {0b11111, 0b10001, 0b10001, 0b10001, 0b10001, 0b10001, 0b11111}};
+constexpr Glyph kUnknownGlyph{'?', {0b11111, 0b10001, 0b10001, 0b10001, 0b10001, 0b10001, 0b11111}};
 
 const Glyph& glyphFor(char c) {
   if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
   for (const Glyph& g : kGlyphs)
     if (g.c == c) return g;
-  return kUnknown;
+  return kUnknownGlyph;
 }
 
 }  // namespace
