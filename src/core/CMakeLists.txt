@@ -8,8 +8,7 @@ target_compile_features(modemorph_core PUBLIC cxx_std_20)
 modemorph_pch(modemorph_core core)
 target_compile_definitions(modemorph_core PRIVATE MODEMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# rotation_batch_avx2.cpp, rotation_batch_avx512.cpp and body_batch_avx512.cpp define the instruction set of the
-# lane kernels before including them: out of unity builds and the precompiled header, which would include the
-# headers first.
+# rotation_batch_avx2.cpp and _avx512.cpp define the instruction set of the lane kernels before including them:
+# out of unity builds and the precompiled header, which would include the headers first.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/rotation_batch_avx2.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/rotation_batch_avx512.cpp ${CMAKE_CURRENT_SOURCE_DIR}/body_batch_avx512.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON)
+  ${CMAKE_CURRENT_SOURCE_DIR}/rotation_batch_avx512.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON)

@@ -1,5 +1,5 @@
 // The lane loops of body_batch.h, as templates over V = double or a lane vector (lanes.h): instantiated for SSE2
-// in body_batch.cpp and for AVX-512 in body_batch_avx512.cpp. Each returns the first frame it did not do; the
+// in body_batch.cpp and for AVX-512 in rotation_batch_avx512.cpp. Each returns the first frame it did not do; the
 // caller does the rest with V = double. Internal to the core (mm::detail).
 #pragma once
 

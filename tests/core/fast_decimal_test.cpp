@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -19,11 +20,7 @@
 namespace mm {
 namespace {
 
-std::uint64_t bits(double v) {
-  std::uint64_t b;
-  std::memcpy(&b, &v, 8);
-  return b;
-}
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
 // A value a fast path took for `token`: from_chars must read the whole token and give the same double.
 void expectFromChars(std::string_view token, double got) {

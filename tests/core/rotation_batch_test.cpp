@@ -5,9 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <bit>
-#include <cstdint>
-
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <numbers>
