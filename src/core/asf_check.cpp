@@ -44,13 +44,15 @@ Result<AsfTree> resolveHierarchy(const RawAsf& raw) {
     const int p = find(e.parent);
     if (p == kUnknownBone)
       return makeError(f, e.line, e.columns[0],
-                       "unknown bone '" + printable(e.parent) + "' in the hierarchy; expected root or a bone of :bonedata");
+                       "unknown bone '" + printable(e.parent) +
+                           "' in the hierarchy; expected root or a bone of :bonedata");
     for (size_t k = 0; k < e.children.size(); ++k) {
       const int c = find(e.children[k]);
       const int col = e.columns[k + 1];
       if (c == kUnknownBone)
         return makeError(f, e.line, col,
-                         "unknown bone '" + printable(e.children[k]) + "' in the hierarchy; expected a bone of :bonedata");
+                         "unknown bone '" + printable(e.children[k]) +
+                             "' in the hierarchy; expected a bone of :bonedata");
       if (c == kRootIndex)
         return makeError(f, e.line, col, "cyclic hierarchy: root listed as the child of '" + printable(e.parent) +
                                              "'; expected root only as a parent");

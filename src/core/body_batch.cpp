@@ -33,7 +33,8 @@ BodyBatchPlan::BodyBatchPlan(const BodyModel& body, const Skeleton& skeleton) {
   auto point = [](const PosePoint& p) { return BatchPoint{p.a, p.b, p.aTip, p.bTip}; };
   std::vector<char> needed(joints.size(), 0);
   auto need = [&](int j) {
-    for (; j >= 0 && !needed[static_cast<size_t>(j)]; j = joints[static_cast<size_t>(j)].parent) needed[static_cast<size_t>(j)] = 1;
+    for (; j >= 0 && !needed[static_cast<size_t>(j)]; j = joints[static_cast<size_t>(j)].parent)
+      needed[static_cast<size_t>(j)] = 1;
   };
   if (!joints.empty()) need(0);  // the heading
   for (const BodySegment& s : body.segments) {
@@ -96,7 +97,8 @@ void angularVelocityFrames(const double* rotations, int frames, int segments, do
   for (int s = 0; s < segments; ++s) omegaAt(rotations, frames, s, fps, omega, 0);
   const WideBody& wide = laneBody();
   int f = wide.omega(rotations, frames, segments, fps, omega, 1);
-  if (f < frames - 1 && frames - 2 >= kLastGroup) f = wide.omega(rotations, frames, segments, fps, omega, frames - 1 - kLastGroup);
+  if (f < frames - 1 && frames - 2 >= kLastGroup)
+    f = wide.omega(rotations, frames, segments, fps, omega, frames - 1 - kLastGroup);
   f = omegaBlocks<double>(rotations, frames, segments, fps, omega, f);
   for (int s = 0; s < segments; ++s) omegaAt(rotations, frames, s, fps, omega, f);  // the last frame
 }

@@ -3,9 +3,11 @@
 // frame by frame, within rounding (tested against poseTrack). Internal to the core (mm::detail).
 //
 // A plan is made once per clip from the skeleton and the body model. The kernels (body_lanes.h) then take N frames
-// at a time: every joint's world rotation, origin and tip into a scratch block (joint-major, N values per
-// coordinate), then each segment's centre and its rotation joint's world rotation into the columns of
-// BodyTrajectories (frames contiguous). Angular velocities come from those columns the same way.
+// at a time: the rotation (as W, below), origin and tip of every joint a segment needs into a scratch block
+// (joint-major, N values per coordinate), then each segment's centre and its rotation joint's world rotation into
+// the columns of BodyTrajectories (frames contiguous). Angular velocities, the angular momentum and the
+// Savitzky-Golay windows come from those columns the same way. The AVX-512 instances are in
+// rotation_batch_avx512.cpp.
 #pragma once
 
 #include <Eigen/Core>

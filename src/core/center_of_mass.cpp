@@ -40,7 +40,8 @@ BodyTrajectories bodyTrajectories(const BodyModel& body, const Skeleton& skeleto
   detail::bodyFrames(plan, motion.values.data(), motion.values.cols(), 0, frames, out, scratch.data());
   double previous = 0.0;
   for (int f = 0; f < frames; ++f) {
-    if (!(forward[static_cast<size_t>(f)] < kVerticalForward * kVerticalForward)) previous = unwrapTo(t.heading[f], previous);
+    if (!(forward[static_cast<size_t>(f)] < kVerticalForward * kVerticalForward))
+      previous = unwrapTo(t.heading[f], previous);
     t.heading[f] = previous;
   }
   return t;

@@ -22,7 +22,8 @@ int findFirst(const Skeleton& s, std::initializer_list<std::string_view> names) 
 std::vector<double> firstFrameChannels(const QuatMotion& clip) {
   const QuatLayout& l = clip.layout;
   std::vector<double> row(static_cast<size_t>(l.motionWidth), 0.0);
-  for (int c = 0; c < l.channelCount(); ++c) row[static_cast<size_t>(l.channelColumns[static_cast<size_t>(c)])] = clip.values(0, c);
+  for (int c = 0; c < l.channelCount(); ++c)
+    row[static_cast<size_t>(l.channelColumns[static_cast<size_t>(c)])] = clip.values(0, c);
   for (int r = 0; r < l.rotationCount(); ++r)
     quaternionToEuler(l.rotations[static_cast<size_t>(r)], clip.quat(0, r), nullptr, row.data());
   return row;

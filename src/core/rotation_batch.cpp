@@ -67,8 +67,8 @@ void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double
   // touch a cache line waits for memory. So the next chunk's rows are asked for while this one is converted.
   auto prefetch = [&](int from, int to) {
     const char* end = reinterpret_cast<const char*>(values + static_cast<std::ptrdiff_t>(to) * stride);
-    for (const char* p = reinterpret_cast<const char*>(values + static_cast<std::ptrdiff_t>(from) * stride); p < end; p += 64)
-      __builtin_prefetch(p);
+    const char* p = reinterpret_cast<const char*>(values + static_cast<std::ptrdiff_t>(from) * stride);
+    for (; p < end; p += 64) __builtin_prefetch(p);
   };
   prefetch(0, std::min(n, kChunk));
   for (int from = 0; from < n; from += kChunk) {
