@@ -208,6 +208,44 @@ void BM_ChainVsParse(benchmark::State& state) {
 // Arg 0: preprocess only; 1: features on the filtered, normalised 120 Hz clip; 2: features on the 30 Hz result.
 BENCHMARK(BM_ChainVsParse)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
+// toMotion (quaternions -> channels with continuity) alone, on every HDM05 clip preprocessed to 30 Hz (the
+// QuatMotions made once, outside the timing, seeded with each clip's first frame as preprocess does), beside the
+// one-pass parse in the same iteration: tomotion_over_parse_cpu = toMotion time / parse time (CPU of the thread).
+void BM_ToMotion30VsParse(benchmark::State& state) {
+  const Corpus& c = corpus();
+  if (c.motions.empty()) return state.SkipWithError("no HDM05 clips found (set MODEMORPH_DATA)");
+  const mm::PreprocessOptions o;
+  std::vector<mm::QuatMotion> clips;
+  long frames30 = 0;
+  for (size_t i = 0; i < c.motions.size(); ++i) {
+    const mm::Skeleton& s = c.skeletons[static_cast<size_t>(c.skeletonOf[i])];
+    auto q = mm::toQuatMotion(s, c.motions[i]);
+    auto p = mm::preprocess(s, std::move(*q), o);
+    frames30 += p->frameCount();
+    clips.push_back(std::move(*p));
+  }
+  double parseCpu = 0.0, convertCpu = 0.0;
+  for (auto _ : state) {
+    const double c0 = threadCpuSeconds();
+    benchmark::DoNotOptimize(parseAll(c));
+    const double c1 = threadCpuSeconds();
+    double sum = 0.0;
+    for (size_t i = 0; i < clips.size(); ++i) {
+      const mm::Motion m = mm::toMotion(clips[i], c.motions[i].values.row(0).data());
+      sum += m.values(m.frameCount() - 1, 5);
+    }
+    benchmark::DoNotOptimize(sum);
+    convertCpu += threadCpuSeconds() - c1;
+    parseCpu += c1 - c0;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["tomotion_frames_per_second"] = static_cast<double>(frames30) * n / convertCpu;
+  state.counters["tomotion_ms"] = 1e3 * convertCpu / n;
+  state.counters["parse_ms"] = 1e3 * parseCpu / n;
+  state.counters["tomotion_over_parse_cpu"] = convertCpu / parseCpu;
+}
+BENCHMARK(BM_ToMotion30VsParse)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
 }  // namespace
 
 BENCHMARK_MAIN();
