@@ -67,21 +67,22 @@ Motion toMotion(const QuatMotion& q, const double* seed) {
   m.fps = q.fps;
   m.name = q.name;
   const int frames = q.frameCount();
-  m.values = RowMatrix::Zero(frames, q.layout.motionWidth);
-  const int nc = q.layout.channelCount();
-  for (int f = 0; f < frames; ++f)
-    for (int c = 0; c < nc; ++c) m.values(f, q.layout.channelColumns[static_cast<size_t>(c)]) = q.values(f, c);
-  std::vector<QuatSeries> series(static_cast<size_t>(q.layout.rotationCount()));
-  for (int r = 0; r < q.layout.rotationCount(); ++r) {
-    QuatSeries& s = series[static_cast<size_t>(r)];
-    s.resize(frames);
-    for (int f = 0; f < frames; ++f) {
-      const double* p = q.values.row(f).data() + q.layout.quatColumn(r);
-      for (int k = 0; k < 4; ++k) s.c(k)[f] = p[k];
-    }
+  const QuatLayout& l = q.layout;
+  m.values.resize(frames, l.motionWidth);
+  // Every column is a channel or a rotation angle, each written once below; zeros only if some were neither.
+  int written = l.channelCount();
+  for (const RotationLayout& r : l.rotations) written += r.count;
+  if (written != l.motionWidth) m.values.setZero();
+  const int nc = l.channelCount();
+  for (int f = 0; f < frames; ++f) {
+    const double* from = q.values.row(f).data();
+    double* to = m.values.row(f).data();
+    for (int c = 0; c < nc; ++c) to[l.channelColumns[static_cast<size_t>(c)]] = from[c];
   }
+  if (frames == 0) return m;
   EulerScratch scratch;
-  quaternionsToEuler(q.layout.rotations, series, seed, m.values.data(), m.values.cols(), scratch);
+  quaternionsToEuler(l.rotations, q.values.data() + l.quatColumn(0), q.values.cols(), frames, seed, m.values.data(),
+                     m.values.cols(), scratch);
   return m;
 }
 

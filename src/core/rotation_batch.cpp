@@ -113,109 +113,89 @@ void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, con
 
 namespace {
 
-// The candidates of every frame of one joint (they do not depend on the previous frame): angles in six rows of
-// q.size(), held one per frame.
-void fillCandidates(const RotationLayout& l, const QuatSeries& q, double* angles, unsigned char* held) {
-  const int n = q.size();
-  for (int f = l.count > 0 ? detail::laneBlocks().candidates(l, q, angles, held) : n; f < n; ++f) {
-    const size_t i = static_cast<size_t>(f);
-    const double in[4] = {q.c(0)[i], q.c(1)[i], q.c(2)[i], q.c(3)[i]};
-    double first[3] = {}, second[3] = {};
-    held[f] = l.count == 3 ? detail::threeDofCandidates<double>(l, in, first, second)
-                           : detail::fewDofAngles<double>(l, in, first);
-    for (int s = 0; s < 3; ++s) angles[s * n + f] = first[s], angles[(s + 3) * n + f] = second[s];
-  }
-}
-
-// Frame f's angles from its candidates and the previous frame's angles.
-void chooseFrame(const RotationLayout& l, const QuatSeries& q, const double* angles, const unsigned char* held, int f,
-                 const double* previous, double* row) {
-  if (!held[f]) return quaternionToEuler(l, q.at(f), previous, row);
-  const int n = q.size();
-  double first[3], second[3];
-  for (int s = 0; s < 3; ++s) first[s] = angles[s * n + f], second[s] = angles[(s + 3) * n + f];
-  if (l.count == 3) detail::chooseNearest(l, first, second, previous, row);
-  else detail::settleInto(l, first, previous, row);
-}
-
-}  // namespace
-
-namespace {
-
-constexpr int kAcrossRows = 7;  // chooseAcross's rows per frame: two candidate triples and held
-
-}  // namespace
-
-void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::vector<QuatSeries>& series,
-                        const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& c) {
-  if (series.empty()) return;
-  const int n = series[0].size();
-  const size_t per = static_cast<size_t>(n);
-  c.angles.resize(6 * per * layouts.size());
-  c.held.resize(per * layouts.size());
-  std::vector<int> joints;  // the layouts with rotations, one per lane of chooseAcross
+// The lanes of quaternionsToEuler for these layouts (EulerScratch): 3-dof joints one lane each, the angles of the
+// others one lane each, both padded to whole blocks.
+void planEuler(const std::vector<RotationLayout>& layouts, EulerScratch& c) {
+  c.three.clear();
+  c.few.clear();
+  c.fewLane.clear();
+  int angles = 0;
   for (size_t r = 0; r < layouts.size(); ++r) {
-    if (layouts[r].count == 0) continue;
-    fillCandidates(layouts[r], series[r], c.angles.data() + 6 * per * r, c.held.data() + per * r);
-    joints.push_back(static_cast<int>(r));
+    if (layouts[r].count == 3) c.three.push_back(static_cast<int>(r));
+    if (layouts[r].count == 1 || layouts[r].count == 2) {
+      c.few.push_back(static_cast<int>(r));
+      c.fewLane.push_back(angles);
+      angles += layouts[r].count;
+    }
   }
-  constexpr int kWidest = 8;
-  const int count = static_cast<int>(joints.size());
-  const int width = (count + kWidest - 1) / kWidest * kWidest;
-  // Each frame's chooseAcross rows are gathered from the joints' candidate rows just before use: row 3 k + s of
-  // lane jj reads source[(3 k + s) width + jj][f] (zeros beyond a joint's dofs and in the padding lanes; the
-  // first triple again as the second for fewer than three dofs), row 6 held[jj][f].
-  c.state.resize((kAcrossRows + 7) * static_cast<size_t>(width));
-  c.zeros.assign(per, 0.0);
-  c.ones.assign(per, 1);
-  c.sources.assign(6 * static_cast<size_t>(width), c.zeros.data());
-  c.heldOf.assign(static_cast<size_t>(width), c.ones.data());
-  c.pairs.clear();  // (index in chooseAcross's rows, column in a frame row) of every angle
-  for (int jj = 0; jj < count; ++jj) {
-    const size_t r = static_cast<size_t>(joints[static_cast<size_t>(jj)]);
-    const RotationLayout& l = layouts[r];
-    const double* angles = c.angles.data() + 6 * per * r;
-    for (int k = 0; k < 2; ++k)
-      for (int s = 0; s < l.count; ++s)
-        c.sources[static_cast<size_t>((3 * k + s) * width + jj)] = angles + ((l.count == 3 ? 3 * k : 0) + s) * n;
-    c.heldOf[static_cast<size_t>(jj)] = c.held.data() + per * r;
-    for (int s = 0; s < l.count; ++s) c.pairs.push_back({s * width + jj, l.column[static_cast<size_t>(s)]});
+  const auto whole = [](int lanes) { return (lanes + kEulerBlock - 1) / kEulerBlock * kEulerBlock; };
+  c.threeWidth = whole(static_cast<int>(c.three.size()));
+  c.fewWidth = whole(angles);
+  const int w = c.threeWidth;
+  c.laneJoint.assign(static_cast<size_t>(w + c.fewWidth), -1);
+  c.pairs.clear();
+  for (size_t jj = 0; jj < c.three.size(); ++jj) {
+    const RotationLayout& l = layouts[static_cast<size_t>(c.three[jj])];
+    c.laneJoint[jj] = c.three[jj];
+    for (int s = 0; s < 3; ++s) c.pairs.push_back({s * w + static_cast<int>(jj), l.column[static_cast<size_t>(s)]});
   }
-  double* cur = c.state.data() + 7 * width;
-  auto gatherFrame = [&](int f) {
-    for (size_t i = 0; i < c.sources.size(); ++i) cur[i] = c.sources[i][f];
-    for (int jj = 0; jj < width; ++jj) cur[6 * width + jj] = c.heldOf[static_cast<size_t>(jj)][f] ? 1.0 : 0.0;
-  };
+  for (size_t k = 0; k < c.few.size(); ++k) {
+    const RotationLayout& l = layouts[static_cast<size_t>(c.few[k])];
+    for (int s = 0; s < l.count; ++s) {
+      c.laneJoint[static_cast<size_t>(w + c.fewLane[k] + s)] = c.few[k];
+      c.pairs.push_back({3 * w + c.fewLane[k] + s, l.column[static_cast<size_t>(s)]});
+    }
+  }
+  c.staging.assign(static_cast<size_t>(c.columns()) * kEulerBlock, 0.0);  // padding columns stay zero
+  c.block.resize(static_cast<size_t>(c.columns()) * kEulerBlock);
+  c.state.assign(2 * static_cast<size_t>(c.stateWidth()) + static_cast<size_t>(w + c.fewWidth), 0.0);
+}
+
+Eigen::Quaterniond quatAt(const double* p) { return Eigen::Quaterniond(p[0], p[1], p[2], p[3]); }
+
+}  // namespace
+
+void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const double* quats, std::ptrdiff_t quatStride,
+                        int n, const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& c) {
+  if (n <= 0) return;
+  planEuler(layouts, c);
+  const int columns = c.columns();
   double* prev = c.state.data();
-  double* out = prev + 3 * width;
-  double* fix = out + 3 * width;
-  auto oneAtATime = [&](int jj, int f, const double* previous, double* row) {
-    const size_t r = static_cast<size_t>(joints[static_cast<size_t>(jj)]);
-    chooseFrame(layouts[r], series[r], c.angles.data() + 6 * per * r, c.held.data() + per * r, f, previous, row);
-  };
-  for (int f = 0; f < n; ++f) {
-    double* row = values + f * stride;
-    const double* previous = f > 0 ? row - stride : seed;
-    if (!previous) {  // no reference: every joint one at a time (wrapped into [-pi, pi])
-      for (int jj = 0; jj < count; ++jj) oneAtATime(jj, f, nullptr, row);
+  double* out = prev + c.stateWidth();
+  double* const fix = out + c.stateWidth();
+  if (seed)
+    for (const auto& [at, column] : c.pairs) prev[at] = seed[column];
+  const detail::WideBlocks& wide = detail::laneBlocks();
+  const int lanes = c.threeWidth + c.fewWidth;
+  for (int from = 0; from < n; from += kEulerBlock) {
+    const double* rows[kEulerBlock];  // the last block repeats the last frame
+    for (int t = 0; t < kEulerBlock; ++t) rows[t] = quats + std::min(from + t, n - 1) * quatStride;
+    wide.candidates(layouts, rows, c);
+    for (int t = 0; t < kEulerBlock && from + t < n; ++t) {
+      const int f = from + t;
+      double* row = values + f * stride;
+      const double* previous = f > 0 ? row - stride : seed;
+      if (!previous) {  // no reference: every joint one at a time (wrapped into [-pi, pi])
+        for (size_t r = 0; r < layouts.size(); ++r)
+          quaternionToEuler(layouts[r], quatAt(rows[t] + 4 * r), nullptr, row);
+      } else {
+        const bool any = wide.across(c.block.data() + t * columns, prev, out, fix, c.threeWidth, c.fewWidth);
+        for (const auto& [at, column] : c.pairs) row[column] = out[at];
+        if (!any) {
+          std::swap(prev, out);  // the reference of the next frame
+          continue;
+        }
+        int done = -1;  // a joint's angle lanes are side by side: each joint once
+        for (int lane = 0; lane < lanes; ++lane) {
+          const int r = c.laneJoint[static_cast<size_t>(lane)];
+          if (fix[lane] == 0.0 || r < 0 || r == done) continue;
+          quaternionToEuler(layouts[static_cast<size_t>(r)], quatAt(rows[t] + 4 * r), previous, row);
+          done = r;
+        }
+      }
       for (const auto& [at, column] : c.pairs) out[at] = row[column];
       std::swap(prev, out);
-      continue;
     }
-    if (f == 0)
-      for (const auto& [at, column] : c.pairs) prev[at] = seed[column];
-    gatherFrame(f);
-    const bool any = detail::laneBlocks().across(cur, prev, out, fix, width);
-    for (const auto& [at, column] : c.pairs) row[column] = out[at];
-    if (any) {
-      for (int jj = 0; jj < count; ++jj) {
-        if (fix[jj] == 0.0) continue;
-        oneAtATime(jj, f, previous, row);
-        const RotationLayout& l = layouts[static_cast<size_t>(joints[static_cast<size_t>(jj)])];
-        for (int s = 0; s < l.count; ++s) out[s * width + jj] = row[l.column[static_cast<size_t>(s)]];
-      }
-    }
-    std::swap(prev, out);  // the reference of the next frame
   }
 }
 

@@ -68,24 +68,34 @@ void displacementLogs(const QuatSeries& q, VectorSeries& omega);
 // out[i] = (q[frames[i]] * expMap(v[i])).normalized() for i in [0, frames.size()).
 void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& v, QuatSeries& out);
 
-// Working memory of quaternionsToEuler, kept between calls: candidates of the joints' angles per frame and where
-// they hold (for 3 dofs those of threeDofCandidates, first then second; for 1 or 2 dofs those of fewDofAngles).
+// Working memory of quaternionsToEuler, kept between calls. The joints are split by dof count: each 3-dof joint has
+// one lane (rows of its two candidate triples, threeDofCandidates), each angle of a 1- or 2-dof joint one lane
+// (fewDofAngles). A block of kEulerBlock frames at a time: the candidates of every joint with frames in lanes, into
+// `staging` (one column of kEulerBlock frames per value), transposed into `block` (one row per frame of
+// columns() values: 6 x threeWidth candidates, then fewWidth angles), then frame by frame the choice with joints in
+// lanes (prev / out: 3 x threeWidth then fewWidth). Not held candidates are NaN, so that the choice sends them to
+// the one-frame path.
+inline constexpr int kEulerBlock = 8;  // frames per block
 struct EulerScratch {
-  ScratchDoubles angles;             // per joint six rows of one value per frame
-  std::vector<unsigned char> held;   // per joint one per frame
-  ScratchDoubles state;              // chooseAcross's rows of one frame, previous and chosen angles, flags
-  std::vector<const double*> sources;         // where each of those rows' lanes comes from
-  std::vector<const unsigned char*> heldOf;
-  ScratchDoubles zeros;
-  std::vector<unsigned char> ones;
-  std::vector<std::pair<int, int>> pairs;  // (index in chooseAcross's rows, column of the frame row) per angle
+  std::vector<int> three;               // layout index of each 3-dof joint, in lane order
+  std::vector<int> few;                 // layout index of each 1- or 2-dof joint
+  std::vector<int> fewLane;             // its first angle lane (then one per dof)
+  std::vector<int> laneJoint;           // layout index of each lane of `fix` (-1: padding)
+  std::vector<std::pair<int, int>> pairs;  // (index in prev / out, column of a frame row) of every angle
+  int threeWidth = 0;                   // 3-dof lanes, a multiple of kEulerBlock
+  int fewWidth = 0;                     // few-dof angle lanes, a multiple of kEulerBlock
+  ScratchDoubles staging;               // columns() x kEulerBlock
+  ScratchDoubles block;                 // kEulerBlock x columns()
+  ScratchDoubles state;                 // prev, out, fix
+
+  int columns() const { return 6 * threeWidth + fewWidth; }
+  int stateWidth() const { return 3 * threeWidth + fewWidth; }
 };
 
-// For every joint r and f in [0, n): quaternionToEuler(layouts[r], series[r][f], previous, values + f * stride),
-// where previous is the row before (values + (f - 1) * stride) or, for f = 0, `seed` (may be nullptr). Every
-// series has the same frame count n. Frame by frame across the joints, so that the frame-to-frame chains of
-// different joints overlap.
-void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const std::vector<QuatSeries>& series,
-                        const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& scratch);
+// For every joint r and f in [0, n): quaternionToEuler(layouts[r], q, previous, values + f * stride) with q the
+// quaternion (w x y z) at quats + f * quatStride + 4 r, and previous the row before (values + (f - 1) * stride) or,
+// for f = 0, `seed` (may be nullptr). Writes only the rotation columns. The frames are read once, in blocks.
+void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const double* quats, std::ptrdiff_t quatStride,
+                        int n, const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& scratch);
 
 }  // namespace mm

@@ -14,8 +14,8 @@ struct WideBlocks {
   int (*euler)(const RotationLayout&, const double*, std::ptrdiff_t, int, double* const[4]);
   int (*displacements)(const QuatSeries&, VectorSeries&, int);
   int (*apply)(const QuatSeries&, const std::vector<int>&, const VectorSeries&, QuatSeries&);
-  int (*candidates)(const RotationLayout&, const QuatSeries&, double*, unsigned char*);
-  bool (*across)(const double*, const double*, double*, double*, int);
+  void (*candidates)(const std::vector<RotationLayout>&, const double* const*, EulerScratch&);
+  bool (*across)(const double*, const double*, double*, double*, int, int);
 };
 bool avx2Blocks(WideBlocks& out);
 bool avx512Blocks(WideBlocks& out);
@@ -94,49 +94,108 @@ MODEMORPH_LANES_TARGET int applyBlocks(const QuatSeries& q, const std::vector<in
   return i;
 }
 
-template <LaneVector V>
-// angles: six rows of q.size() (candidate s of frame f at s * q.size() + f); held: one per frame.
-MODEMORPH_LANES_TARGET int candidateBlocks(const RotationLayout& l, const QuatSeries& q, double* angles,
-                                           unsigned char* held) {
-  constexpr int N = kLanesOf<V>;
-  const int n = q.size();
-  int f = 0;
-  for (; f + N <= n; f += N) {
-    V in[4], first[3], second[3];
-    for (int i = 0; i < 4; ++i) in[i] = load<V>(q.c(i) + f);
-    if (l.count < 3) {
-      const auto ok = fewDofAngles<V>(l, in, first);
-      for (int s = 0; s < 2; ++s) store<V>(angles + s * n + f, first[s]);
-      for (int lane = 0; lane < N; ++lane) held[f + lane] = ok[lane] != 0;
-      continue;
-    }
-    const auto ok = threeDofCandidates<V>(l, in, first, second);
-    for (int s = 0; s < 3; ++s) {
-      store<V>(angles + s * n + f, first[s]);
-      store<V>(angles + (s + 3) * n + f, second[s]);
-    }
-    for (int lane = 0; lane < N; ++lane) held[f + lane] = ok[lane] != 0;
-  }
-  return f;
+// The rows of a block (rows[t], t < kLanesOf<V>) at `offset`, one frame per lane.
+template <LaneVector V, std::size_t... I>
+MODEMORPH_LANES_TARGET inline V gatherRowsAt(const double* const* rows, int offset, std::index_sequence<I...>) {
+  return V{rows[I][offset]...};
 }
 
-// One frame of quaternionsToEuler's choice for many joints at once, one joint per lane (`joints`, a multiple of
-// the width, values per row): cand holds rows 0-2 the first candidate triple, 3-5 the second (a copy of the first
-// for fewer than three dofs, zeros beyond a joint's dofs), 6 held (1 or 0); prev the previous frame's angles
-// (rows 0-2). chooseNearest's and settleInto's arithmetic: each angle moved next to the previous one, then the
-// nearer triple, into out (rows 0-2). fix[j] becomes 1 where the one-frame path must decide (not held, or beyond
-// the arithmetic's range); returns whether any did.
+// r[i] lane t <- r[t] lane i: an N x N transpose (N = kLanesOf<V>), by shuffles.
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline void transposeLanes(V* r) {
+  if constexpr (kLanesOf<V> == 2) {
+    const V a = __builtin_shufflevector(r[0], r[1], 0, 2), b = __builtin_shufflevector(r[0], r[1], 1, 3);
+    r[0] = a, r[1] = b;
+  } else if constexpr (kLanesOf<V> == 4) {
+    const V t0 = __builtin_shufflevector(r[0], r[1], 0, 4, 2, 6), t1 = __builtin_shufflevector(r[0], r[1], 1, 5, 3, 7);
+    const V t2 = __builtin_shufflevector(r[2], r[3], 0, 4, 2, 6), t3 = __builtin_shufflevector(r[2], r[3], 1, 5, 3, 7);
+    r[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5), r[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+    r[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7), r[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+  } else {
+    V t[8], u[8];
+    for (int i = 0; i < 8; i += 2) {  // 2 x 2 blocks
+      t[i] = __builtin_shufflevector(r[i], r[i + 1], 0, 8, 2, 10, 4, 12, 6, 14);
+      t[i + 1] = __builtin_shufflevector(r[i], r[i + 1], 1, 9, 3, 11, 5, 13, 7, 15);
+    }
+    for (int i = 0; i < 8; i += 4)  // 4 x 4 blocks of pairs
+      for (int k = 0; k < 2; ++k) {
+        u[i + k] = __builtin_shufflevector(t[i + k], t[i + k + 2], 0, 1, 8, 9, 4, 5, 12, 13);
+        u[i + k + 2] = __builtin_shufflevector(t[i + k], t[i + k + 2], 2, 3, 10, 11, 6, 7, 14, 15);
+      }
+    for (int k = 0; k < 4; ++k) {  // halves
+      r[k] = __builtin_shufflevector(u[k], u[k + 4], 0, 1, 2, 3, 8, 9, 10, 11);
+      r[k + 4] = __builtin_shufflevector(u[k], u[k + 4], 4, 5, 6, 7, 12, 13, 14, 15);
+    }
+  }
+}
+
+// quaternionsToEuler's candidates of one block of kEulerBlock frames (rows[t]: the frame's first quaternion, that
+// of layout r at rows[t] + 4 r) for every joint of the plan in `c`: into c.staging with frames in lanes, then
+// transposed into c.block (one row of c.columns() per frame). Candidates that do not hold are NaN. The padding
+// columns of c.staging must hold zeros.
+template <LaneVector V>
+MODEMORPH_LANES_TARGET void candidateBlocks(const std::vector<RotationLayout>& layouts, const double* const* rows,
+                                            EulerScratch& c) {
+  constexpr int N = kLanesOf<V>;
+  constexpr double kNaN = __builtin_nan("");
+  constexpr int B = kEulerBlock;
+  double* const staging = c.staging.data();
+  const int w3 = c.threeWidth;
+  for (size_t jj = 0; jj < c.three.size(); ++jj) {
+    const int r = c.three[jj];
+    const RotationLayout& l = layouts[static_cast<size_t>(r)];
+    for (int t = 0; t < B; t += N) {
+      V in[4], first[3], second[3];
+      for (int i = 0; i < 4; ++i) in[i] = gatherRowsAt<V>(rows + t, 4 * r + i, std::make_index_sequence<N>{});
+      const auto ok = threeDofCandidates<V>(l, in, first, second);
+      first[0] = select(ok, first[0], V{} + kNaN);
+      for (int s = 0; s < 3; ++s) {
+        store<V>(staging + (static_cast<size_t>(s * w3) + jj) * B + static_cast<size_t>(t), first[s]);
+        store<V>(staging + (static_cast<size_t>((s + 3) * w3) + jj) * B + static_cast<size_t>(t), second[s]);
+      }
+    }
+  }
+  for (size_t k = 0; k < c.few.size(); ++k) {
+    const int r = c.few[k];
+    const RotationLayout& l = layouts[static_cast<size_t>(r)];
+    double* const at = staging + static_cast<size_t>(6 * w3 + c.fewLane[k]) * B;
+    for (int t = 0; t < B; t += N) {
+      V in[4], ang[2];
+      for (int i = 0; i < 4; ++i) in[i] = gatherRowsAt<V>(rows + t, 4 * r + i, std::make_index_sequence<N>{});
+      const auto ok = fewDofAngles<V>(l, in, ang);
+      for (int s = 0; s < l.count; ++s) store<V>(at + s * B + t, select(ok, ang[s], V{} + kNaN));
+    }
+  }
+  const int columns = c.columns();
+  double* const block = c.block.data();
+  for (int col = 0; col < columns; col += N)
+    for (int t = 0; t < B; t += N) {
+      V v[N];
+      for (int i = 0; i < N; ++i) v[i] = load<V>(staging + static_cast<size_t>(col + i) * B + static_cast<size_t>(t));
+      transposeLanes<V>(v);
+      for (int i = 0; i < N; ++i) store<V>(block + static_cast<size_t>(t + i) * static_cast<size_t>(columns) + col, v[i]);
+    }
+}
+
+// One frame of quaternionsToEuler's choice, joints in lanes: cand is the frame's row of c.block (rows 0-2 the
+// first candidate triples of the 3-dof joints, 3-5 the second, threeWidth each; then fewWidth angles of the 1- and
+// 2-dof joints), prev the previous frame's angles (rows 0-2 of threeWidth, then fewWidth). chooseNearest's and
+// settleInto's arithmetic: each angle moved next to the previous one, then for 3 dofs the nearer triple, into out
+// (the layout of prev). fix[lane] (threeWidth, then fewWidth) becomes 1 where the one-frame path must decide
+// (a NaN candidate: not held; or beyond the arithmetic's range); returns whether any did.
 template <class V>
-MODEMORPH_LANES_TARGET bool chooseAcross(const double* cand, const double* prev, double* out, double* fix, int joints) {
+MODEMORPH_LANES_TARGET bool chooseAcross(const double* cand, const double* prev, double* out, double* fix,
+                                         int threeWidth, int fewWidth) {
   constexpr int N = kWidth<V>;
+  const int w = threeWidth;
   bool any = false;
-  for (int j = 0; j < joints; j += N) {
+  for (int j = 0; j < w; j += N) {
     V moved[2][3], d[2] = {};
     auto usual = V{} == V{};
     for (int k = 0; k < 2; ++k)
       for (int s = 0; s < 3; ++s) {
-        const V ref = loadAt<V>(prev + s * joints + j);
-        const V a = loadAt<V>(cand + (3 * k + s) * joints + j);
+        const V ref = loadAt<V>(prev + s * w + j);
+        const V a = loadAt<V>(cand + (3 * k + s) * w + j);
         const V v = (ref - a) * kInvTwoPiAngle;
         usual = usual & (v < kTwoTo51) & (v > -kTwoTo51);
         moved[k][s] = a + kTwoPiAngle * roundHalfAwayKernel<V>(v);
@@ -144,10 +203,18 @@ MODEMORPH_LANES_TARGET bool chooseAcross(const double* cand, const double* prev,
         d[k] = d[k] + e * e;
       }
     const auto second = d[1] < d[0];
-    for (int s = 0; s < 3; ++s) storeAt<V>(out + s * joints + j, select(second, moved[1][s], moved[0][s]));
-    const auto ok = usual & (loadAt<V>(cand + 6 * joints + j) != 0.0);
-    storeAt<V>(fix + j, select(ok, V{}, V{} + 1.0));
-    any = any || !all(ok);
+    for (int s = 0; s < 3; ++s) storeAt<V>(out + s * w + j, select(second, moved[1][s], moved[0][s]));
+    storeAt<V>(fix + j, select(usual, V{}, V{} + 1.0));
+    any = any || !all(usual);
+  }
+  for (int j = 0; j < fewWidth; j += N) {
+    const V ref = loadAt<V>(prev + 3 * w + j);
+    const V a = loadAt<V>(cand + 6 * w + j);
+    const V v = (ref - a) * kInvTwoPiAngle;
+    const auto usual = (v < kTwoTo51) & (v > -kTwoTo51);
+    storeAt<V>(out + 3 * w + j, a + kTwoPiAngle * roundHalfAwayKernel<V>(v));
+    storeAt<V>(fix + w + j, select(usual, V{}, V{} + 1.0));
+    any = any || !all(usual);
   }
   return any;
 }

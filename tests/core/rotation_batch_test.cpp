@@ -4,6 +4,7 @@
 // and normalized(). The kernels follow Eigen's SSE2 order of operations (x86-64); elsewhere they need only be close.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "core/clip_io.h"
+#include "core/preprocess.h"
 #include "core/quat_motion.h"
 #include "core/rotation_batch.h"
 #include "core/rotation_blocks.h"
@@ -140,50 +142,114 @@ TEST(RotationBatch, Atan2KernelIsWithinAnUlpOfTheLibrary) {
   EXPECT_TRUE(detail::atan2Regular<double>(1.0, 0.0));
 }
 
+// quaternionToEuler frame after frame (the definition quaternionsToEuler and toMotion must meet bit for bit): the
+// quaternion of rotation r at quats(f, 4 r), previous the row before or the seed.
+RowMatrix oneFrameAtATime(const std::vector<RotationLayout>& layouts, const RowMatrix& quats, const double* seed,
+                          int width) {
+  RowMatrix out = RowMatrix::Zero(quats.rows(), width);
+  for (int f = 0; f < quats.rows(); ++f)
+    for (size_t r = 0; r < layouts.size(); ++r) {
+      const double* p = quats.row(f).data() + 4 * r;
+      quaternionToEuler(layouts[r], Eigen::Quaterniond(p[0], p[1], p[2], p[3]), f > 0 ? out.row(f - 1).data() : seed,
+                        out.row(f).data());
+    }
+  return out;
+}
+
+void expectSameBits(const RowMatrix& expected, const RowMatrix& actual, const std::string& what) {
+  ASSERT_EQ(expected.rows(), actual.rows()) << what;
+  ASSERT_EQ(expected.cols(), actual.cols()) << what;
+  for (int f = 0; f < expected.rows(); ++f)
+    for (int k = 0; k < expected.cols(); ++k)
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(expected(f, k)), std::bit_cast<std::uint64_t>(actual(f, k)))
+          << what << " frame " << f << " column " << k << ": " << expected(f, k) << " vs " << actual(f, k);
+}
+
 TEST(RotationBatch, QuaternionsToEulerEqualsOneFrameAtATime) {
   MM_REQUIRE_DATA();
   for (const char* rel : kClips) {
     const Clip c = test::loadRealClip(rel);
     auto q = toQuatMotion(c.skeleton, c.motion);
     ASSERT_TRUE(q.ok());
-    // An odd and an even frame count (tails); a gimbal-locked frame (the middle rotation at 90 degrees) in every
-    // 3-dof joint takes the one-frame path inside the batch.
-    for (int n : {q->frameCount(), q->frameCount() - 1}) {
-      std::vector<QuatSeries> series(static_cast<size_t>(q->layout.rotationCount()));
-      for (int r = 0; r < q->layout.rotationCount(); ++r) {
-        const RotationLayout& l = q->layout.rotations[static_cast<size_t>(r)];
-        QuatSeries& s = series[static_cast<size_t>(r)];
-        s.resize(n);
-        for (int f = 0; f < n; ++f) s.set(f, q->quat(f, r));
-        if (r % 3 == 1) {  // spins about the first axis, 20 degrees a frame: the angles wrap (the one-frame path)
-          for (int f = 0; f < n; ++f) {
-            std::vector<double> row(c.motion.values.row(f).data(), c.motion.values.row(f).data() + c.motion.values.cols());
-            row[static_cast<size_t>(l.column[0])] += 0.35 * f;
-            s.set(f, eulerToQuaternion(l, row.data()));
-          }
-        }
-        if (l.count == 3 && n > 5) {
-          std::vector<double> angles(static_cast<size_t>(c.motion.values.cols()), 0.0);
-          angles[static_cast<size_t>(l.column[1])] = std::numbers::pi / 2;
-          angles[static_cast<size_t>(l.column[0])] = 0.3;
-          s.set(5, eulerToQuaternion(l, angles.data()));
+    const std::vector<RotationLayout>& layouts = q->layout.rotations;
+    const int width = static_cast<int>(c.motion.values.cols());
+    RowMatrix quats = q->values.rightCols(4 * q->layout.rotationCount());
+    std::vector<int> dofs(4, 0);
+    for (int r = 0; r < q->layout.rotationCount(); ++r) {
+      const RotationLayout& l = layouts[static_cast<size_t>(r)];
+      ++dofs[static_cast<size_t>(l.count)];
+      auto set = [&](int f, const Eigen::Quaterniond& e) {
+        quats(f, 4 * r) = e.w(), quats(f, 4 * r + 1) = e.x(), quats(f, 4 * r + 2) = e.y(), quats(f, 4 * r + 3) = e.z();
+      };
+      if (r % 3 == 1) {  // spins about the first axis, 20 degrees a frame: the angles wrap
+        for (int f = 0; f < quats.rows(); ++f) {
+          std::vector<double> row(c.motion.values.row(f).data(), c.motion.values.row(f).data() + width);
+          row[static_cast<size_t>(l.column[0])] += 0.35 * f;
+          set(f, eulerToQuaternion(l, row.data()));
         }
       }
-      const double* seed = c.motion.values.row(0).data();
-      RowMatrix batch = RowMatrix::Zero(n, c.motion.values.cols()), single = batch;
-      EulerScratch scratch;
-      quaternionsToEuler(q->layout.rotations, series, seed, batch.data(), batch.cols(), scratch);
-      for (int r = 0; r < q->layout.rotationCount(); ++r) {
-        const RotationLayout& l = q->layout.rotations[static_cast<size_t>(r)];
-        const QuatSeries& s = series[static_cast<size_t>(r)];
+      // Frames the lanes do not hold (the one-frame path decides): for 3 dofs gimbal lock (the middle rotation at
+      // 90 degrees); for 1 dof a half turn about another axis (atan2 of two zeros); for 2 dofs a quarter turn about
+      // the third axis (the singular pair's atan2 of two zeros).
+      const double h = std::sqrt(0.5);
+      for (int f : {5, 13, 16}) {
+        if (l.count == 3) {
+          std::vector<double> angles(static_cast<size_t>(width), 0.0);
+          angles[static_cast<size_t>(l.column[1])] = std::numbers::pi / 2;
+          angles[static_cast<size_t>(l.column[0])] = 0.3;
+          set(f, eulerToQuaternion(l, angles.data()));
+        } else if (l.count == 1) {
+          Eigen::Quaterniond e(0.0, 0.0, 0.0, 0.0);
+          e.vec()[(l.axis[0] + 1) % 3] = 1.0;
+          set(f, e);
+        } else {
+          Eigen::Quaterniond e(h, 0.0, 0.0, 0.0);
+          e.vec()[3 - l.axis[0] - l.axis[1]] = h;
+          set(f, e);
+        }
+      }
+    }
+    EXPECT_GT(dofs[1] * dofs[2] * dofs[3], 0) << rel << ": joints of 1, 2 and 3 dofs";
+    // Frame counts around the blocks (tails of every length), one frame, the whole clip; with and without a seed.
+    const int all = static_cast<int>(quats.rows());
+    for (int n : {all, all - 1, 1, 7, 8, 9, 15, 17, 22}) {
+      const RowMatrix part = quats.topRows(n);
+      for (const double* seed : {c.motion.values.row(0).data(), static_cast<const double*>(nullptr)}) {
+        const RowMatrix single = oneFrameAtATime(layouts, part, seed, width);
+        RowMatrix batch = RowMatrix::Zero(n, width);
+        EulerScratch scratch;
+        quaternionsToEuler(layouts, part.data(), part.cols(), n, seed, batch.data(), batch.cols(), scratch);
+        expectSameBits(single, batch, std::string(rel) + " n " + std::to_string(n) + (seed ? " seed" : " no seed"));
+      }
+    }
+  }
+}
+
+// toMotion on real clips as the preprocessing leaves them (filtered, normalised, 30 Hz), against the channel copy
+// and quaternionToEuler frame after frame, bit for bit: whole clips and cut ones (tails), seeded and not.
+TEST(RotationBatch, ToMotionAt30HzEqualsOneFrameAtATime) {
+  MM_REQUIRE_DATA();
+  for (const char* rel : {"hdm05/amc/throwBasketball/HDM_tr_throwBasketball_012_120.amc",
+                          "hdm05/amc/lieDownFloor/HDM_bd_lieDownFloor_001_120.amc", "cmu/amc/05_01.amc"}) {
+    const Clip c = test::loadRealClip(rel);
+    auto q = toQuatMotion(c.skeleton, c.motion);
+    ASSERT_TRUE(q.ok());
+    auto p = preprocess(c.skeleton, std::move(*q), PreprocessOptions{});
+    ASSERT_TRUE(p.ok());
+    const int all = p->frameCount();
+    ASSERT_GT(all, 40) << rel;
+    for (int n : {all, all - 3, 29}) {
+      QuatMotion part = *p;
+      part.values = p->values.topRows(n).eval();
+      for (const double* seed : {c.motion.values.row(0).data(), static_cast<const double*>(nullptr)}) {
+        const RowMatrix quats = part.values.rightCols(4 * part.layout.rotationCount());
+        RowMatrix expected = oneFrameAtATime(part.layout.rotations, quats, seed, part.layout.motionWidth);
         for (int f = 0; f < n; ++f)
-          quaternionToEuler(l, s.at(f), f > 0 ? single.row(f - 1).data() : seed, single.row(f).data());
-        for (int f = 0; f < n; ++f)
-          for (int k = 0; k < l.count; ++k)
-            ASSERT_EQ(std::bit_cast<std::uint64_t>(batch(f, l.column[static_cast<size_t>(k)])),
-                      std::bit_cast<std::uint64_t>(single(f, l.column[static_cast<size_t>(k)])))
-                << rel << " joint " << r << " frame " << f << ": " << batch(f, l.column[static_cast<size_t>(k)])
-                << " vs " << single(f, l.column[static_cast<size_t>(k)]);
+          for (int k = 0; k < part.layout.channelCount(); ++k)
+            expected(f, part.layout.channelColumns[static_cast<size_t>(k)]) = part.values(f, k);
+        const Motion m = toMotion(part, seed);
+        EXPECT_EQ(m.fps, part.fps);
+        expectSameBits(expected, m.values, std::string(rel) + " n " + std::to_string(n) + (seed ? " seed" : " no seed"));
       }
     }
   }
@@ -202,27 +268,29 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
   const detail::WideBlocks sse2{&detail::eulerBlocks<detail::Lanes>, &detail::displacementBlocks<detail::Lanes>,
                                 &detail::applyBlocks<detail::Lanes>, &detail::candidateBlocks<detail::Lanes>,
                                 &detail::chooseAcross<detail::Lanes>};
-  {  // the choice across joints: angles a few turns apart, some far beyond the round's range, some not held
-    constexpr int kJoints = 32;
+  {  // the choice across joints: angles a few turns apart, some far beyond the round's range, some NaN (not held)
+    constexpr int kThree = 16, kFew = 24;
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> angle(-12.0, 12.0);
-    std::vector<double> cand(7 * kJoints), prev(3 * kJoints);
+    std::vector<double> cand(6 * kThree + kFew), prev(3 * kThree + kFew);
     for (int trial = 0; trial < 200; ++trial) {
       for (double& x : cand) x = angle(rng);
       for (double& x : prev) x = angle(rng);
-      for (int j = 0; j < kJoints; ++j) cand[6 * kJoints + j] = (j + trial) % 11 == 0 ? 0.0 : 1.0;
-      if (trial % 5 == 0) prev[static_cast<size_t>(trial % (3 * kJoints))] = 1e300;
-      std::vector<double> outA(3 * kJoints), outB(outA), fixA(kJoints), fixB(fixA);
-      const bool anyA = sse2.across(cand.data(), prev.data(), outA.data(), fixA.data(), kJoints);
+      for (size_t j = 0; j < cand.size(); ++j)
+        if ((j + static_cast<size_t>(trial)) % 37 == 0) cand[j] = std::numeric_limits<double>::quiet_NaN();
+      if (trial % 5 == 0) prev[static_cast<size_t>(trial % static_cast<int>(prev.size()))] = 1e300;
+      std::vector<double> outA(prev.size()), outB(outA), fixA(kThree + kFew), fixB(fixA);
+      const bool anyA = sse2.across(cand.data(), prev.data(), outA.data(), fixA.data(), kThree, kFew);
+      EXPECT_EQ(anyA, std::count(fixA.begin(), fixA.end(), 1.0) > 0);
       for (const auto& [name, wide] : widths) {
-        EXPECT_EQ(anyA, wide.across(cand.data(), prev.data(), outB.data(), fixB.data(), kJoints)) << name;
+        EXPECT_EQ(anyA, wide.across(cand.data(), prev.data(), outB.data(), fixB.data(), kThree, kFew)) << name;
         EXPECT_EQ(fixA, fixB) << name << " trial " << trial;
-        for (int j = 0; j < kJoints; ++j) {
-          if (fixA[static_cast<size_t>(j)] != 0.0) continue;
-          for (int k = 0; k < 3; ++k) {
-            ASSERT_EQ(std::bit_cast<std::uint64_t>(outA[static_cast<size_t>(k * kJoints + j)]),
-                      std::bit_cast<std::uint64_t>(outB[static_cast<size_t>(k * kJoints + j)]))
-                << name << " trial " << trial << " joint " << j;
+        for (int lane = 0; lane < kThree + kFew; ++lane) {
+          if (fixA[static_cast<size_t>(lane)] != 0.0) continue;
+          for (int k = 0; k < (lane < kThree ? 3 : 1); ++k) {
+            const size_t at = static_cast<size_t>(lane < kThree ? k * kThree + lane : 3 * kThree + lane - kThree);
+            ASSERT_EQ(std::bit_cast<std::uint64_t>(outA[at]), std::bit_cast<std::uint64_t>(outB[at]))
+                << name << " trial " << trial << " lane " << lane;
           }
         }
       }
@@ -232,6 +300,27 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
   auto layout = quatLayout(c.skeleton, c.motion);
   ASSERT_TRUE(layout.ok());
   const int n = 8 * (c.motion.frameCount() / 8);  // whole blocks at every width
+  {  // the candidates of blocks of frames (NaN where they do not hold: zero quaternions here and there)
+    auto q = toQuatMotion(c.skeleton, c.motion);
+    ASSERT_TRUE(q.ok());
+    RowMatrix quats = q->values.rightCols(4 * q->layout.rotationCount());
+    for (int f = 0; f < n; f += 9) quats.row(f).setZero();  // not held anywhere
+    EulerScratch a, b;
+    RowMatrix first(1, c.motion.values.cols());
+    quaternionsToEuler(layout->rotations, quats.data(), quats.cols(), 1, nullptr, first.data(), first.cols(), a);  // the plan
+    b = a;
+    for (int from = 0; from + kEulerBlock <= n; from += kEulerBlock) {
+      const double* rows[kEulerBlock];
+      for (int t = 0; t < kEulerBlock; ++t) rows[t] = quats.row(from + t).data();
+      sse2.candidates(layout->rotations, rows, a);
+      for (const auto& [name, wide] : widths) {
+        wide.candidates(layout->rotations, rows, b);
+        for (size_t i = 0; i < a.block.size(); ++i)
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(a.block[i]), std::bit_cast<std::uint64_t>(b.block[i]))
+              << name << " candidates, frame " << from << " entry " << i;
+      }
+    }
+  }
   for (const auto& [name, wide] : widths) {
     for (int r = 0; r < layout->rotationCount(); ++r) {
       const RotationLayout& l = layout->rotations[static_cast<size_t>(r)];
@@ -261,16 +350,6 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
       EXPECT_EQ(sse2.apply(a, frames, v, pa), count);
       EXPECT_EQ(wide.apply(a, frames, v, pb), count) << name;
       EXPECT_EQ(pa.values, pb.values) << name << " apply, joint " << r;
-      std::vector<double> ca(6 * static_cast<size_t>(n)), cb(ca.size());
-      std::vector<unsigned char> ha(static_cast<size_t>(n)), hb(ha.size());
-      EXPECT_EQ(sse2.candidates(l, a, ca.data(), ha.data()), n);
-      EXPECT_EQ(wide.candidates(l, a, cb.data(), hb.data()), n) << name;
-      EXPECT_EQ(ha, hb) << name << " held, joint " << r;
-      for (size_t i = 0; i < ca.size(); ++i) {
-        if (ha[i % static_cast<size_t>(n)] && (l.count == 3 || i < 2 * static_cast<size_t>(n))) {
-          ASSERT_EQ(ca[i], cb[i]) << name << " candidates, joint " << r << " entry " << i;
-        }
-      }
     }
   }
 }
