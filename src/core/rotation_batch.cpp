@@ -148,6 +148,7 @@ void planEuler(const std::vector<RotationLayout>& layouts, EulerScratch& c) {
   }
   c.staging.assign(static_cast<size_t>(c.columns()) * kEulerBlock, 0.0);  // padding columns stay zero
   c.block.resize(static_cast<size_t>(c.columns()) * kEulerBlock);
+  c.quats.resize(4 * layouts.size() * kEulerBlock);
   c.state.assign(2 * static_cast<size_t>(c.stateWidth()) + static_cast<size_t>(w + c.fewWidth), 0.0);
 }
 
@@ -170,6 +171,12 @@ void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const double
   for (int from = 0; from < n; from += kEulerBlock) {
     const double* rows[kEulerBlock];  // the last block repeats the last frame
     for (int t = 0; t < kEulerBlock; ++t) rows[t] = quats + std::min(from + t, n - 1) * quatStride;
+    // The next block's rows are asked for while this one is converted (each block reads its rows once).
+    if (from + kEulerBlock < n) {
+      const char* p = reinterpret_cast<const char*>(quats + (from + kEulerBlock) * quatStride);
+      const char* end = reinterpret_cast<const char*>(quats + std::min(n, from + 2 * kEulerBlock) * quatStride);
+      for (; p < end; p += 64) __builtin_prefetch(p);
+    }
     wide.candidates(layouts, rows, c);
     for (int t = 0; t < kEulerBlock && from + t < n; ++t) {
       const int f = from + t;

@@ -71,7 +71,7 @@ void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, con
 // Working memory of quaternionsToEuler, kept between calls. The joints are split by dof count: each 3-dof joint has
 // one lane (rows of its two candidate triples, threeDofCandidates), each angle of a 1- or 2-dof joint one lane
 // (fewDofAngles). A block of kEulerBlock frames at a time: the candidates of every joint with frames in lanes, into
-// `staging` (one column of kEulerBlock frames per value), transposed into `block` (one row per frame of
+// `staging` (one column of kEulerBlock frames per value; the quaternions likewise in `quats`), transposed into `block` (one row per frame of
 // columns() values: 6 x threeWidth candidates, then fewWidth angles), then frame by frame the choice with joints in
 // lanes (prev / out: 3 x threeWidth then fewWidth). Not held candidates are NaN, so that the choice sends them to
 // the one-frame path.
@@ -84,6 +84,7 @@ struct EulerScratch {
   std::vector<std::pair<int, int>> pairs;  // (index in prev / out, column of a frame row) of every angle
   int threeWidth = 0;                   // 3-dof lanes, a multiple of kEulerBlock
   int fewWidth = 0;                     // few-dof angle lanes, a multiple of kEulerBlock
+  ScratchDoubles quats;                 // 4 x layouts x kEulerBlock: a block's quaternions, frames in lanes
   ScratchDoubles staging;               // columns() x kEulerBlock
   ScratchDoubles block;                 // kEulerBlock x columns()
   ScratchDoubles state;                 // prev, out, fix

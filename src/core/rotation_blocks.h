@@ -94,12 +94,6 @@ MODEMORPH_LANES_TARGET int applyBlocks(const QuatSeries& q, const std::vector<in
   return i;
 }
 
-// The rows of a block (rows[t], t < kLanesOf<V>) at `offset`, one frame per lane.
-template <LaneVector V, std::size_t... I>
-MODEMORPH_LANES_TARGET inline V gatherRowsAt(const double* const* rows, int offset, std::index_sequence<I...>) {
-  return V{rows[I][offset]...};
-}
-
 // r[i] lane t <- r[t] lane i: an N x N transpose (N = kLanesOf<V>), by shuffles.
 template <LaneVector V>
 MODEMORPH_LANES_TARGET inline void transposeLanes(V* r) {
@@ -139,6 +133,20 @@ MODEMORPH_LANES_TARGET void candidateBlocks(const std::vector<RotationLayout>& l
   constexpr int N = kLanesOf<V>;
   constexpr double kNaN = __builtin_nan("");
   constexpr int B = kEulerBlock;
+  // The quaternions transposed first (c.quats: one column of B frames per value), by N x N shuffles; the last
+  // columns one by one where the row's count of values is not a multiple of N.
+  const int width = 4 * static_cast<int>(layouts.size());
+  double* const quats = c.quats.data();
+  int col = 0;
+  for (; col + N <= width; col += N)
+    for (int t = 0; t < B; t += N) {
+      V v[N];
+      for (int i = 0; i < N; ++i) v[i] = load<V>(rows[t + i] + col);
+      transposeLanes<V>(v);
+      for (int i = 0; i < N; ++i) store<V>(quats + static_cast<size_t>(col + i) * B + t, v[i]);
+    }
+  for (; col < width; ++col)
+    for (int t = 0; t < B; ++t) quats[static_cast<size_t>(col) * B + static_cast<size_t>(t)] = rows[t][col];
   double* const staging = c.staging.data();
   const int w3 = c.threeWidth;
   for (size_t jj = 0; jj < c.three.size(); ++jj) {
@@ -146,7 +154,7 @@ MODEMORPH_LANES_TARGET void candidateBlocks(const std::vector<RotationLayout>& l
     const RotationLayout& l = layouts[static_cast<size_t>(r)];
     for (int t = 0; t < B; t += N) {
       V in[4], first[3], second[3];
-      for (int i = 0; i < 4; ++i) in[i] = gatherRowsAt<V>(rows + t, 4 * r + i, std::make_index_sequence<N>{});
+      for (int i = 0; i < 4; ++i) in[i] = load<V>(quats + static_cast<size_t>(4 * r + i) * B + t);
       const auto ok = threeDofCandidates<V>(l, in, first, second);
       first[0] = select(ok, first[0], V{} + kNaN);
       for (int s = 0; s < 3; ++s) {
@@ -161,14 +169,14 @@ MODEMORPH_LANES_TARGET void candidateBlocks(const std::vector<RotationLayout>& l
     double* const at = staging + static_cast<size_t>(6 * w3 + c.fewLane[k]) * B;
     for (int t = 0; t < B; t += N) {
       V in[4], ang[2];
-      for (int i = 0; i < 4; ++i) in[i] = gatherRowsAt<V>(rows + t, 4 * r + i, std::make_index_sequence<N>{});
+      for (int i = 0; i < 4; ++i) in[i] = load<V>(quats + static_cast<size_t>(4 * r + i) * B + t);
       const auto ok = fewDofAngles<V>(l, in, ang);
       for (int s = 0; s < l.count; ++s) store<V>(at + s * B + t, select(ok, ang[s], V{} + kNaN));
     }
   }
   const int columns = c.columns();
   double* const block = c.block.data();
-  for (int col = 0; col < columns; col += N)
+  for (col = 0; col < columns; col += N)
     for (int t = 0; t < B; t += N) {
       V v[N];
       for (int i = 0; i < N; ++i) v[i] = load<V>(staging + static_cast<size_t>(col + i) * B + static_cast<size_t>(t));
