@@ -106,14 +106,12 @@ MODEMORPH_LANES_TARGET inline Lanes sqrt(Lanes x) {
 MODEMORPH_LANES_TARGET inline Lanes4 sqrt(Lanes4 x) { return _mm256_sqrt_pd(x); }
 #endif
 #if defined(MODEMORPH_LANES_AVX512)
-// As two AVX halves: GCC 12's _mm512_sqrt_pd trips -Wmaybe-uninitialized in its own header.
+// As two AVX halves: GCC 12's _mm512_sqrt_pd trips -Wmaybe-uninitialized in its own header. The halves taken and
+// joined by shuffles in registers (through memory, the joined load waits for two stores it cannot forward).
 MODEMORPH_LANES_TARGET inline Lanes8 sqrt(Lanes8 x) {
-  __m256d half[2];
-  std::memcpy(half, &x, sizeof x);
-  half[0] = _mm256_sqrt_pd(half[0]);
-  half[1] = _mm256_sqrt_pd(half[1]);
-  std::memcpy(&x, half, sizeof x);
-  return x;
+  const Lanes4 lo = _mm256_sqrt_pd(__m256d(__builtin_shufflevector(x, x, 0, 1, 2, 3)));
+  const Lanes4 hi = _mm256_sqrt_pd(__m256d(__builtin_shufflevector(x, x, 4, 5, 6, 7)));
+  return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
 }
 #endif
 MODEMORPH_LANES_TARGET inline double sqrt(double x) { return std::sqrt(x); }

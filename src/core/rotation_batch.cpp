@@ -1,6 +1,8 @@
 #include "core/rotation_batch.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
 #include "core/rotation_blocks.h"
 
@@ -149,7 +151,12 @@ void planEuler(const std::vector<RotationLayout>& layouts, EulerScratch& c) {
   c.staging.assign(static_cast<size_t>(c.columns()) * kEulerBlock, 0.0);  // padding columns stay zero
   c.block.resize(static_cast<size_t>(c.columns()) * kEulerBlock);
   c.quats.resize(4 * layouts.size() * kEulerBlock);
-  c.state.assign(2 * static_cast<size_t>(c.stateWidth()) + static_cast<size_t>(w + c.fewWidth), 0.0);
+  c.state.assign(2 * static_cast<size_t>(c.columns()) + static_cast<size_t>(2 * w + c.fewWidth), 0.0);
+  double* const proper = c.state.data() + 2 * c.columns() + w + c.fewWidth;
+  for (size_t jj = 0; jj < c.three.size(); ++jj) {
+    const RotationLayout& l = layouts[static_cast<size_t>(c.three[jj])];
+    if (l.axis[0] == l.axis[2]) proper[jj] = std::bit_cast<double>(~std::uint64_t{0});
+  }
 }
 
 Eigen::Quaterniond quatAt(const double* p) { return Eigen::Quaterniond(p[0], p[1], p[2], p[3]); }
@@ -162,8 +169,9 @@ void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const double
   planEuler(layouts, c);
   const int columns = c.columns();
   double* prev = c.state.data();
-  double* out = prev + c.stateWidth();
-  double* const fix = out + c.stateWidth();
+  double* out = prev + columns;
+  double* const fix = out + columns;
+  const double* const proper = fix + c.threeWidth + c.fewWidth;
   if (seed)
     for (const auto& [at, column] : c.pairs) prev[at] = seed[column];
   const detail::WideBlocks& wide = detail::laneBlocks();
@@ -186,7 +194,7 @@ void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const double
         for (size_t r = 0; r < layouts.size(); ++r)
           quaternionToEuler(layouts[r], quatAt(rows[t] + 4 * r), nullptr, row);
       } else {
-        const bool any = wide.across(c.block.data() + t * columns, prev, out, fix, c.threeWidth, c.fewWidth);
+        const bool any = wide.across(c.block.data() + t * columns, prev, proper, out, fix, c.threeWidth, c.fewWidth);
         for (const auto& [at, column] : c.pairs) row[column] = out[at];
         if (!any) {
           std::swap(prev, out);  // the reference of the next frame

@@ -69,12 +69,12 @@ void displacementLogs(const QuatSeries& q, VectorSeries& omega);
 void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& v, QuatSeries& out);
 
 // Working memory of quaternionsToEuler, kept between calls. The joints are split by dof count: each 3-dof joint has
-// one lane (rows of its two candidate triples, threeDofCandidates), each angle of a 1- or 2-dof joint one lane
-// (fewDofAngles). A block of kEulerBlock frames at a time: the candidates of every joint with frames in lanes, into
-// `staging` (one column of kEulerBlock frames per value; the quaternions likewise in `quats`), transposed into `block` (one row per frame of
-// columns() values: 6 x threeWidth candidates, then fewWidth angles), then frame by frame the choice with joints in
-// lanes (prev / out: 3 x threeWidth then fewWidth). Not held candidates are NaN, so that the choice sends them to
-// the one-frame path.
+// one lane (its first candidate triple, threeDofCandidates; the second follows from it), each angle of a 1- or
+// 2-dof joint one lane (fewDofAngles). A block of kEulerBlock frames at a time: the candidates of every joint with
+// frames in lanes, into `staging` (one column of kEulerBlock frames per value; the quaternions likewise in
+// `quats`), transposed into `block` (one row per frame of columns() values: 3 x threeWidth, then fewWidth), then
+// frame by frame the choice with joints in lanes (prev and out in the same layout). Not held candidates are NaN,
+// so that the choice sends them to the one-frame path.
 inline constexpr int kEulerBlock = 8;  // frames per block
 struct EulerScratch {
   std::vector<int> three;               // layout index of each 3-dof joint, in lane order
@@ -87,10 +87,9 @@ struct EulerScratch {
   ScratchDoubles quats;                 // 4 x layouts x kEulerBlock: a block's quaternions, frames in lanes
   ScratchDoubles staging;               // columns() x kEulerBlock
   ScratchDoubles block;                 // kEulerBlock x columns()
-  ScratchDoubles state;                 // prev, out, fix
+  ScratchDoubles state;                 // prev, out, fix, then per 3-dof lane all bits set if its outer axis is its inner
 
-  int columns() const { return 6 * threeWidth + fewWidth; }
-  int stateWidth() const { return 3 * threeWidth + fewWidth; }
+  int columns() const { return 3 * threeWidth + fewWidth; }
 };
 
 // For every joint r and f in [0, n): quaternionToEuler(layouts[r], q, previous, values + f * stride) with q the

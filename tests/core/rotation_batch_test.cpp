@@ -272,7 +272,8 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
     constexpr int kThree = 16, kFew = 24;
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> angle(-12.0, 12.0);
-    std::vector<double> cand(6 * kThree + kFew), prev(3 * kThree + kFew);
+    std::vector<double> cand(3 * kThree + kFew), prev(cand.size()), proper(kThree, 0.0);
+    for (int j = 0; j < kThree; j += 3) proper[static_cast<size_t>(j)] = std::bit_cast<double>(~std::uint64_t{0});
     for (int trial = 0; trial < 200; ++trial) {
       for (double& x : cand) x = angle(rng);
       for (double& x : prev) x = angle(rng);
@@ -280,10 +281,10 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
         if ((j + static_cast<size_t>(trial)) % 37 == 0) cand[j] = std::numeric_limits<double>::quiet_NaN();
       if (trial % 5 == 0) prev[static_cast<size_t>(trial % static_cast<int>(prev.size()))] = 1e300;
       std::vector<double> outA(prev.size()), outB(outA), fixA(kThree + kFew), fixB(fixA);
-      const bool anyA = sse2.across(cand.data(), prev.data(), outA.data(), fixA.data(), kThree, kFew);
+      const bool anyA = sse2.across(cand.data(), prev.data(), proper.data(), outA.data(), fixA.data(), kThree, kFew);
       EXPECT_EQ(anyA, std::count(fixA.begin(), fixA.end(), 1.0) > 0);
       for (const auto& [name, wide] : widths) {
-        EXPECT_EQ(anyA, wide.across(cand.data(), prev.data(), outB.data(), fixB.data(), kThree, kFew)) << name;
+        EXPECT_EQ(anyA, wide.across(cand.data(), prev.data(), proper.data(), outB.data(), fixB.data(), kThree, kFew)) << name;
         EXPECT_EQ(fixA, fixB) << name << " trial " << trial;
         for (int lane = 0; lane < kThree + kFew; ++lane) {
           if (fixA[static_cast<size_t>(lane)] != 0.0) continue;
