@@ -225,6 +225,52 @@ TEST(RotationBatch, QuaternionsToEulerEqualsOneFrameAtATime) {
   }
 }
 
+// Every order of axes (12 for 3 dofs, proper Euler ones included; 6 for 2; 3 for 1), each with its own compiled
+// instance in the lanes: drifting angles that wrap, quaternions off the dof set (projected), jumps, gimbal lock.
+TEST(RotationBatch, EveryAxisOrderEqualsOneFrameAtATime) {
+  std::vector<RotationLayout> layouts;
+  int width = 0;
+  for (int count = 1; count <= 3; ++count)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) {
+          if ((count > 1 && j == i) || (count > 2 && k == j) || (count < 2 && j > 0) || (count < 3 && k > 0)) continue;
+          RotationLayout l;
+          l.count = count;
+          l.axis = {i, j, k};
+          for (int s = 0; s < count; ++s) l.column[static_cast<size_t>(s)] = width++;
+          layouts.push_back(l);
+        }
+  ASSERT_EQ(layouts.size(), 21u);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> step(0.0, 0.15), noise(0.0, 0.05);
+  const int n = 203;
+  RowMatrix quats(n, 4 * static_cast<int>(layouts.size()));
+  std::vector<double> angles(static_cast<size_t>(width), 0.0);
+  for (int f = 0; f < n; ++f) {
+    for (double& a : angles) a += step(rng) + 0.3;  // about 17 degrees a frame: several turns over the clip
+    if (f % 50 == 17)
+      for (double& a : angles) a += 2.5;  // a jump: the other 3-dof solution may be the nearer
+    for (size_t r = 0; r < layouts.size(); ++r) {
+      const RotationLayout& l = layouts[r];
+      std::vector<double> frame = angles;
+      if (l.count == 3 && f % 40 == 9) frame[static_cast<size_t>(l.column[1])] = l.axis[0] == l.axis[2] ? 0.0 : std::numbers::pi / 2;
+      Eigen::Quaterniond q = eulerToQuaternion(l, frame.data());
+      if (l.count < 3 && f % 3 == 0) q.coeffs() += Eigen::Vector4d(noise(rng), noise(rng), noise(rng), noise(rng));
+      const int c = 4 * static_cast<int>(r);
+      quats(f, c) = q.w(), quats(f, c + 1) = q.x(), quats(f, c + 2) = q.y(), quats(f, c + 3) = q.z();
+    }
+  }
+  std::vector<double> seed(static_cast<size_t>(width), 1.0);
+  for (const double* s : {static_cast<const double*>(seed.data()), static_cast<const double*>(nullptr)}) {
+    const RowMatrix single = oneFrameAtATime(layouts, quats, s, width);
+    RowMatrix batch = RowMatrix::Zero(n, width);
+    EulerScratch scratch;
+    quaternionsToEuler(layouts, quats.data(), quats.cols(), n, s, batch.data(), batch.cols(), scratch);
+    expectSameBits(single, batch, s ? "seed" : "no seed");
+  }
+}
+
 // toMotion on real clips as the preprocessing leaves them (filtered, normalised, 30 Hz), against the channel copy
 // and quaternionToEuler frame after frame, bit for bit: whole clips and cut ones (tails), seeded and not.
 TEST(RotationBatch, ToMotionAt30HzEqualsOneFrameAtATime) {
@@ -295,6 +341,25 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
           }
         }
       }
+    }
+  }
+  {  // exact halves of a turn apart (the round's ties), zeros of either sign: the widths' rounding against SSE2's
+    constexpr int kThree = 8, kFew = 32;
+    std::vector<double> cand(3 * kThree + kFew, 0.0), prev(cand.size(), 0.0), proper(kThree, 0.0);
+    std::vector<double> ties;
+    for (int m = -7; m <= 7; m += 2)  // a with (0 - a) / (2 pi) = m / 2 exactly in the kernels' arithmetic
+      for (double a = -m * std::numbers::pi, k = 0; k < 40; ++k, a = std::nextafter(a, 1e9))
+        if ((0.0 - a) * detail::kInvTwoPiAngle == 0.5 * m) ties.push_back(a);
+    ASSERT_GT(ties.size(), 7u);
+    for (size_t j = 0; j < cand.size(); ++j) cand[j] = j % 5 == 4 ? (j % 2 ? -0.0 : 0.0) : ties[j % ties.size()];
+    for (size_t j = 0; j < prev.size(); ++j) prev[j] = j % 3 == 0 ? -0.1 : j % 7 == 0 ? -0.0 : 0.0;
+    std::vector<double> outA(prev.size()), outB(outA), fixA(kThree + kFew), fixB(fixA);
+    sse2.across(cand.data(), prev.data(), proper.data(), outA.data(), fixA.data(), kThree, kFew);
+    for (const auto& [name, wide] : widths) {
+      wide.across(cand.data(), prev.data(), proper.data(), outB.data(), fixB.data(), kThree, kFew);
+      EXPECT_EQ(fixA, fixB) << name;
+      for (size_t i = 0; i < outA.size(); ++i)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(outA[i]), std::bit_cast<std::uint64_t>(outB[i])) << name << " ties, " << i;
     }
   }
   const Clip c = test::loadRealClip(kClips[0]);
