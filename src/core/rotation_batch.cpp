@@ -121,6 +121,10 @@ void planEuler(const std::vector<RotationLayout>& layouts, EulerScratch& c) {
   c.three.clear();
   c.few.clear();
   c.fewLane.clear();
+  c.three.reserve(layouts.size());
+  c.few.reserve(layouts.size());
+  c.fewLane.reserve(layouts.size());
+  c.pairs.reserve(3 * layouts.size());
   int angles = 0;
   for (size_t r = 0; r < layouts.size(); ++r) {
     if (layouts[r].count == 3) c.three.push_back(static_cast<int>(r));
