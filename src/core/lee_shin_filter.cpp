@@ -12,7 +12,7 @@ namespace {
 
 struct Scratch {
   QuatSeries q, smoothed;  // input and output quaternions of one joint
-  VectorSeries omega, sum;  // per frame displacement of one joint, and its filtered sum
+  VectorSeries omega;  // per frame displacement of one joint
   std::vector<int> frames;  // 0, 1, ..., n - 1
   std::vector<std::vector<int>> taps;  // tapIndices of frames
   std::vector<double> diff;  // per frame difference of one channel
@@ -29,8 +29,7 @@ void filterRotation(QuatMotion& clip, int r, const std::vector<double>& b, int k
     for (int f = 0; f < n; ++f) s.frames[static_cast<size_t>(f)] = f;
     s.taps = detail::tapIndices(s.frames, k, count);
   }
-  detail::tapSums(s.omega, b, s.taps, s.sum);
-  applyDisplacements(s.q, s.frames, s.sum, s.smoothed);
+  applyTapDisplacements(s.q, s.frames, s.omega, b, s.taps, s.smoothed);
   for (int f = 0; f < n; ++f) clip.setQuat(f, r, s.smoothed.at(f));
 }
 
@@ -57,21 +56,6 @@ std::vector<std::vector<int>> detail::tapIndices(const std::vector<int>& frames,
   for (size_t i = 0; i < frames.size(); ++i)
     for (int j = -k; j < k; ++j) taps[static_cast<size_t>(j + k)][i] = reflectDisplacement(frames[i] + j, count);
   return taps;
-}
-
-void detail::tapSums(const VectorSeries& omega, const std::vector<double>& b, const std::vector<std::vector<int>>& taps,
-                     VectorSeries& sum) {
-  const size_t rows = taps.empty() ? 0 : taps[0].size();
-  for (size_t c = 0; c < 3; ++c) {
-    const double* o = omega[c].data();
-    sum[c].assign(rows, 0.0);
-    double* out = sum[c].data();
-    for (size_t t = 0; t < taps.size(); ++t) {
-      const double bt = b[t];
-      const int* at = taps[t].data();
-      for (size_t i = 0; i < rows; ++i) out[i] += bt * o[at[i]];
-    }
-  }
 }
 
 Result<std::vector<double>> smoothingMask(const LeeShinOptions& o) {

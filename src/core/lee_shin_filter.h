@@ -72,10 +72,6 @@ inline int reflectDisplacement(int m, int count) {
 // taps[t][i]: the displacement that tap t of a mask of 2k displacement weights reads for frame frames[i].
 std::vector<std::vector<int>> tapIndices(const std::vector<int>& frames, int k, int count);
 
-// sum[c][i] = b[0] omega[c][taps[0][i]] + b[1] omega[c][taps[1][i]] + ..., added in that order, the frames side by
-// side (so that the additions of different frames overlap).
-void tapSums(const VectorSeries& omega, const std::vector<double>& b, const std::vector<std::vector<int>>& taps,
-             VectorSeries& sum);
 }  // namespace detail
 
 // Motion -> QuatMotion -> filter -> Motion (angles continued from the input's first frame).

@@ -13,7 +13,8 @@ namespace mm {
 
 namespace {
 
-// `quatsOf(r, q)` fills q (n frames) with joint r's quaternions, hemispheres aligned over time; `channel(f, c)`
+// `quatsOf(r, q)` fills q (n frames) with joint r's quaternions, any signs (the displacements take the shorter arc,
+// the step keeps each frame's sign, and the output is aligned over time at the end); `channel(f, c)`
 // is non-rotation channel c at frame f. Mask of at least 2 taps, n >= 2, one iteration.
 template <class Quats, class Channel>
 QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn, const std::vector<double>& mask,
@@ -39,12 +40,11 @@ QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn
   const size_t rows = frames.size();
   const std::vector<std::vector<int>> taps = detail::tapIndices(frames, k, count);  // the same for every joint
   QuatSeries q, smoothed;
-  VectorSeries omega, sum;
+  VectorSeries omega;
   for (int r = 0; r < layout.rotationCount(); ++r) {
     quatsOf(r, q);
     displacementLogs(q, omega);
-    detail::tapSums(omega, b, taps, sum);
-    applyDisplacements(q, frames, sum, smoothed);
+    applyTapDisplacements(q, frames, omega, b, taps, smoothed);
     for (size_t row = 0; row < rows; ++row) filtered.setQuat(static_cast<int>(row), r, smoothed.at(static_cast<int>(row)));
   }
   std::vector<double> diff(static_cast<size_t>(count));
@@ -93,7 +93,6 @@ Result<QuatMotion> filterLeeShinResampled(QuatMotion clip, const LeeShinOptions&
     if (Status st = filterLeeShin(clip, options); !st) return st.error();
     return resample(clip, fps);
   }
-  alignHemispheres(clip);
   QuatMotion out = filterAtResampledFrames(
       clip.layout, clip.frameCount(), clip.fps, *mask, fps,
       [&](int r, QuatSeries& q) {
@@ -121,11 +120,12 @@ Result<QuatMotion> filterLeeShinResampled(const Skeleton& skeleton, const Motion
   header.name = motion.name;
   if (Status st = checkResampleRates(header, fps); !st) return st.error();
   const QuatLayout& l = *layout;
-  std::vector<QuatSeries> all;  // every joint's quaternions, made in one pass over the rows
-  eulerToQuaternions(l.rotations, motion.values.data(), motion.values.cols(), motion.frameCount(), all);
   QuatMotion out = filterAtResampledFrames(
       l, motion.frameCount(), motion.fps, *mask, fps,
-      [&](int r, QuatSeries& q) { std::swap(q, all[static_cast<size_t>(r)]); },  // as toQuatMotion makes them
+      [&](int r, QuatSeries& q) {  // as toQuatMotion makes them, but for the signs
+        eulerToQuaternionsAsIs(l.rotations[static_cast<size_t>(r)], motion.values.data(), motion.values.cols(),
+                               motion.frameCount(), q);
+      },
       [&](int f, int c) { return motion.values(f, l.channelColumns[static_cast<size_t>(c)]); });
   out.name = motion.name;
   return out;

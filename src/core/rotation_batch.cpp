@@ -95,13 +95,23 @@ void displacementLogs(const QuatSeries& q, VectorSeries& omega) {
   }
 }
 
-void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& v, QuatSeries& out) {
+void eulerToQuaternionsAsIs(const RotationLayout& l, const double* values, std::ptrdiff_t stride, int n,
+                            QuatSeries& q) {
+  q.resize(n);
+  eulerRange(l, values, stride, 0, n, q);
+}
+
+void applyTapDisplacements(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& omega,
+                           const std::vector<double>& b, const std::vector<std::vector<int>>& taps, QuatSeries& out) {
   const int m = static_cast<int>(frames.size());
   out.resize(m);
-  int i = detail::laneBlocks().apply(q, frames, v, out);
+  int i = detail::laneBlocks().apply(q, frames, omega, b, taps, out);
   for (; i < m; ++i) {
     const size_t s = static_cast<size_t>(i);
-    const Eigen::Quaterniond x = expMap(Eigen::Vector3d(v[0][s], v[1][s], v[2][s]));
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    for (size_t t = 0; t < taps.size(); ++t)
+      for (int k = 0; k < 3; ++k) v[k] += b[t] * omega[static_cast<size_t>(k)][static_cast<size_t>(taps[t][s])];
+    const Eigen::Quaterniond x = expMap(v);
     const double e[4] = {x.w(), x.x(), x.y(), x.z()};
     double a[4], r[4];
     for (int k = 0; k < 4; ++k) a[k] = q.c(k)[static_cast<size_t>(frames[s])];

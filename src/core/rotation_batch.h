@@ -62,11 +62,18 @@ using VectorSeries = std::array<std::vector<double>, 3>;
 void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double* values, std::ptrdiff_t stride,
                         int n, std::vector<QuatSeries>& series);
 
+// One joint's q[f] = eulerToQuaternion(layout, values + f * stride) for f in [0, n), with the signs as they come
+// (not aligned over time): for the Lee-Shin filter, whose displacements take the shorter arc anyway.
+void eulerToQuaternionsAsIs(const RotationLayout& layout, const double* values, std::ptrdiff_t stride, int n,
+                            QuatSeries& q);
+
 // omega[f] = logMap(q[f].conjugate() * q[f + 1]) for f in [0, q.size() - 1).
 void displacementLogs(const QuatSeries& q, VectorSeries& omega);
 
-// out[i] = (q[frames[i]] * expMap(v[i])).normalized() for i in [0, frames.size()).
-void applyDisplacements(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& v, QuatSeries& out);
+// The Lee-Shin step at frames[i], i in [0, frames.size()): out[i] = (q[frames[i]] * expMap(v)).normalized() with
+// v = 0.0 + b[0] omega[taps[0][i]] + b[1] omega[taps[1][i]] + ... (added in that order, per component).
+void applyTapDisplacements(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& omega,
+                           const std::vector<double>& b, const std::vector<std::vector<int>>& taps, QuatSeries& out);
 
 // Working memory of quaternionsToEuler, kept between calls: candidates of the joints' angles per frame and where
 // they hold (for 3 dofs those of threeDofCandidates, first then second; for 1 or 2 dofs those of fewDofAngles).

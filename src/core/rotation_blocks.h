@@ -13,7 +13,8 @@ namespace mm::detail {
 struct WideBlocks {
   int (*euler)(const RotationLayout&, const double*, std::ptrdiff_t, int, double* const[4]);
   int (*displacements)(const QuatSeries&, VectorSeries&, int);
-  int (*apply)(const QuatSeries&, const std::vector<int>&, const VectorSeries&, QuatSeries&);
+  int (*apply)(const QuatSeries&, const std::vector<int>&, const VectorSeries&, const std::vector<double>&,
+               const std::vector<std::vector<int>>&, QuatSeries&);
   int (*candidates)(const RotationLayout&, const QuatSeries&, double*, unsigned char*);
   bool (*across)(const double*, const double*, double*, double*, int);
 };
@@ -71,14 +72,17 @@ MODEMORPH_LANES_TARGET int displacementBlocks(const QuatSeries& q, VectorSeries&
 }
 
 template <LaneVector V>
-MODEMORPH_LANES_TARGET int applyBlocks(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& v, QuatSeries& out) {
+MODEMORPH_LANES_TARGET int applyBlocks(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& omega,
+                                       const std::vector<double>& b, const std::vector<std::vector<int>>& taps,
+                                       QuatSeries& out) {
   constexpr int N = kLanesOf<V>;
   const int m = static_cast<int>(frames.size());
   int i = 0;
   for (; i + N <= m; i += N) {
-    V a[4], e[4] = {}, r[4], t[3];
+    V a[4], e[4] = {}, r[4], t[3] = {};
     for (int k = 0; k < 4; ++k) a[k] = gather<V>(q.c(k), frames.data() + i);
-    for (int k = 0; k < 3; ++k) t[k] = load<V>(v[static_cast<size_t>(k)].data() + i);
+    for (size_t j = 0; j < taps.size(); ++j)
+      for (int k = 0; k < 3; ++k) t[k] = t[k] + b[j] * gather<V>(omega[static_cast<size_t>(k)].data(), taps[j].data() + i);
     if (all(expSeriesApplies<V>(t))) {
       expSeriesKernel<V>(t, e);
     } else {

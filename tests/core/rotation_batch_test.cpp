@@ -1,6 +1,6 @@
 // The batch conversions (rotation_batch.h, two frames per step) against the one-frame functions they replace in
 // the hot loops, bit for bit, on real clips: eulerToQuaternions against eulerToQuaternion with toQuatMotion's sign
-// rule, displacementLogs against logMap of Eigen's quaternion product, applyDisplacements against Eigen's product
+// rule, displacementLogs against logMap of Eigen's quaternion product, applyTapDisplacements against Eigen's product
 // and normalized(). The kernels follow Eigen's SSE2 order of operations (x86-64); elsewhere they need only be close.
 #include <gtest/gtest.h>
 
@@ -55,9 +55,13 @@ TEST(RotationBatch, EulerToQuaternionsEqualsOneFrameAtATime) {
         const RotationLayout& l = layout->rotations[static_cast<size_t>(r)];
         const QuatSeries& q = series[static_cast<size_t>(r)];
         ASSERT_EQ(q.size(), n);
+        QuatSeries asIs;  // the one-joint conversion, signs as they come
+        eulerToQuaternionsAsIs(l, c.motion.values.data(), c.motion.values.cols(), n, asIs);
+        ASSERT_EQ(asIs.size(), n);
         Eigen::Quaterniond previous;
         for (int f = 0; f < n; ++f) {
           Eigen::Quaterniond e = eulerToQuaternion(l, c.motion.values.row(f).data());
+          for (int k = 0; k < 4; ++k) EXPECT_EQ(asIs.at(f).coeffs()[k], e.coeffs()[k]) << rel << " joint " << r << " frame " << f;
           if (f > 0 && e.dot(previous) < 0.0) e.coeffs() = -e.coeffs();
           previous = e;
           for (int k = 0; k < 4; ++k) EXPECT_EQ(q.at(f).coeffs()[k], e.coeffs()[k]) << rel << " joint " << r << " frame " << f;
@@ -86,19 +90,26 @@ TEST(RotationBatch, DisplacementsAndTheirApplicationEqualEigen) {
         for (int k = 0; k < 3; ++k)
           expectSame(e[k], omega[static_cast<size_t>(k)][static_cast<size_t>(f)], std::string(rel) + " log " + std::to_string(f));
       }
-      // Steps large and small (series and library branches), at frames in any order.
+      // Steps large and small (series and library branches), at frames in any order, as sums of two taps.
       std::vector<int> frames;
       VectorSeries v;
+      const std::vector<double> b = {0.625, -0.375};
+      std::vector<std::vector<int>> taps(2);
       for (int i = 0; i < n; ++i) {
         frames.push_back((i * 7) % n);
+        taps[0].push_back(i);
+        taps[1].push_back((i * 3) % n);
         const double scale = i % 3 == 0 ? 5.0 : 0.2;
         for (int k = 0; k < 3; ++k) v[static_cast<size_t>(k)].push_back(scale * std::sin(0.1 * i + k));
       }
       QuatSeries out;
-      applyDisplacements(s, frames, v, out);
+      applyTapDisplacements(s, frames, v, b, taps, out);
       ASSERT_EQ(out.size(), n);
       for (int i = 0; i < n; ++i) {
-        const Eigen::Vector3d step(v[0][static_cast<size_t>(i)], v[1][static_cast<size_t>(i)], v[2][static_cast<size_t>(i)]);
+        Eigen::Vector3d step = Eigen::Vector3d::Zero();
+        for (size_t t = 0; t < 2; ++t)
+          for (int k = 0; k < 3; ++k)
+            step[k] += b[t] * v[static_cast<size_t>(k)][static_cast<size_t>(taps[t][static_cast<size_t>(i)])];
         const Eigen::Quaterniond e = (s.at(frames[static_cast<size_t>(i)]) * expMap(step)).normalized();
         for (int k = 0; k < 4; ++k)
           expectSame(e.coeffs()[k], out.at(i).coeffs()[k], std::string(rel) + " apply " + std::to_string(i));
@@ -251,15 +262,18 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
       EXPECT_EQ(oa, ob) << name << " displacements, joint " << r;
       std::vector<int> frames;
       VectorSeries v;
+      const std::vector<double> weights = {0.25, 0.5, -0.125};
+      std::vector<std::vector<int>> taps(weights.size());
       for (int i = 0; i < count; ++i) {
         frames.push_back((i * 5) % n);
+        for (size_t t = 0; t < taps.size(); ++t) taps[t].push_back((i * static_cast<int>(t + 2)) % count);
         for (size_t k = 0; k < 3; ++k) v[k].push_back((i % 3 == 0 ? 4.0 : 0.1) * std::cos(0.3 * i + static_cast<double>(k)));
       }
       QuatSeries pa, pb;
       pa.resize(count);
       pb.resize(count);
-      EXPECT_EQ(sse2.apply(a, frames, v, pa), count);
-      EXPECT_EQ(wide.apply(a, frames, v, pb), count) << name;
+      EXPECT_EQ(sse2.apply(a, frames, v, weights, taps, pa), count);
+      EXPECT_EQ(wide.apply(a, frames, v, weights, taps, pb), count) << name;
       EXPECT_EQ(pa.values, pb.values) << name << " apply, joint " << r;
       std::vector<double> ca(6 * static_cast<size_t>(n)), cb(ca.size());
       std::vector<unsigned char> ha(static_cast<size_t>(n)), hb(ha.size());
