@@ -25,6 +25,7 @@ QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn
   const int m = resampledFrameCount(n, fpsIn, fps);
   // The source frames the output reads, and their rows in `filtered`.
   std::vector<int> rowOf(static_cast<size_t>(n), -1), frames;
+  bool copies = true;  // whether every output frame o is a copied source frame, the o-th in `frames`
   for (int o = 0; o < m; ++o) {
     const ResampleSource src = resampleSource(o, n, fpsIn, fps);
     for (int f : {src.i, src.u == 0.0 ? src.i : src.i + 1})
@@ -32,12 +33,15 @@ QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn
         rowOf[static_cast<size_t>(f)] = static_cast<int>(frames.size());
         frames.push_back(f);
       }
+    copies = copies && src.u == 0.0 && rowOf[static_cast<size_t>(src.i)] == o;
   }
+  // With every output frame a copied source frame (e.g. 120 -> 30 Hz), the filtered frames are the output's rows
+  // in order: they are filtered straight into the output, and each joint is aligned over time on the way.
   QuatMotion filtered;
   filtered.layout = layout;
-  filtered.fps = fpsIn;
+  filtered.fps = copies ? fps : fpsIn;
   filtered.values.resize(static_cast<Eigen::Index>(frames.size()), layout.width());
-  const size_t rows = frames.size();
+  const int rows = static_cast<int>(frames.size());
   const std::vector<std::vector<int>> taps = detail::tapIndices(frames, k, count);  // the same for every joint
   QuatSeries q, smoothed;
   VectorSeries omega;
@@ -45,7 +49,18 @@ QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn
     quatsOf(r, q);
     displacementLogs(q, omega);
     applyTapDisplacements(q, frames, omega, b, taps, smoothed);
-    for (size_t row = 0; row < rows; ++row) filtered.setQuat(static_cast<int>(row), r, smoothed.at(static_cast<int>(row)));
+    double* const c[4] = {smoothed.c(0), smoothed.c(1), smoothed.c(2), smoothed.c(3)};
+    if (copies)  // alignHemispheres(out, r)'s arithmetic
+      for (int row = 1; row < rows; ++row)
+        if (c[0][row - 1] * c[0][row] + c[1][row - 1] * c[1][row] + c[2][row - 1] * c[2][row] +
+                c[3][row - 1] * c[3][row] <
+            0.0)
+          for (int i = 0; i < 4; ++i) c[i][row] = -c[i][row];
+    const int column = layout.quatColumn(r);
+    for (int row = 0; row < rows; ++row) {
+      double* p = filtered.values.row(row).data() + column;
+      p[0] = c[0][row], p[1] = c[1][row], p[2] = c[2][row], p[3] = c[3][row];
+    }
   }
   std::vector<double> diff(static_cast<size_t>(count));
   for (int c = 0; c < layout.channelCount(); ++c) {
@@ -61,6 +76,7 @@ QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn
       if (f < count) x += diff[static_cast<size_t>(f)];
     }
   }
+  if (copies) return filtered;
   QuatMotion out;
   out.layout = layout;
   out.fps = fps;

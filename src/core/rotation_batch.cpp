@@ -27,6 +27,9 @@ const WideBlocks& laneBlocks() {
 
 namespace {
 
+// The widest lane group (AVX-512): a range's last frames are done again as one group ending at its end.
+constexpr int kLastRotationGroup = 8;
+
 // The sign flips of toQuatMotion: q[f] . q[f - 1] >= 0, in the order of Eigen's SSE2 dot over (x, y, z, w). The
 // dot is taken with the unflipped neighbour (flipping it only negates the dot, exactly), so that the arithmetic
 // of one frame does not wait for the previous frame's flip.
@@ -52,7 +55,14 @@ void alignOverTime(QuatSeries& q) {
 void eulerRange(const RotationLayout& l, const double* values, std::ptrdiff_t stride, int from, int to, QuatSeries& q) {
   double* const out[4] = {q.c(0) + from, q.c(1) + from, q.c(2) + from, q.c(3) + from};
   const double* rows = values + from * stride;
-  const int done = l.count > 0 ? detail::laneBlocks().euler(l, rows, stride, to - from, out) : 0;
+  const detail::WideBlocks& wide = detail::laneBlocks();
+  int done = l.count > 0 ? wide.euler(l, rows, stride, to - from, out) : 0;
+  // The frames left (fewer than a group, unless a block stopped early) again in one group ending at `to`.
+  if (l.count > 0 && done < to - from && to - from - done < kLastRotationGroup && to - from >= kLastRotationGroup) {
+    const int last = to - from - kLastRotationGroup;
+    double* const tail[4] = {out[0] + last, out[1] + last, out[2] + last, out[3] + last};
+    if (wide.euler(l, rows + last * stride, stride, kLastRotationGroup, tail) == kLastRotationGroup) done = to - from;
+  }
   for (int f = from + done; f < to; ++f) q.set(f, eulerToQuaternion(l, values + f * stride));
 }
 
@@ -82,7 +92,10 @@ void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double
 void displacementLogs(const QuatSeries& q, VectorSeries& omega) {
   const int count = q.size() > 0 ? q.size() - 1 : 0;
   for (std::vector<double>& v : omega) v.resize(static_cast<size_t>(count));
-  int f = detail::laneBlocks().displacements(q, omega, count);
+  const detail::WideBlocks& wide = detail::laneBlocks();
+  int f = wide.displacements(q, omega, count, 0);
+  // The last frames again in one group ending at `count` (each frame's values do not depend on its group).
+  if (f < count && count >= kLastRotationGroup) f = wide.displacements(q, omega, count, count - kLastRotationGroup);
   for (; f < count; ++f) {
     double a[4], b[4], d[4];
     for (int i = 0; i < 4; ++i) {
@@ -105,7 +118,9 @@ void applyTapDisplacements(const QuatSeries& q, const std::vector<int>& frames, 
                            const std::vector<double>& b, const std::vector<std::vector<int>>& taps, QuatSeries& out) {
   const int m = static_cast<int>(frames.size());
   out.resize(m);
-  int i = detail::laneBlocks().apply(q, frames, omega, b, taps, out);
+  const detail::WideBlocks& wide = detail::laneBlocks();
+  int i = wide.apply(q, frames, omega, b, taps, out, 0);
+  if (i < m && m >= kLastRotationGroup) i = wide.apply(q, frames, omega, b, taps, out, m - kLastRotationGroup);
   for (; i < m; ++i) {
     const size_t s = static_cast<size_t>(i);
     Eigen::Vector3d v = Eigen::Vector3d::Zero();

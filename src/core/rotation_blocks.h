@@ -12,9 +12,9 @@ namespace mm::detail {
 // The same four loops compiled for AVX2 and AVX-512 (false where this build or CPU has none: then nothing is done).
 struct WideBlocks {
   int (*euler)(const RotationLayout&, const double*, std::ptrdiff_t, int, double* const[4]);
-  int (*displacements)(const QuatSeries&, VectorSeries&, int);
+  int (*displacements)(const QuatSeries&, VectorSeries&, int, int);
   int (*apply)(const QuatSeries&, const std::vector<int>&, const VectorSeries&, const std::vector<double>&,
-               const std::vector<std::vector<int>>&, QuatSeries&);
+               const std::vector<std::vector<int>>&, QuatSeries&, int);
   int (*candidates)(const RotationLayout&, const QuatSeries&, double*, unsigned char*);
   bool (*across)(const double*, const double*, double*, double*, int);
 };
@@ -47,9 +47,9 @@ MODEMORPH_LANES_TARGET int eulerBlocks(const RotationLayout& l, const double* va
 }
 
 template <LaneVector V>
-MODEMORPH_LANES_TARGET int displacementBlocks(const QuatSeries& q, VectorSeries& omega, int count) {
+MODEMORPH_LANES_TARGET int displacementBlocks(const QuatSeries& q, VectorSeries& omega, int count, int from) {
   constexpr int N = kLanesOf<V>;
-  int f = 0;
+  int f = from;
   for (; f + N <= count; f += N) {
     V a[4], b[4], d[4], v[3];
     for (int i = 0; i < 4; ++i) {
@@ -74,10 +74,10 @@ MODEMORPH_LANES_TARGET int displacementBlocks(const QuatSeries& q, VectorSeries&
 template <LaneVector V>
 MODEMORPH_LANES_TARGET int applyBlocks(const QuatSeries& q, const std::vector<int>& frames, const VectorSeries& omega,
                                        const std::vector<double>& b, const std::vector<std::vector<int>>& taps,
-                                       QuatSeries& out) {
+                                       QuatSeries& out, int from) {
   constexpr int N = kLanesOf<V>;
   const int m = static_cast<int>(frames.size());
-  int i = 0;
+  int i = from;
   for (; i + N <= m; i += N) {
     V a[4], e[4] = {}, r[4], t[3] = {};
     for (int k = 0; k < 4; ++k) a[k] = gather<V>(q.c(k), frames.data() + i);

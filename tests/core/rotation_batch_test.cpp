@@ -257,8 +257,8 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
       VectorSeries oa, ob;
       for (size_t i = 0; i < 3; ++i) oa[i].assign(static_cast<size_t>(n), 0.0), ob[i].assign(static_cast<size_t>(n), 0.0);
       const int count = n - 8;
-      EXPECT_EQ(sse2.displacements(a, oa, count), count);
-      EXPECT_EQ(wide.displacements(a, ob, count), count) << name;
+      EXPECT_EQ(sse2.displacements(a, oa, count, 0), count);
+      EXPECT_EQ(wide.displacements(a, ob, count, 0), count) << name;
       EXPECT_EQ(oa, ob) << name << " displacements, joint " << r;
       std::vector<int> frames;
       VectorSeries v;
@@ -272,8 +272,8 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
       QuatSeries pa, pb;
       pa.resize(count);
       pb.resize(count);
-      EXPECT_EQ(sse2.apply(a, frames, v, weights, taps, pa), count);
-      EXPECT_EQ(wide.apply(a, frames, v, weights, taps, pb), count) << name;
+      EXPECT_EQ(sse2.apply(a, frames, v, weights, taps, pa, 0), count);
+      EXPECT_EQ(wide.apply(a, frames, v, weights, taps, pb, 0), count) << name;
       EXPECT_EQ(pa.values, pb.values) << name << " apply, joint " << r;
       std::vector<double> ca(6 * static_cast<size_t>(n)), cb(ca.size());
       std::vector<unsigned char> ha(static_cast<size_t>(n)), hb(ha.size());
