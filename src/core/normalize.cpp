@@ -18,23 +18,32 @@ int findFirst(const Skeleton& s, std::initializer_list<std::string_view> names) 
   return -1;
 }
 
-// The channel values of frame 0, as toMotion gives them without a seed (one frame: no clip-sized conversion).
-std::vector<double> firstFrameChannels(const QuatMotion& clip) {
+// The hip joints facingDirection takes (-1 where the skeleton has none).
+int leftHip(const Skeleton& s) { return findFirst(s, {"lfemur", "LeftUpLeg", "LeftHip", "lhip"}); }
+int rightHip(const Skeleton& s) { return findFirst(s, {"rfemur", "RightUpLeg", "RightHip", "rhip"}); }
+
+// The channel values of frame 0, as toMotion gives them without a seed (one frame: no clip-sized conversion), of
+// the joints that place the root and the hips (the root and the hips' ancestors); the other angles are left 0,
+// since no origin the normalisation reads depends on them.
+std::vector<double> firstFrameChannels(const Skeleton& skeleton, const QuatMotion& clip) {
   const QuatLayout& l = clip.layout;
   std::vector<double> row(static_cast<size_t>(l.motionWidth), 0.0);
   for (int c = 0; c < l.channelCount(); ++c)
     row[static_cast<size_t>(l.channelColumns[static_cast<size_t>(c)])] = clip.values(0, c);
+  std::vector<bool> needed(skeleton.joints.size(), false);
+  if (!needed.empty()) needed[0] = true;
+  for (int hip : {leftHip(skeleton), rightHip(skeleton)})
+    for (int j = hip >= 0 ? skeleton.joints[static_cast<size_t>(hip)].parent : -1; j >= 0;
+         j = skeleton.joints[static_cast<size_t>(j)].parent)
+      needed[static_cast<size_t>(j)] = true;
   for (int r = 0; r < l.rotationCount(); ++r)
-    quaternionToEuler(l.rotations[static_cast<size_t>(r)], clip.quat(0, r), nullptr, row.data());
+    if (needed[static_cast<size_t>(l.rotationJoints[static_cast<size_t>(r)])])
+      quaternionToEuler(l.rotations[static_cast<size_t>(r)], clip.quat(0, r), nullptr, row.data());
   return row;
 }
 
-}  // namespace
-
-Eigen::Vector3d facingDirection(const Skeleton& skeleton, const double* frame) {
-  const Pose pose = computePose(skeleton, frame);
-  const int left = findFirst(skeleton, {"lfemur", "LeftUpLeg", "LeftHip", "lhip"});
-  const int right = findFirst(skeleton, {"rfemur", "RightUpLeg", "RightHip", "rhip"});
+Eigen::Vector3d facingOf(const Skeleton& skeleton, const Pose& pose) {
+  const int left = leftHip(skeleton), right = rightHip(skeleton);
   Eigen::Vector3d forward;
   if (left >= 0 && right >= 0) {
     const Eigen::Vector3d l = pose.origin[static_cast<size_t>(left)] - pose.origin[static_cast<size_t>(right)];
@@ -45,6 +54,12 @@ Eigen::Vector3d facingDirection(const Skeleton& skeleton, const double* frame) {
   }
   const double n = forward.norm();
   return n > 1e-12 ? Eigen::Vector3d(forward / n) : Eigen::Vector3d::UnitZ();
+}
+
+}  // namespace
+
+Eigen::Vector3d facingDirection(const Skeleton& skeleton, const double* frame) {
+  return facingOf(skeleton, computePose(skeleton, frame));
 }
 
 Status transformRoot(const Skeleton& skeleton, QuatMotion& clip, double yaw, const Eigen::Vector3d& shift) {
@@ -73,12 +88,12 @@ Status transformRoot(const Skeleton& skeleton, QuatMotion& clip, double yaw, con
 
 Status normalizeRootAndFacing(const Skeleton& skeleton, QuatMotion& clip, const NormalizeOptions& options) {
   if (clip.frameCount() == 0 || (!options.moveToOrigin && !options.turnToFacing)) return okStatus();
-  const std::vector<double> first = firstFrameChannels(clip);
-  const double* row = first.data();
-  const Eigen::Vector3d p0 = computePose(skeleton, row).origin[0];
+  const std::vector<double> first = firstFrameChannels(skeleton, clip);
+  const Pose pose = computePose(skeleton, first.data());
+  const Eigen::Vector3d p0 = pose.origin[0];
   double yaw = 0.0;
   if (options.turnToFacing) {
-    const Eigen::Vector3d f = facingDirection(skeleton, row);
+    const Eigen::Vector3d f = facingOf(skeleton, pose);
     yaw = -std::atan2(f.x(), f.z());
   }
   // Turn about the vertical through the root's floor point at frame 0, then move that point to the origin.
