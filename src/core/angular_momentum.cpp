@@ -14,11 +14,15 @@ Eigen::MatrixXd segmentAngularVelocities(const BodyTrajectories& t, int segments
 }
 
 AngularMomentum angularMomentum(const BodyModel& body, const BodyTrajectories& t, const SavitzkyGolayOptions& filter) {
+  return angularMomentum(body, t, centerOfMass(body, t), filter);
+}
+
+AngularMomentum angularMomentum(const BodyModel& body, const BodyTrajectories& t, const Eigen::MatrixXd& com,
+                                const SavitzkyGolayOptions& filter) {
   const int n = t.frameCount();
   const int segs = body.segmentCount();
   const Eigen::MatrixXd omega = segmentAngularVelocities(t, segs, filter);
   const Eigen::MatrixXd vel = savitzkyGolay(t.segmentCenters, t.fps, 1, filter);
-  const Eigen::MatrixXd com = centerOfMass(body, t);
   Eigen::MatrixXd comVel = Eigen::MatrixXd::Zero(n, 3);
   for (int s = 0; s < segs; ++s) comVel += body.segments[static_cast<size_t>(s)].mass * vel.middleCols(3 * s, 3);
   comVel /= body.totalMass;

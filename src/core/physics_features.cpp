@@ -33,7 +33,7 @@ PhysicsFeatures featuresOf(const BodyModel& body, const BodyTrajectories& t, con
   out.localComVelocity = toHeadingFrame(out.comVelocity, turn);
   out.localComAcceleration = toHeadingFrame(out.comAcceleration, turn);
   if (options.angularMomentum) {
-    const AngularMomentum l = angularMomentum(body, t, options.filter);
+    const AngularMomentum l = angularMomentum(body, t, out.com, options.filter);
     out.angularMomentum = l.body;
     out.localAngularMomentum = toHeadingFrame(l.body, turn);
     if (options.segmentMomenta) out.segmentAngularMomentum = toHeadingFrame(l.segments, turn);
