@@ -58,19 +58,23 @@ MODEMORPH_LANES_TARGET inline V select(MaskOf<V> m, V a, V b) {
 }
 MODEMORPH_LANES_TARGET inline double select(bool m, double a, double b) { return m ? a : b; }
 
+// Whether every lane of a comparison mask (each lane all ones or zero) holds: the halves of a wide mask are
+// combined by shuffles down to two lanes (not read one lane at a time).
 template <class M>
   requires(!std::is_same_v<M, bool>)
 MODEMORPH_LANES_TARGET inline bool all(M m) {
-  bool out = true;
-  for (int i = 0; i < static_cast<int>(sizeof(M) / 8); ++i) out &= m[i] != 0;
-  return out;
-}
-MODEMORPH_LANES_TARGET inline bool all(LaneMask m) {
+  if constexpr (sizeof(M) == 64) {
+    return all(__builtin_shufflevector(m, m, 0, 1, 2, 3) & __builtin_shufflevector(m, m, 4, 5, 6, 7));
+  } else if constexpr (sizeof(M) == 32) {
+    return all(__builtin_shufflevector(m, m, 0, 1) & __builtin_shufflevector(m, m, 2, 3));
+  } else {
+    static_assert(sizeof(M) == 16);
 #if defined(__SSE2__)
-  return _mm_movemask_pd(reinterpret_cast<__m128d>(m)) == 3;
+    return _mm_movemask_pd(reinterpret_cast<__m128d>(m)) == 3;
 #else
-  return (m[0] & m[1]) != 0;
+    return m[0] != 0 && m[1] != 0;
 #endif
+  }
 }
 MODEMORPH_LANES_TARGET inline bool all(bool m) { return m; }
 
