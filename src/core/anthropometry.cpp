@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string_view>
 
+#include "core/body_batch.h"
+
 namespace mm {
 
 namespace {
@@ -173,6 +175,7 @@ Result<BodyModel> buildBodyModel(const Skeleton& skeleton, const BodyOptions& op
     seg.inertia = {moment(row.rSag[si]), moment(row.rTrans[si]), moment(row.rLong[si])};
     model.totalMass += seg.mass;
   }
+  model.batchPlan = std::make_shared<const detail::BodyBatchPlan>(model, skeleton);
   return model;
 }
 

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,9 +54,16 @@ struct BodyOptions {
   Sex sex = Sex::kMale;
 };
 
+namespace detail {
+struct BodyBatchPlan;
+}
+
 struct BodyModel {
   std::vector<BodySegment> segments;
   double totalMass = 0.0;  // sum of the segment masses (= BodyOptions::massKg)
+  // The batched kinematics plan of the skeleton the model was built from (body_batch.h), made once by
+  // buildBodyModel; used while the skeleton and segments given with the model still match it.
+  std::shared_ptr<const detail::BodyBatchPlan> batchPlan;
 
   int segmentCount() const { return static_cast<int>(segments.size()); }
   // Segment CoM in the given pose.

@@ -6,7 +6,47 @@
 
 namespace mm::detail {
 
-BodyBatchPlan::BodyBatchPlan(const BodyModel& body, const Skeleton& skeleton) {
+namespace {
+
+// Calls add(x) for every number planKey lists, in its order.
+template <class Add>
+void forEachKeyValue(const BodyModel& body, const Skeleton& skeleton, Add&& add) {
+  add(static_cast<double>(skeleton.convention == EulerConvention::kFirstInnermost));
+  add(static_cast<double>(skeleton.joints.size()));
+  for (const Joint& j : skeleton.joints) {
+    add(j.parent), add(j.firstDof), add(static_cast<double>(j.channels.size()));
+    for (Channel c : j.channels) add(static_cast<double>(c));
+    for (int i = 0; i < 3; ++i) add(j.offset[i]), add(j.tip[i]);
+    for (int i = 0; i < 9; ++i) add(j.axis.data()[i]), add(j.rest.data()[i]);
+  }
+  add(static_cast<double>(body.segments.size()));
+  for (const BodySegment& g : body.segments)
+    for (const PosePoint& p : {g.origin, g.end}) add(p.a), add(p.b), add(p.aTip), add(p.bTip);
+  for (const BodySegment& g : body.segments) add(g.rotationJoint), add(g.comFraction);
+}
+
+}  // namespace
+
+std::vector<double> planKey(const BodyModel& body, const Skeleton& skeleton) {
+  std::vector<double> key;
+  forEachKeyValue(body, skeleton, [&](double x) { key.push_back(x); });
+  return key;
+}
+
+bool BodyBatchPlan::matches(const BodyModel& body, const Skeleton& skeleton) const {
+  size_t i = 0;
+  bool same = true;
+  forEachKeyValue(body, skeleton, [&](double x) { same = same && i < key.size() && key[i++] == x; });
+  return same && i == key.size();
+}
+
+const BodyBatchPlan& planFor(const BodyModel& body, const Skeleton& skeleton, std::unique_ptr<BodyBatchPlan>& local) {
+  if (body.batchPlan && body.batchPlan->matches(body, skeleton)) return *body.batchPlan;
+  local = std::make_unique<BodyBatchPlan>(body, skeleton);
+  return *local;
+}
+
+BodyBatchPlan::BodyBatchPlan(const BodyModel& body, const Skeleton& skeleton) : key(planKey(body, skeleton)) {
   joints.reserve(skeleton.joints.size());
   for (const Joint& j : skeleton.joints) {
     BatchJoint b;

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "core/anthropometry.h"
@@ -53,9 +54,19 @@ struct BodyBatchPlan {
   std::vector<int> posed;  // the joints the segments need (and their ancestors), in order: the others are skipped
   std::vector<BatchSegment> segments;
   bool batched = true;  // false when a joint has more rotation channels than JointPlan holds (then poseTrack)
+  std::vector<double> key;  // what the plan was made from (planKey)
 
   BodyBatchPlan(const BodyModel& body, const Skeleton& skeleton);
+  // Whether the plan is the one `body` and `skeleton` would make (their key equals `key`).
+  bool matches(const BodyModel& body, const Skeleton& skeleton) const;
 };
+
+// What a plan is made from, as numbers: every joint's parent, channels, offset, tip, axis and rest, the Euler
+// convention, and every segment's landmarks, rotation joint and CoM fraction.
+std::vector<double> planKey(const BodyModel& body, const Skeleton& skeleton);
+
+// body.batchPlan when it matches the skeleton, else a plan made into `local`.
+const BodyBatchPlan& planFor(const BodyModel& body, const Skeleton& skeleton, std::unique_ptr<BodyBatchPlan>& local);
 
 // Where the kernels write: columns with frames contiguous.
 struct BodyColumns {

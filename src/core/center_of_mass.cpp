@@ -25,7 +25,8 @@ Eigen::Matrix3d BodyTrajectories::rotation(int frame, int segment) const {
 }
 
 BodyTrajectories bodyTrajectories(const BodyModel& body, const Skeleton& skeleton, const Motion& motion) {
-  const detail::BodyBatchPlan plan(body, skeleton);
+  std::unique_ptr<detail::BodyBatchPlan> local;
+  const detail::BodyBatchPlan& plan = detail::planFor(body, skeleton, local);
   if (!plan.batched || motion.values.cols() != skeleton.dofCount())
     return bodyTrajectories(body, poseTrack(skeleton, motion), motion.fps);
   const int frames = motion.frameCount();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <string>
@@ -165,6 +166,44 @@ TEST(BodyBatch, SavitzkyGolayIsItsWeightsWindowByWindow) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace mm
+
+namespace mm {
+namespace {
+
+// The plan made with the body model is reused only while the skeleton and the segments still match it: a moved
+// bone or a changed segment gets a plan of its own, whose trajectories are those of a fresh model.
+TEST(BodyBatch, ThePlanMadeWithTheModelIsReusedOnlyWhileItMatches) {
+  MM_REQUIRE_DATA();
+  const Clip c = test::loadRealClip(kClips[0]);
+  auto body = buildBodyModel(c.skeleton);
+  ASSERT_TRUE(body.ok());
+  ASSERT_TRUE(body->batchPlan);
+  std::unique_ptr<detail::BodyBatchPlan> local;
+  EXPECT_EQ(&detail::planFor(*body, c.skeleton, local), body->batchPlan.get());
+  EXPECT_FALSE(local);
+
+  Skeleton moved = c.skeleton;
+  moved.joints[5].offset.y() += 0.01;
+  EXPECT_NE(&detail::planFor(*body, moved, local), body->batchPlan.get());
+  ASSERT_TRUE(local);
+  EXPECT_EQ(local->key, detail::planKey(*body, moved));
+  auto fresh = buildBodyModel(moved);
+  ASSERT_TRUE(fresh.ok());
+  const BodyTrajectories a = bodyTrajectories(*body, moved, c.motion);
+  const BodyTrajectories b = bodyTrajectories(*fresh, moved, c.motion);
+  EXPECT_EQ((a.segmentCenters - b.segmentCenters).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_NE((a.segmentCenters - bodyTrajectories(*body, c.skeleton, c.motion).segmentCenters).cwiseAbs().maxCoeff(),
+            0.0);
+
+  BodyModel changed = *body;
+  changed.segments[3].comFraction += 0.01;
+  local.reset();
+  EXPECT_NE(&detail::planFor(changed, c.skeleton, local), body->batchPlan.get());
+  EXPECT_TRUE(local);
 }
 
 }  // namespace
