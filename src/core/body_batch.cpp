@@ -134,13 +134,15 @@ void angularVelocityFrames(const double* rotations, int frames, int segments, do
     for (std::ptrdiff_t i = 0; i < 3 * static_cast<std::ptrdiff_t>(segments) * frames; ++i) omega[i] = 0.0;
     return;
   }
-  for (int s = 0; s < segments; ++s) omegaAt(rotations, frames, s, fps, omega, 0);
+  // The two ends one-sided, one frame at a time by the same arithmetic.
+  const double endRate = 1.0 / (1.0 / fps);  // 1 / ((b - a) dt), as omegaAt
+  for (int s = 0; s < segments; ++s) omegaGroup<double>(rotations, frames, s, fps, omega, 0, 0, 1, endRate);
   const WideBody& wide = laneBody();
   int f = wide.omega(rotations, frames, segments, fps, omega, 1);
   if (f < frames - 1 && frames - 2 >= kLastGroup)
     f = wide.omega(rotations, frames, segments, fps, omega, frames - 1 - kLastGroup);
   f = omegaBlocks<double>(rotations, frames, segments, fps, omega, f);
-  for (int s = 0; s < segments; ++s) omegaAt(rotations, frames, s, fps, omega, f);  // the last frame
+  for (int s = 0; s < segments; ++s) omegaGroup<double>(rotations, frames, s, fps, omega, f, 1, 0, endRate);
 }
 
 void convolve(const double* in, double* out, int from, int to, const double* w, int window) {

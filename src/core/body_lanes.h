@@ -163,52 +163,58 @@ MODEMORPH_LANES_TARGET int bodyBlocks(const BodyBatchPlan& plan, const double* v
   return f;
 }
 
-// Interior frames [from, frames - 1) of angularVelocityFrames, N at a time; returns the first frame not done. Where
-// a relative rotation turns by less than 120 degrees (trace > 0, the first case of Eigen's matrix -> quaternion)
+// Frames [f, f + N) of segment s of angularVelocityFrames from R(b) R(a)^T with a = f - back and b = f + ahead
+// (the interior: 1, 1; the first frame: 0, 1; the last: 1, 0) and rate = 1 / ((b - a) dt). Where the relative
+// rotation turns by less than 120 degrees (trace > 0, the first case of Eigen's matrix -> quaternion)
 // log R = 2 atan2(|v|, w) v / |v| for the quaternion (w, v) of R, as Eigen's AngleAxis (by the series of
 // logSeriesKernel for turns below 11 degrees); omegaAt (Eigen) for the other frames.
+template <class V>
+MODEMORPH_LANES_TARGET void omegaGroup(const double* rotations, int frames, int s, double fps, double* omega, int f,
+                                       int back, int ahead, double rate) {
+  constexpr int N = kWidth<V>;
+  const double* col = rotations + 9 * static_cast<std::ptrdiff_t>(s) * frames;
+  V ra[3][3], rb[3][3], m[3][3];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      ra[r][c] = loadAt<V>(col + (3 * r + c) * frames + f - back);
+      rb[r][c] = loadAt<V>(col + (3 * r + c) * frames + f + ahead);
+    }
+  for (int r = 0; r < 3; ++r)  // R(b) R(a)^T
+    for (int c = 0; c < 3; ++c) m[r][c] = rb[r][0] * ra[c][0] + rb[r][1] * ra[c][1] + rb[r][2] * ra[c][2];
+  const V trace = m[0][0] + m[1][1] + m[2][2];
+  const auto regular = trace > 0.0;
+  const V t = sqrt(select(regular, trace, V{}) + 1.0);
+  const V w = 0.5 * t, h = 0.5 / t;
+  const V v[3] = {(m[2][1] - m[1][2]) * h, (m[0][2] - m[2][0]) * h, (m[1][0] - m[0][1]) * h};
+  const V q[4] = {w, v[0], v[1], v[2]};
+  // Turns below 11 degrees by the series (no atan2), the others by atan2; each frame by its own test, so that
+  // a frame's bits do not depend on its neighbours in the lanes.
+  const auto series = logSeriesApplies<V>(q);
+  V scale{}, half[3] = {};
+  if (!allLanes<V>(series)) {
+    const V n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const auto moving = n > 0.0;
+    const V safe = select(moving, n, V{} + 1.0);
+    scale = select(moving, 2.0 * atan2Kernel<V>(n, w) / safe, V{});
+  }
+  if (anyLane<V>(series)) logSeriesKernel<V>(q, half);
+  for (int k = 0; k < 3; ++k)
+    storeAt<V>(omega + (3 * static_cast<std::ptrdiff_t>(s) + k) * frames + f,
+               select(series, 2.0 * half[k] * rate, v[k] * scale * rate));
+  if (!allLanes<V>(regular))
+    for (int k = 0; k < N; ++k)
+      if (!laneOf<V>(regular, k)) omegaAt(rotations, frames, s, fps, omega, f + k);
+}
+
+// Interior frames [from, frames - 1) of angularVelocityFrames, N at a time; returns the first frame not done.
 template <class V>
 MODEMORPH_LANES_TARGET int omegaBlocks(const double* rotations, int frames, int segments, double fps, double* omega,
                                        int from) {
   constexpr int N = kWidth<V>;
   const double rate = 1.0 / (2.0 * (1.0 / fps));  // 1 / ((b - a) dt), as omegaAt
   int f = from;
-  for (; f + N <= frames - 1; f += N) {
-    for (int s = 0; s < segments; ++s) {
-      const double* col = rotations + 9 * static_cast<std::ptrdiff_t>(s) * frames;
-      V ra[3][3], rb[3][3], m[3][3];
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-          ra[r][c] = loadAt<V>(col + (3 * r + c) * frames + f - 1);
-          rb[r][c] = loadAt<V>(col + (3 * r + c) * frames + f + 1);
-        }
-      for (int r = 0; r < 3; ++r)  // R(f + 1) R(f - 1)^T
-        for (int c = 0; c < 3; ++c) m[r][c] = rb[r][0] * ra[c][0] + rb[r][1] * ra[c][1] + rb[r][2] * ra[c][2];
-      const V trace = m[0][0] + m[1][1] + m[2][2];
-      const auto regular = trace > 0.0;
-      const V t = sqrt(select(regular, trace, V{}) + 1.0);
-      const V w = 0.5 * t, h = 0.5 / t;
-      const V v[3] = {(m[2][1] - m[1][2]) * h, (m[0][2] - m[2][0]) * h, (m[1][0] - m[0][1]) * h};
-      const V q[4] = {w, v[0], v[1], v[2]};
-      // Turns below 11 degrees by the series (no atan2), the others by atan2; each frame by its own test, so that
-      // a frame's bits do not depend on its neighbours in the lanes.
-      const auto series = logSeriesApplies<V>(q);
-      V scale{}, half[3] = {};
-      if (!allLanes<V>(series)) {
-        const V n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-        const auto moving = n > 0.0;
-        const V safe = select(moving, n, V{} + 1.0);
-        scale = select(moving, 2.0 * atan2Kernel<V>(n, w) / safe, V{});
-      }
-      if (anyLane<V>(series)) logSeriesKernel<V>(q, half);
-      for (int k = 0; k < 3; ++k)
-        storeAt<V>(omega + (3 * static_cast<std::ptrdiff_t>(s) + k) * frames + f,
-                   select(series, 2.0 * half[k] * rate, v[k] * scale * rate));
-      if (!allLanes<V>(regular))
-        for (int k = 0; k < N; ++k)
-          if (!laneOf<V>(regular, k)) omegaAt(rotations, frames, s, fps, omega, f + k);
-    }
-  }
+  for (; f + N <= frames - 1; f += N)
+    for (int s = 0; s < segments; ++s) omegaGroup<V>(rotations, frames, s, fps, omega, f, 1, 1, rate);
   return f;
 }
 

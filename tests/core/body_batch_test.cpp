@@ -137,9 +137,10 @@ TEST(BodyBatch, EveryLaneWidthGivesTheSameBits) {
     EXPECT_TRUE(h1 == h2) << "spin " << spin;
     Eigen::MatrixXd w1(n, 3 * segs), w2(n, 3 * segs);
     detail::angularVelocityFrames(r1.data(), n, segs, 120.0, w1.data());
-    for (int s = 0; s < segs; ++s) detail::omegaAt(r1.data(), n, s, 120.0, w2.data(), 0);
+    const double endRate = 1.0 / (1.0 / 120.0);  // the ends, one-sided
+    for (int s = 0; s < segs; ++s) detail::omegaGroup<double>(r1.data(), n, s, 120.0, w2.data(), 0, 0, 1, endRate);
     const int f = detail::omegaBlocks<double>(r1.data(), n, segs, 120.0, w2.data(), 1);
-    for (int s = 0; s < segs; ++s) detail::omegaAt(r1.data(), n, s, 120.0, w2.data(), f);
+    for (int s = 0; s < segs; ++s) detail::omegaGroup<double>(r1.data(), n, s, 120.0, w2.data(), f, 1, 0, endRate);
     EXPECT_TRUE(w1 == w2) << "spin " << spin;
   }
 }
