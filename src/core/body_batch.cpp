@@ -6,7 +6,47 @@
 
 namespace mm::detail {
 
-BodyBatchPlan::BodyBatchPlan(const BodyModel& body, const Skeleton& skeleton) {
+namespace {
+
+// Calls add(x) for every number planKey lists, in its order.
+template <class Add>
+void forEachKeyValue(const BodyModel& body, const Skeleton& skeleton, Add&& add) {
+  add(static_cast<double>(skeleton.convention == EulerConvention::kFirstInnermost));
+  add(static_cast<double>(skeleton.joints.size()));
+  for (const Joint& j : skeleton.joints) {
+    add(j.parent), add(j.firstDof), add(static_cast<double>(j.channels.size()));
+    for (Channel c : j.channels) add(static_cast<double>(c));
+    for (int i = 0; i < 3; ++i) add(j.offset[i]), add(j.tip[i]);
+    for (int i = 0; i < 9; ++i) add(j.axis.data()[i]), add(j.rest.data()[i]);
+  }
+  add(static_cast<double>(body.segments.size()));
+  for (const BodySegment& g : body.segments)
+    for (const PosePoint& p : {g.origin, g.end}) add(p.a), add(p.b), add(p.aTip), add(p.bTip);
+  for (const BodySegment& g : body.segments) add(g.rotationJoint), add(g.comFraction);
+}
+
+}  // namespace
+
+std::vector<double> planKey(const BodyModel& body, const Skeleton& skeleton) {
+  std::vector<double> key;
+  forEachKeyValue(body, skeleton, [&](double x) { key.push_back(x); });
+  return key;
+}
+
+bool BodyBatchPlan::matches(const BodyModel& body, const Skeleton& skeleton) const {
+  size_t i = 0;
+  bool same = true;
+  forEachKeyValue(body, skeleton, [&](double x) { same = same && i < key.size() && key[i++] == x; });
+  return same && i == key.size();
+}
+
+const BodyBatchPlan& planFor(const BodyModel& body, const Skeleton& skeleton, std::unique_ptr<BodyBatchPlan>& local) {
+  if (body.batchPlan && body.batchPlan->matches(body, skeleton)) return *body.batchPlan;
+  local = std::make_unique<BodyBatchPlan>(body, skeleton);
+  return *local;
+}
+
+BodyBatchPlan::BodyBatchPlan(const BodyModel& body, const Skeleton& skeleton) : key(planKey(body, skeleton)) {
   joints.reserve(skeleton.joints.size());
   for (const Joint& j : skeleton.joints) {
     BatchJoint b;
@@ -94,13 +134,15 @@ void angularVelocityFrames(const double* rotations, int frames, int segments, do
     for (std::ptrdiff_t i = 0; i < 3 * static_cast<std::ptrdiff_t>(segments) * frames; ++i) omega[i] = 0.0;
     return;
   }
-  for (int s = 0; s < segments; ++s) omegaAt(rotations, frames, s, fps, omega, 0);
+  // The two ends one-sided, one frame at a time by the same arithmetic.
+  const double endRate = 1.0 / (1.0 / fps);  // 1 / ((b - a) dt), as omegaAt
+  for (int s = 0; s < segments; ++s) omegaGroup<double>(rotations, frames, s, fps, omega, 0, 0, 1, endRate);
   const WideBody& wide = laneBody();
   int f = wide.omega(rotations, frames, segments, fps, omega, 1);
   if (f < frames - 1 && frames - 2 >= kLastGroup)
     f = wide.omega(rotations, frames, segments, fps, omega, frames - 1 - kLastGroup);
   f = omegaBlocks<double>(rotations, frames, segments, fps, omega, f);
-  for (int s = 0; s < segments; ++s) omegaAt(rotations, frames, s, fps, omega, f);  // the last frame
+  for (int s = 0; s < segments; ++s) omegaGroup<double>(rotations, frames, s, fps, omega, f, 1, 0, endRate);
 }
 
 void convolve(const double* in, double* out, int from, int to, const double* w, int window) {

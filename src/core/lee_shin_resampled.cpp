@@ -13,7 +13,8 @@ namespace mm {
 
 namespace {
 
-// `quatsOf(r, q)` fills q (n frames) with joint r's quaternions, hemispheres aligned over time; `channel(f, c)`
+// `quatsOf(r, q)` fills q (n frames) with joint r's quaternions, any signs (the displacements take the shorter arc,
+// the step keeps each frame's sign, and the output is aligned over time at the end); `channel(f, c)`
 // is non-rotation channel c at frame f. Mask of at least 2 taps, n >= 2, one iteration.
 template <class Quats, class Channel>
 QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn, const std::vector<double>& mask,
@@ -24,6 +25,7 @@ QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn
   const int m = resampledFrameCount(n, fpsIn, fps);
   // The source frames the output reads, and their rows in `filtered`.
   std::vector<int> rowOf(static_cast<size_t>(n), -1), frames;
+  bool copies = true;  // whether every output frame o is a copied source frame, the o-th in `frames`
   for (int o = 0; o < m; ++o) {
     const ResampleSource src = resampleSource(o, n, fpsIn, fps);
     for (int f : {src.i, src.u == 0.0 ? src.i : src.i + 1})
@@ -31,21 +33,34 @@ QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn
         rowOf[static_cast<size_t>(f)] = static_cast<int>(frames.size());
         frames.push_back(f);
       }
+    copies = copies && src.u == 0.0 && rowOf[static_cast<size_t>(src.i)] == o;
   }
+  // With every output frame a copied source frame (e.g. 120 -> 30 Hz), the filtered frames are the output's rows
+  // in order: they are filtered straight into the output, and each joint is aligned over time on the way.
   QuatMotion filtered;
   filtered.layout = layout;
-  filtered.fps = fpsIn;
+  filtered.fps = copies ? fps : fpsIn;
   filtered.values.resize(static_cast<Eigen::Index>(frames.size()), layout.width());
-  const size_t rows = frames.size();
+  const int rows = static_cast<int>(frames.size());
   const std::vector<std::vector<int>> taps = detail::tapIndices(frames, k, count);  // the same for every joint
   QuatSeries q, smoothed;
-  VectorSeries omega, sum;
+  VectorSeries omega;
   for (int r = 0; r < layout.rotationCount(); ++r) {
     quatsOf(r, q);
     displacementLogs(q, omega);
-    detail::tapSums(omega, b, taps, sum);
-    applyDisplacements(q, frames, sum, smoothed);
-    for (size_t row = 0; row < rows; ++row) filtered.setQuat(static_cast<int>(row), r, smoothed.at(static_cast<int>(row)));
+    applyTapDisplacements(q, frames, omega, b, taps, smoothed);
+    double* const c[4] = {smoothed.c(0), smoothed.c(1), smoothed.c(2), smoothed.c(3)};
+    if (copies)  // alignHemispheres(out, r)'s arithmetic
+      for (int row = 1; row < rows; ++row)
+        if (c[0][row - 1] * c[0][row] + c[1][row - 1] * c[1][row] + c[2][row - 1] * c[2][row] +
+                c[3][row - 1] * c[3][row] <
+            0.0)
+          for (int i = 0; i < 4; ++i) c[i][row] = -c[i][row];
+    const int column = layout.quatColumn(r);
+    for (int row = 0; row < rows; ++row) {
+      double* p = filtered.values.row(row).data() + column;
+      p[0] = c[0][row], p[1] = c[1][row], p[2] = c[2][row], p[3] = c[3][row];
+    }
   }
   std::vector<double> diff(static_cast<size_t>(count));
   for (int c = 0; c < layout.channelCount(); ++c) {
@@ -61,6 +76,7 @@ QuatMotion filterAtResampledFrames(const QuatLayout& layout, int n, double fpsIn
       if (f < count) x += diff[static_cast<size_t>(f)];
     }
   }
+  if (copies) return filtered;
   QuatMotion out;
   out.layout = layout;
   out.fps = fps;
@@ -93,7 +109,6 @@ Result<QuatMotion> filterLeeShinResampled(QuatMotion clip, const LeeShinOptions&
     if (Status st = filterLeeShin(clip, options); !st) return st.error();
     return resample(clip, fps);
   }
-  alignHemispheres(clip);
   QuatMotion out = filterAtResampledFrames(
       clip.layout, clip.frameCount(), clip.fps, *mask, fps,
       [&](int r, QuatSeries& q) {
@@ -121,11 +136,12 @@ Result<QuatMotion> filterLeeShinResampled(const Skeleton& skeleton, const Motion
   header.name = motion.name;
   if (Status st = checkResampleRates(header, fps); !st) return st.error();
   const QuatLayout& l = *layout;
-  std::vector<QuatSeries> all;  // every joint's quaternions, made in one pass over the rows
-  eulerToQuaternions(l.rotations, motion.values.data(), motion.values.cols(), motion.frameCount(), all);
   QuatMotion out = filterAtResampledFrames(
       l, motion.frameCount(), motion.fps, *mask, fps,
-      [&](int r, QuatSeries& q) { std::swap(q, all[static_cast<size_t>(r)]); },  // as toQuatMotion makes them
+      [&](int r, QuatSeries& q) {  // as toQuatMotion makes them, but for the signs
+        eulerToQuaternionsAsIs(l.rotations[static_cast<size_t>(r)], motion.values.data(), motion.values.cols(),
+                               motion.frameCount(), q);
+      },
       [&](int f, int c) { return motion.values(f, l.channelColumns[static_cast<size_t>(c)]); });
   out.name = motion.name;
   return out;

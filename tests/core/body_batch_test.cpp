@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <string>
@@ -136,9 +137,10 @@ TEST(BodyBatch, EveryLaneWidthGivesTheSameBits) {
     EXPECT_TRUE(h1 == h2) << "spin " << spin;
     Eigen::MatrixXd w1(n, 3 * segs), w2(n, 3 * segs);
     detail::angularVelocityFrames(r1.data(), n, segs, 120.0, w1.data());
-    for (int s = 0; s < segs; ++s) detail::omegaAt(r1.data(), n, s, 120.0, w2.data(), 0);
+    const double endRate = 1.0 / (1.0 / 120.0);  // the ends, one-sided
+    for (int s = 0; s < segs; ++s) detail::omegaGroup<double>(r1.data(), n, s, 120.0, w2.data(), 0, 0, 1, endRate);
     const int f = detail::omegaBlocks<double>(r1.data(), n, segs, 120.0, w2.data(), 1);
-    for (int s = 0; s < segs; ++s) detail::omegaAt(r1.data(), n, s, 120.0, w2.data(), f);
+    for (int s = 0; s < segs; ++s) detail::omegaGroup<double>(r1.data(), n, s, 120.0, w2.data(), f, 1, 0, endRate);
     EXPECT_TRUE(w1 == w2) << "spin " << spin;
   }
 }
@@ -165,6 +167,44 @@ TEST(BodyBatch, SavitzkyGolayIsItsWeightsWindowByWindow) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace mm
+
+namespace mm {
+namespace {
+
+// The plan made with the body model is reused only while the skeleton and the segments still match it: a moved
+// bone or a changed segment gets a plan of its own, whose trajectories are those of a fresh model.
+TEST(BodyBatch, ThePlanMadeWithTheModelIsReusedOnlyWhileItMatches) {
+  MM_REQUIRE_DATA();
+  const Clip c = test::loadRealClip(kClips[0]);
+  auto body = buildBodyModel(c.skeleton);
+  ASSERT_TRUE(body.ok());
+  ASSERT_TRUE(body->batchPlan);
+  std::unique_ptr<detail::BodyBatchPlan> local;
+  EXPECT_EQ(&detail::planFor(*body, c.skeleton, local), body->batchPlan.get());
+  EXPECT_FALSE(local);
+
+  Skeleton moved = c.skeleton;
+  moved.joints[5].offset.y() += 0.01;
+  EXPECT_NE(&detail::planFor(*body, moved, local), body->batchPlan.get());
+  ASSERT_TRUE(local);
+  EXPECT_EQ(local->key, detail::planKey(*body, moved));
+  auto fresh = buildBodyModel(moved);
+  ASSERT_TRUE(fresh.ok());
+  const BodyTrajectories a = bodyTrajectories(*body, moved, c.motion);
+  const BodyTrajectories b = bodyTrajectories(*fresh, moved, c.motion);
+  EXPECT_EQ((a.segmentCenters - b.segmentCenters).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_NE((a.segmentCenters - bodyTrajectories(*body, c.skeleton, c.motion).segmentCenters).cwiseAbs().maxCoeff(),
+            0.0);
+
+  BodyModel changed = *body;
+  changed.segments[3].comFraction += 0.01;
+  local.reset();
+  EXPECT_NE(&detail::planFor(changed, c.skeleton, local), body->batchPlan.get());
+  EXPECT_TRUE(local);
 }
 
 }  // namespace
