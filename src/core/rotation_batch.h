@@ -94,7 +94,7 @@ struct EulerScratch {
   ScratchDoubles quats;                 // 4 x layouts x kEulerBlock: a block's quaternions, frames in lanes
   ScratchDoubles staging;               // columns() x kEulerBlock
   ScratchDoubles block;                 // kEulerBlock x columns()
-  ScratchDoubles state;                 // prev, out, fix, then per 3-dof lane all bits set if its outer axis is its inner
+  ScratchDoubles state;  // prev, out, fix, then per 3-dof lane all bits set where its outer axis is its inner one
 
   int columns() const { return 3 * threeWidth + fewWidth; }
 };

@@ -1,7 +1,9 @@
 // The batch conversions (rotation_batch.h, two frames per step) against the one-frame functions they replace in
 // the hot loops, bit for bit, on real clips: eulerToQuaternions against eulerToQuaternion with toQuatMotion's sign
 // rule, displacementLogs against logMap of Eigen's quaternion product, applyTapDisplacements against Eigen's product
-// and normalized(). The kernels follow Eigen's SSE2 order of operations (x86-64); elsewhere they need only be close.
+// and normalized(); quaternionsToEuler and toMotion against quaternionToEuler frame after frame (every bit, real
+// clips at 120 and 30 Hz, every axis order, tails, seeded or not, the one-frame fallbacks). The kernels follow
+// Eigen's SSE2 order of operations (x86-64); elsewhere they need only be close.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -265,7 +267,8 @@ TEST(RotationBatch, EveryAxisOrderEqualsOneFrameAtATime) {
     for (size_t r = 0; r < layouts.size(); ++r) {
       const RotationLayout& l = layouts[r];
       std::vector<double> frame = angles;
-      if (l.count == 3 && f % 40 == 9) frame[static_cast<size_t>(l.column[1])] = l.axis[0] == l.axis[2] ? 0.0 : std::numbers::pi / 2;
+      if (l.count == 3 && f % 40 == 9)  // gimbal lock: the middle angle where the outer and inner axes line up
+        frame[static_cast<size_t>(l.column[1])] = l.axis[0] == l.axis[2] ? 0.0 : std::numbers::pi / 2;
       Eigen::Quaterniond q = eulerToQuaternion(l, frame.data());
       if (l.count < 3 && f % 3 == 0) q.coeffs() += Eigen::Vector4d(noise(rng), noise(rng), noise(rng), noise(rng));
       const int c = 4 * static_cast<int>(r);
@@ -306,7 +309,9 @@ TEST(RotationBatch, ToMotionAt30HzEqualsOneFrameAtATime) {
             expected(f, part.layout.channelColumns[static_cast<size_t>(k)]) = part.values(f, k);
         const Motion m = toMotion(part, seed);
         EXPECT_EQ(m.fps, part.fps);
-        expectSameBits(expected, m.values, std::string(rel) + " n " + std::to_string(n) + (seed ? " seed" : " no seed"));
+        std::string what = std::string(rel) + " n ";
+        what += std::to_string(n) + (seed ? " seed" : " no seed");
+        expectSameBits(expected, m.values, what);
       }
     }
   }
@@ -341,7 +346,8 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
       const bool anyA = sse2.across(cand.data(), prev.data(), proper.data(), outA.data(), fixA.data(), kThree, kFew);
       EXPECT_EQ(anyA, std::count(fixA.begin(), fixA.end(), 1.0) > 0);
       for (const auto& [name, wide] : widths) {
-        EXPECT_EQ(anyA, wide.across(cand.data(), prev.data(), proper.data(), outB.data(), fixB.data(), kThree, kFew)) << name;
+        const bool anyB = wide.across(cand.data(), prev.data(), proper.data(), outB.data(), fixB.data(), kThree, kFew);
+        EXPECT_EQ(anyA, anyB) << name;
         EXPECT_EQ(fixA, fixB) << name << " trial " << trial;
         for (int lane = 0; lane < kThree + kFew; ++lane) {
           if (fixA[static_cast<size_t>(lane)] != 0.0) continue;
@@ -370,7 +376,8 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
       wide.across(cand.data(), prev.data(), proper.data(), outB.data(), fixB.data(), kThree, kFew);
       EXPECT_EQ(fixA, fixB) << name;
       for (size_t i = 0; i < outA.size(); ++i)
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(outA[i]), std::bit_cast<std::uint64_t>(outB[i])) << name << " ties, " << i;
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(outA[i]), std::bit_cast<std::uint64_t>(outB[i]))
+            << name << " ties, " << i;
     }
   }
   const Clip c = test::loadRealClip(kClips[0]);
@@ -384,7 +391,8 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
     for (int f = 0; f < n; f += 9) quats.row(f).setZero();  // not held anywhere
     EulerScratch a, b;
     RowMatrix first(1, c.motion.values.cols());
-    quaternionsToEuler(layout->rotations, quats.data(), quats.cols(), 1, nullptr, first.data(), first.cols(), a);  // the plan
+    // One frame, for the plan and its buffers.
+    quaternionsToEuler(layout->rotations, quats.data(), quats.cols(), 1, nullptr, first.data(), first.cols(), a);
     b = a;
     for (int from = 0; from + kEulerBlock <= n; from += kEulerBlock) {
       const double* rows[kEulerBlock];
