@@ -195,6 +195,16 @@ Eigen::Quaterniond quatAt(const double* p) { return Eigen::Quaterniond(p[0], p[1
 void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const double* quats, std::ptrdiff_t quatStride,
                         int n, const double* seed, double* values, std::ptrdiff_t stride, EulerScratch& c) {
   if (n <= 0) return;
+  // Each block reads its rows once: they are asked for ahead, the first two blocks' while the plan is made, then
+  // each time the block two on.
+  auto prefetchBlock = [&](int first) {
+    if (first >= n) return;
+    const char* p = reinterpret_cast<const char*>(quats + first * quatStride);
+    const char* end = reinterpret_cast<const char*>(quats + std::min(n, first + kEulerBlock) * quatStride);
+    for (; p < end; p += 64) __builtin_prefetch(p);
+  };
+  prefetchBlock(0);
+  prefetchBlock(kEulerBlock);
   planEuler(layouts, c);
   const int columns = c.columns();
   double* prev = c.state.data();
@@ -208,12 +218,7 @@ void quaternionsToEuler(const std::vector<RotationLayout>& layouts, const double
   for (int from = 0; from < n; from += kEulerBlock) {
     const double* rows[kEulerBlock];  // the last block repeats the last frame
     for (int t = 0; t < kEulerBlock; ++t) rows[t] = quats + std::min(from + t, n - 1) * quatStride;
-    // The next block's rows are asked for while this one is converted (each block reads its rows once).
-    if (from + kEulerBlock < n) {
-      const char* p = reinterpret_cast<const char*>(quats + (from + kEulerBlock) * quatStride);
-      const char* end = reinterpret_cast<const char*>(quats + std::min(n, from + 2 * kEulerBlock) * quatStride);
-      for (; p < end; p += 64) __builtin_prefetch(p);
-    }
+    prefetchBlock(from + 2 * kEulerBlock);
     wide.candidates(layouts, rows, c);
     for (int t = 0; t < kEulerBlock && from + t < n; ++t) {
       const int f = from + t;
