@@ -188,51 +188,68 @@ MODEMORPH_LANES_TARGET inline V roundHalfAwayLanes(V x) {
   return roundHalfAwayKernel<V>(x);
 }
 
+// chooseAcross for the 3-dof lanes [j, j + kLanesOf<V>); returns whether all of them are usual.
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline bool chooseThree(const double* cand, const double* prev, const double* proper,
+                                               double* out, double* fix, int w, int j) {
+  constexpr double kPi = 3.14159265358979323846;  // threeDofCandidates' pi
+  V a[2][3], moved[2][3], d[2] = {};
+  for (int s = 0; s < 3; ++s) a[0][s] = load<V>(cand + s * w + j);
+  a[1][0] = a[0][0] + kPi;
+  a[1][1] = select(reinterpret_cast<MaskOf<V>>(load<V>(proper + j)), -a[0][1], kPi - a[0][1]);
+  a[1][2] = a[0][2] + kPi;
+  auto usual = V{} == V{};
+  for (int k = 0; k < 2; ++k)
+    for (int s = 0; s < 3; ++s) {
+      const V ref = load<V>(prev + s * w + j);
+      const V v = (ref - a[k][s]) * kInvTwoPiAngle;
+      usual = usual & (v < kTwoTo51) & (v > -kTwoTo51);
+      moved[k][s] = a[k][s] + kTwoPiAngle * roundHalfAwayLanes<V>(v);
+      const V e = moved[k][s] - ref;
+      d[k] = d[k] + e * e;
+    }
+  const auto second = d[1] < d[0];
+  for (int s = 0; s < 3; ++s) store<V>(out + s * w + j, select(second, moved[1][s], moved[0][s]));
+  store<V>(fix + j, select(usual, V{}, V{} + 1.0));
+  return all(usual);
+}
+
+// chooseAcross for the angle lanes [j, j + kLanesOf<V>) of the 1- and 2-dof joints (at 3 w in cand, prev, out; at
+// w in fix); returns whether all of them are usual.
+template <LaneVector V>
+MODEMORPH_LANES_TARGET inline bool chooseFew(const double* cand, const double* prev, double* out, double* fix, int w,
+                                             int j) {
+  const V ref = load<V>(prev + 3 * w + j);
+  const V a = load<V>(cand + 3 * w + j);
+  const V v = (ref - a) * kInvTwoPiAngle;
+  const auto usual = (v < kTwoTo51) & (v > -kTwoTo51);
+  store<V>(out + 3 * w + j, a + kTwoPiAngle * roundHalfAwayLanes<V>(v));
+  store<V>(fix + w + j, select(usual, V{}, V{} + 1.0));
+  return all(usual);
+}
+
 // One frame of quaternionsToEuler's choice, joints in lanes: cand is the frame's row of c.block (rows 0-2 the
-// first candidate triples of the 3-dof joints, threeWidth each, then fewWidth angles of the 1- and 2-dof joints),
-// prev the previous frame's angles in the same layout; proper (threeWidth) all bits set for the joints whose
-// outer and inner axes are the same. The second triples as threeDofCandidates makes them from the first; then
-// chooseNearest's and settleInto's arithmetic: each angle moved next to the previous one, for 3 dofs the nearer
-// triple, into out (the layout of prev). fix[lane] (threeWidth, then fewWidth) becomes 1 where the one-frame
-// path must decide (a NaN candidate: not held; or beyond the arithmetic's range); returns whether any did.
+// first candidate triples of the 3-dof joints, threeWidth each, then fewWidth angles of the 1- and 2-dof joints;
+// both widths multiples of 4), prev the previous frame's angles in the same layout; proper (threeWidth) all bits
+// set for the joints whose outer and inner axes are the same. The second triples as threeDofCandidates makes them
+// from the first; then chooseNearest's and settleInto's arithmetic: each angle moved next to the previous one, for
+// 3 dofs the nearer triple, into out (the layout of prev). fix[lane] (threeWidth, then fewWidth) becomes 1 where
+// the one-frame path must decide (a NaN candidate: not held; or beyond the arithmetic's range); returns whether
+// any did. At eight lanes, a last group of four takes half a register.
 template <LaneVector V>
 MODEMORPH_LANES_TARGET bool chooseAcross(const double* cand, const double* prev, const double* proper, double* out,
                                          double* fix, int threeWidth, int fewWidth) {
   constexpr int N = kLanesOf<V>;
-  constexpr double kPi = 3.14159265358979323846;  // threeDofCandidates' pi
   const int w = threeWidth;
-  bool any = false;
-  for (int j = 0; j < w; j += N) {
-    V a[2][3], moved[2][3], d[2] = {};
-    for (int s = 0; s < 3; ++s) a[0][s] = load<V>(cand + s * w + j);
-    a[1][0] = a[0][0] + kPi;
-    a[1][1] = select(reinterpret_cast<MaskOf<V>>(load<V>(proper + j)), -a[0][1], kPi - a[0][1]);
-    a[1][2] = a[0][2] + kPi;
-    auto usual = V{} == V{};
-    for (int k = 0; k < 2; ++k)
-      for (int s = 0; s < 3; ++s) {
-        const V ref = load<V>(prev + s * w + j);
-        const V v = (ref - a[k][s]) * kInvTwoPiAngle;
-        usual = usual & (v < kTwoTo51) & (v > -kTwoTo51);
-        moved[k][s] = a[k][s] + kTwoPiAngle * roundHalfAwayLanes<V>(v);
-        const V e = moved[k][s] - ref;
-        d[k] = d[k] + e * e;
-      }
-    const auto second = d[1] < d[0];
-    for (int s = 0; s < 3; ++s) store<V>(out + s * w + j, select(second, moved[1][s], moved[0][s]));
-    store<V>(fix + j, select(usual, V{}, V{} + 1.0));
-    any = any || !all(usual);
-  }
-  for (int j = 0; j < fewWidth; j += N) {
-    const V ref = load<V>(prev + 3 * w + j);
-    const V a = load<V>(cand + 3 * w + j);
-    const V v = (ref - a) * kInvTwoPiAngle;
-    const auto usual = (v < kTwoTo51) & (v > -kTwoTo51);
-    store<V>(out + 3 * w + j, a + kTwoPiAngle * roundHalfAwayLanes<V>(v));
-    store<V>(fix + w + j, select(usual, V{}, V{} + 1.0));
-    any = any || !all(usual);
-  }
-  return any;
+  bool usual = true;
+  int j = 0;
+  for (; j + N <= w; j += N) usual &= chooseThree<V>(cand, prev, proper, out, fix, w, j);
+  if constexpr (N > 4)
+    if (j < w) usual &= chooseThree<Lanes4>(cand, prev, proper, out, fix, w, j);
+  for (j = 0; j + N <= fewWidth; j += N) usual &= chooseFew<V>(cand, prev, out, fix, w, j);
+  if constexpr (N > 4)
+    if (j < fewWidth) usual &= chooseFew<Lanes4>(cand, prev, out, fix, w, j);
+  return !usual;
 }
 
 }  // namespace MODEMORPH_LANES_ISA

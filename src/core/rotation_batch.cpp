@@ -159,9 +159,11 @@ void planEuler(const std::vector<RotationLayout>& layouts, EulerScratch& c) {
       angles += layouts[r].count;
     }
   }
-  const auto whole = [](int lanes) { return (lanes + kEulerBlock - 1) / kEulerBlock * kEulerBlock; };
+  // Lanes in groups of four (chooseAcross), the columns in groups of eight (the transposes of candidateBlocks).
+  const auto whole = [](int lanes) { return (lanes + 3) / 4 * 4; };
   c.threeWidth = whole(static_cast<int>(c.three.size()));
   c.fewWidth = whole(angles);
+  if ((3 * c.threeWidth + c.fewWidth) % kEulerBlock != 0) c.fewWidth += 4;
   const int w = c.threeWidth;
   c.laneJoint.assign(static_cast<size_t>(w + c.fewWidth), -1);
   c.pairs.clear();

@@ -89,8 +89,8 @@ struct EulerScratch {
   std::vector<int> fewLane;             // its first angle lane (then one per dof)
   std::vector<int> laneJoint;           // layout index of each lane of `fix` (-1: padding)
   std::vector<std::pair<int, int>> pairs;  // (index in prev / out, column of a frame row) of every angle
-  int threeWidth = 0;                   // 3-dof lanes, a multiple of kEulerBlock
-  int fewWidth = 0;                     // few-dof angle lanes, a multiple of kEulerBlock
+  int threeWidth = 0;                   // 3-dof lanes, a multiple of 4
+  int fewWidth = 0;                     // few-dof angle lanes, a multiple of 4 (3 threeWidth + fewWidth of 8)
   ScratchDoubles quats;                 // 4 x layouts x kEulerBlock: a block's quaternions, frames in lanes
   ScratchDoubles staging;               // columns() x kEulerBlock
   ScratchDoubles block;                 // kEulerBlock x columns()

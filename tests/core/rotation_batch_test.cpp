@@ -330,8 +330,9 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
   const detail::WideBlocks sse2{&detail::eulerBlocks<detail::Lanes>, &detail::displacementBlocks<detail::Lanes>,
                                 &detail::applyBlocks<detail::Lanes>, &detail::candidateBlocks<detail::Lanes>,
                                 &detail::chooseAcross<detail::Lanes>};
-  {  // the choice across joints: angles a few turns apart, some far beyond the round's range, some NaN (not held)
-    constexpr int kThree = 16, kFew = 24;
+  // the choice across joints: angles a few turns apart, some far beyond the round's range, some NaN (not held);
+  // lane counts in whole registers and (at eight lanes) with a half-register group
+  for (const auto& [kThree, kFew] : {std::pair{16, 24}, std::pair{12, 28}}) {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> angle(-12.0, 12.0);
     std::vector<double> cand(3 * kThree + kFew), prev(cand.size()), proper(kThree, 0.0);
