@@ -131,7 +131,7 @@ MODEMORPH_LANES_TARGET inline V roundNearest(V x, MaskOf<V>& low2) {
 }
 MODEMORPH_LANES_TARGET inline double roundNearest(double x, long long& low2) {
   const double k = std::nearbyint(x);  // the same integer
-  low2 = static_cast<long long>(k) & 3;
+  low2 = k == k ? static_cast<long long>(k) & 3 : 0;  // NaN (e.g. fewDofAngles' phi of atan2(0, 0)): no conversion
   return k;
 }
 
