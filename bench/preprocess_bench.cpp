@@ -205,6 +205,33 @@ void BM_ChainVsParse(benchmark::State& state) {
   state.counters["chain_over_parse_cpu"] = chainCpu / parseCpu;     // CPU time of this thread (the figure to quote)
   state.counters["chain_over_two_step_parse_cpu"] = chainCpu / twoStepCpu;  // against parseAmc + buildMotion
 }
+// Clip by clip as the tool loads and preprocesses (morph_build: load a cell, preprocess it): each clip parsed,
+// then the chain of Arg 2 run on the Motion just made (in cache), each part timed on its own.
+void BM_ChainVsParsePerClip(benchmark::State& state) {
+  const Corpus& c = corpus();
+  if (c.motions.empty()) return state.SkipWithError("no HDM05 clips found (set MODEMORPH_DATA)");
+  const mm::PreprocessOptions o;
+  double parseCpu = 0.0, chainCpu = 0.0;
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (size_t i = 0; i < c.amcText.size(); ++i) {
+      const size_t k = static_cast<size_t>(c.skeletonOf[i]);
+      const double t0 = threadCpuSeconds();
+      auto m = mm::readAmc(c.amcText[i], "bench.amc", c.skeletons[k], 120.0);
+      const double t1 = threadCpuSeconds();
+      auto m30 = mm::preprocess(c.skeletons[k], *m, o);
+      auto features = mm::computePhysicsFeatures(c.bodies[k], c.skeletons[k], *m30);
+      const double t2 = threadCpuSeconds();
+      sum += m30->values(0, 0) + features->com(0, 1);
+      parseCpu += t1 - t0;
+      chainCpu += t2 - t1;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["chain_over_parse_cpu"] = chainCpu / parseCpu;
+}
+BENCHMARK(BM_ChainVsParsePerClip)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
 // Arg 0: preprocess only; 1: features on the filtered, normalised 120 Hz clip; 2: features on the 30 Hz result.
 BENCHMARK(BM_ChainVsParse)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
