@@ -25,17 +25,20 @@ bool avx512Blocks(WideBlocks& out);
 inline namespace MODEMORPH_LANES_ISA {  // see lanes.h
 
 
-template <LaneVector V>
-MODEMORPH_LANES_TARGET int eulerBlocks(const RotationLayout& l, const double* values, std::ptrdiff_t stride, int n,
-                                       double* const q[4]) {
+// The loop for one layout whose count and axes are known when compiling (Count, A0-A2), everything inlined
+// (flatten): the axes' indexing folded away, the same operations on the values. The columns come from `columns`.
+template <LaneVector V, int Count, int A0, int A1, int A2>
+MODEMORPH_LANES_TARGET __attribute__((flatten)) int eulerBlocksFixed(const RotationLayout& columns, const double* values,
+                                                                     std::ptrdiff_t stride, int n, double* const q[4]) {
+  constexpr RotationLayout l{Count, {A0, A1, A2}, {}};
   constexpr int N = kLanesOf<V>;
   int f = 0;
   for (; f + N <= n; f += N) {
     const double* row = values + f * stride;
-    V a[3];
+    V a[3] = {};
     bool inRange = true;
-    for (int s = 0; s < l.count; ++s) {
-      a[s] = gather<V>(row + l.column[static_cast<size_t>(s)], stride);
+    for (int s = 0; s < Count; ++s) {
+      a[s] = gather<V>(row + columns.column[static_cast<size_t>(s)], stride);
       const V h = 0.5 * a[s];
       inRange &= all((h < 1e6) & (h > -1e6));  // sinCos's own range (beyond it: the library)
     }
@@ -45,6 +48,42 @@ MODEMORPH_LANES_TARGET int eulerBlocks(const RotationLayout& l, const double* va
     for (int i = 0; i < 4; ++i) store<V>(q[i] + f, out[i]);
   }
   return f;
+}
+
+template <LaneVector V>
+MODEMORPH_LANES_TARGET int eulerBlocks(const RotationLayout& l, const double* values, std::ptrdiff_t stride, int n,
+                                       double* const q[4]) {
+  if (l.count == 3) {
+    switch (9 * l.axis[0] + 3 * l.axis[1] + l.axis[2]) {
+#define MODEMORPH_EULER_THREE(i, j, k) \
+  case 9 * i + 3 * j + k: return eulerBlocksFixed<V, 3, i, j, k>(l, values, stride, n, q);
+      MODEMORPH_EULER_THREE(0, 1, 0) MODEMORPH_EULER_THREE(0, 1, 2) MODEMORPH_EULER_THREE(0, 2, 0)
+      MODEMORPH_EULER_THREE(0, 2, 1) MODEMORPH_EULER_THREE(1, 0, 1) MODEMORPH_EULER_THREE(1, 0, 2)
+      MODEMORPH_EULER_THREE(1, 2, 0) MODEMORPH_EULER_THREE(1, 2, 1) MODEMORPH_EULER_THREE(2, 0, 1)
+      MODEMORPH_EULER_THREE(2, 0, 2) MODEMORPH_EULER_THREE(2, 1, 0) MODEMORPH_EULER_THREE(2, 1, 2)
+#undef MODEMORPH_EULER_THREE
+      default: return 0;  // rotationLayout refuses equal successive axes (the caller converts one at a time)
+    }
+  }
+  if (l.count == 2) {
+    switch (3 * l.axis[0] + l.axis[1]) {
+      case 1: return eulerBlocksFixed<V, 2, 0, 1, 0>(l, values, stride, n, q);
+      case 2: return eulerBlocksFixed<V, 2, 0, 2, 0>(l, values, stride, n, q);
+      case 3: return eulerBlocksFixed<V, 2, 1, 0, 0>(l, values, stride, n, q);
+      case 5: return eulerBlocksFixed<V, 2, 1, 2, 0>(l, values, stride, n, q);
+      case 6: return eulerBlocksFixed<V, 2, 2, 0, 0>(l, values, stride, n, q);
+      case 7: return eulerBlocksFixed<V, 2, 2, 1, 0>(l, values, stride, n, q);
+      default: return 0;
+    }
+  }
+  if (l.count == 1) {
+    switch (l.axis[0]) {
+      case 0: return eulerBlocksFixed<V, 1, 0, 0, 0>(l, values, stride, n, q);
+      case 1: return eulerBlocksFixed<V, 1, 1, 0, 0>(l, values, stride, n, q);
+      default: return eulerBlocksFixed<V, 1, 2, 0, 0>(l, values, stride, n, q);
+    }
+  }
+  return 0;
 }
 
 template <LaneVector V>
