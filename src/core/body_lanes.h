@@ -44,69 +44,6 @@ MODEMORPH_LANES_TARGET inline bool anyLane(M m) {
   return false;
 }
 
-// W <- W M: the rotation channels applied as axis rotations on the columns of W, as poseJoint does; the axes
-// known when compiling (Count, A0-A2), so that W stays in registers.
-template <class V, int Count, int A0, int A1, int A2>
-MODEMORPH_LANES_TARGET __attribute__((always_inline)) inline void rotateFixed(const JointPlan& p, const double* rows,
-                                                                              std::ptrdiff_t stride, V (&w)[3][3]) {
-  constexpr int kAxes[3] = {A0, A1, A2};
-  for (int k = 0; k < Count; ++k) {
-    const int axis = kAxes[k], a = (axis + 1) % 3, b = (axis + 2) % 3;
-    V sn{}, cs{};
-    sinCosLanes<V>(gatherAt<V>(rows + p.rotationColumn[static_cast<size_t>(k)], stride), sn, cs);
-    for (int r = 0; r < 3; ++r) {
-      const V cp = w[r][a], cq = w[r][b];
-      w[r][a] = cs * cp + sn * cq;
-      w[r][b] = cs * cq - sn * cp;
-    }
-  }
-}
-// The same for any JointPlan (up to three rotations, successive axes distinct, as rotationLayout requires; other
-// plans one rotation at a time with their axes read at run time).
-template <class V>
-MODEMORPH_LANES_TARGET inline void rotateByChannels(const JointPlan& p, const double* rows, std::ptrdiff_t stride,
-                                                    V (&w)[3][3]) {
-  const auto& x = p.rotationAxis;
-  if (p.rotations == 3) {
-    switch (9 * x[0] + 3 * x[1] + x[2]) {
-#define MODEMORPH_POSE_THREE(i, j, k) \
-  case 9 * i + 3 * j + k: return rotateFixed<V, 3, i, j, k>(p, rows, stride, w);
-      MODEMORPH_POSE_THREE(0, 1, 0) MODEMORPH_POSE_THREE(0, 1, 2) MODEMORPH_POSE_THREE(0, 2, 0)
-      MODEMORPH_POSE_THREE(0, 2, 1) MODEMORPH_POSE_THREE(1, 0, 1) MODEMORPH_POSE_THREE(1, 0, 2)
-      MODEMORPH_POSE_THREE(1, 2, 0) MODEMORPH_POSE_THREE(1, 2, 1) MODEMORPH_POSE_THREE(2, 0, 1)
-      MODEMORPH_POSE_THREE(2, 0, 2) MODEMORPH_POSE_THREE(2, 1, 0) MODEMORPH_POSE_THREE(2, 1, 2)
-#undef MODEMORPH_POSE_THREE
-      default: break;
-    }
-  } else if (p.rotations == 2) {
-    switch (3 * x[0] + x[1]) {
-      case 1: return rotateFixed<V, 2, 0, 1, 0>(p, rows, stride, w);
-      case 2: return rotateFixed<V, 2, 0, 2, 0>(p, rows, stride, w);
-      case 3: return rotateFixed<V, 2, 1, 0, 0>(p, rows, stride, w);
-      case 5: return rotateFixed<V, 2, 1, 2, 0>(p, rows, stride, w);
-      case 6: return rotateFixed<V, 2, 2, 0, 0>(p, rows, stride, w);
-      case 7: return rotateFixed<V, 2, 2, 1, 0>(p, rows, stride, w);
-      default: break;
-    }
-  } else if (p.rotations == 1) {
-    switch (x[0]) {
-      case 0: return rotateFixed<V, 1, 0, 0, 0>(p, rows, stride, w);
-      case 1: return rotateFixed<V, 1, 1, 0, 0>(p, rows, stride, w);
-      default: return rotateFixed<V, 1, 2, 0, 0>(p, rows, stride, w);
-    }
-  }
-  for (int k = 0; k < p.rotations; ++k) {
-    const int axis = x[static_cast<size_t>(k)], a = (axis + 1) % 3, b = (axis + 2) % 3;
-    V sn{}, cs{};
-    sinCosLanes<V>(gatherAt<V>(rows + p.rotationColumn[static_cast<size_t>(k)], stride), sn, cs);
-    for (int r = 0; r < 3; ++r) {
-      const V cp = w[r][a], cq = w[r][b];
-      w[r][a] = cs * cp + sn * cq;
-      w[r][b] = cs * cq - sn * cp;
-    }
-  }
-}
-
 // The posed joints of N frames (rows of `rows`, `stride` apart) into scratch: joint i at scratch + i * 15 N, its
 // W = R C (BatchJoint) at rows 3 r + c, the origin at rows 9-11, the tip at rows 12-14 (N values each). The
 // rotation channels M are applied as axis rotations on the columns of W, as poseJoint does.
@@ -147,7 +84,16 @@ MODEMORPH_LANES_TARGET void poseKernel(const BodyBatchPlan& plan, const double* 
         origin[r] = loadAt<V>(p + (9 + r) * N) + (pw[r][0] * local[0] + pw[r][1] * local[1] + pw[r][2] * local[2]);
       }
     }
-    rotateByChannels<V>(j.plan, rows, stride, w);
+    for (int k = 0; k < j.plan.rotations; ++k) {
+      const int axis = j.plan.rotationAxis[static_cast<size_t>(k)], a = (axis + 1) % 3, b = (axis + 2) % 3;
+      V sn{}, cs{};
+      sinCosLanes<V>(gatherAt<V>(rows + j.plan.rotationColumn[static_cast<size_t>(k)], stride), sn, cs);
+      for (int r = 0; r < 3; ++r) {
+        const V cp = w[r][a], cq = w[r][b];
+        w[r][a] = cs * cp + sn * cq;
+        w[r][b] = cs * cq - sn * cp;
+      }
+    }
     double* out = scratch + static_cast<std::ptrdiff_t>(i) * kJointScratch * N;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) storeAt<V>(out + (3 * r + c) * N, w[r][c]);
