@@ -7,6 +7,9 @@
 // with Arg(1) the chain also computes the physics features (physics_features.h, defaults) on the filtered,
 // normalised 120 Hz clip (one extra quaternion -> channel conversion at 120 Hz) before resampling, with Arg(2) on
 // the 30 Hz result. The features use each skeleton's body model (anthropometry.h), built once with the skeleton.
+// BM_ChainVsParsePerClip runs the Arg(2) chain clip by clip right after parsing that clip, as the tool loads and
+// preprocesses a cell (the fresh Motion still in cache; in BM_ChainVsParse the chain reads every clip from memory).
+// BM_ToMotion30VsParse times the quaternion -> channel conversion at 30 Hz alone.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
