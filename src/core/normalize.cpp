@@ -25,14 +25,14 @@ int rightHip(const Skeleton& s) { return findFirst(s, {"rfemur", "RightUpLeg", "
 // The channel values of frame 0, as toMotion gives them without a seed (one frame: no clip-sized conversion), of
 // the joints that place the root and the hips (the root and the hips' ancestors); the other angles are left 0,
 // since no origin the normalisation reads depends on them.
-std::vector<double> firstFrameChannels(const Skeleton& skeleton, const QuatMotion& clip) {
+std::vector<double> firstFrameChannels(const Skeleton& skeleton, const QuatMotion& clip, int left, int right) {
   const QuatLayout& l = clip.layout;
   std::vector<double> row(static_cast<size_t>(l.motionWidth), 0.0);
   for (int c = 0; c < l.channelCount(); ++c)
     row[static_cast<size_t>(l.channelColumns[static_cast<size_t>(c)])] = clip.values(0, c);
   std::vector<bool> needed(skeleton.joints.size(), false);
   if (!needed.empty()) needed[0] = true;
-  for (int hip : {leftHip(skeleton), rightHip(skeleton)})
+  for (int hip : {left, right})
     for (int j = hip >= 0 ? skeleton.joints[static_cast<size_t>(hip)].parent : -1; j >= 0;
          j = skeleton.joints[static_cast<size_t>(j)].parent)
       needed[static_cast<size_t>(j)] = true;
@@ -42,8 +42,7 @@ std::vector<double> firstFrameChannels(const Skeleton& skeleton, const QuatMotio
   return row;
 }
 
-Eigen::Vector3d facingOf(const Skeleton& skeleton, const Pose& pose) {
-  const int left = leftHip(skeleton), right = rightHip(skeleton);
+Eigen::Vector3d facingOf(const Pose& pose, int left, int right) {
   Eigen::Vector3d forward;
   if (left >= 0 && right >= 0) {
     const Eigen::Vector3d l = pose.origin[static_cast<size_t>(left)] - pose.origin[static_cast<size_t>(right)];
@@ -59,7 +58,7 @@ Eigen::Vector3d facingOf(const Skeleton& skeleton, const Pose& pose) {
 }  // namespace
 
 Eigen::Vector3d facingDirection(const Skeleton& skeleton, const double* frame) {
-  return facingOf(skeleton, computePose(skeleton, frame));
+  return facingOf(computePose(skeleton, frame), leftHip(skeleton), rightHip(skeleton));
 }
 
 Status transformRoot(const Skeleton& skeleton, QuatMotion& clip, double yaw, const Eigen::Vector3d& shift) {
@@ -88,12 +87,13 @@ Status transformRoot(const Skeleton& skeleton, QuatMotion& clip, double yaw, con
 
 Status normalizeRootAndFacing(const Skeleton& skeleton, QuatMotion& clip, const NormalizeOptions& options) {
   if (clip.frameCount() == 0 || (!options.moveToOrigin && !options.turnToFacing)) return okStatus();
-  const std::vector<double> first = firstFrameChannels(skeleton, clip);
+  const int left = leftHip(skeleton), right = rightHip(skeleton);
+  const std::vector<double> first = firstFrameChannels(skeleton, clip, left, right);
   const Pose pose = computePose(skeleton, first.data());
   const Eigen::Vector3d p0 = pose.origin[0];
   double yaw = 0.0;
   if (options.turnToFacing) {
-    const Eigen::Vector3d f = facingOf(skeleton, pose);
+    const Eigen::Vector3d f = facingOf(pose, left, right);
     yaw = -std::atan2(f.x(), f.z());
   }
   // Turn about the vertical through the root's floor point at frame 0, then move that point to the origin.
