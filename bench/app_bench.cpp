@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "app/gui_app.h"
-#include "app/weights.h"
+#include "app/gui/gui_app.h"
+#include "app/gui/weights.h"
 
 namespace {
 

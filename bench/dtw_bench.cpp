@@ -15,8 +15,8 @@
 #include <map>
 #include <string>
 
-#include "core/dtw.h"
-#include "core/imdtw.h"
+#include "core/align/dtw.h"
+#include "core/align/imdtw.h"
 #include "dtw_bench_data.h"
 
 namespace {

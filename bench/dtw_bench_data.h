@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "core/dtw.h"
-#include "core/feature_distance.h"
+#include "core/align/dtw.h"
+#include "core/align/feature_distance.h"
 
 #if __has_include("core/clip_io.h")
-#include "core/clip_io.h"
+#include "core/io/clip_io.h"
 #define MM_BENCH_HAVE_CLIPS 1
 #endif
 

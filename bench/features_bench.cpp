@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "core/amc.h"
-#include "core/asf.h"
-#include "core/clip_io.h"
-#include "core/file_io.h"
-#include "core/kinematics.h"
-#include "core/physics_features.h"
-#include "core/skeleton_builder.h"
+#include "core/io/amc.h"
+#include "core/io/asf.h"
+#include "core/io/clip_io.h"
+#include "core/base/file_io.h"
+#include "core/motion/kinematics.h"
+#include "core/physics/physics_features.h"
+#include "core/io/skeleton_builder.h"
 
 namespace {
 

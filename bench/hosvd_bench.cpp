@@ -1,4 +1,4 @@
-// Speed of the multi-mode model (issue 5), each figure beside a baseline measured in the same run:
+// Speed of the multi-mode model, each figure beside a baseline measured in the same run:
 //  - ST-HOSVD of random tensors (81,62,5,4,3), (240,62,20,8,6), (120,93,40,10,5) (0.3M, 14.3M, 22.3M entries;
 //    fixed seed) at ranks (I0/4, I1/2, full natural modes), beside one Gram product Y*Y^T of the largest
 //    unfolding (mode 0 of the largest tensor, 120 x 186000, a plain Eigen GEMM) and our gram() of it.
@@ -12,9 +12,9 @@
 #include <map>
 #include <random>
 
-#include "core/hosvd.h"
-#include "core/synthesis.h"
-#include "core/tensor.h"
+#include "core/tensor/hosvd.h"
+#include "core/tensor/synthesis.h"
+#include "core/tensor/tensor.h"
 
 namespace {
 

@@ -9,11 +9,11 @@
 #include <cstdio>
 #include <ctime>
 
-#include "core/clip_io.h"
-#include "core/data_root.h"
-#include "core/mocap_index.h"
-#include "core/morph_model.h"
-#include "core/parallel.h"
+#include "core/io/clip_io.h"
+#include "core/dataset/data_root.h"
+#include "core/dataset/mocap_index.h"
+#include "core/morph/morph_model.h"
+#include "core/base/parallel.h"
 
 namespace {
 

@@ -15,9 +15,9 @@
 
 #include <sys/resource.h>
 
-#include "core/amc.h"
-#include "core/clip_io.h"
-#include "core/file_io.h"
+#include "core/io/amc.h"
+#include "core/io/clip_io.h"
+#include "core/base/file_io.h"
 
 namespace {
 

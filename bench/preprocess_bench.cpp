@@ -21,14 +21,14 @@
 #include <string>
 #include <vector>
 
-#include "core/amc.h"
-#include "core/asf.h"
-#include "core/clip_io.h"
-#include "core/data_root.h"
-#include "core/file_io.h"
-#include "core/physics_features.h"
-#include "core/preprocess.h"
-#include "core/skeleton_builder.h"
+#include "core/io/amc.h"
+#include "core/io/asf.h"
+#include "core/io/clip_io.h"
+#include "core/dataset/data_root.h"
+#include "core/base/file_io.h"
+#include "core/physics/physics_features.h"
+#include "core/preprocess/preprocess.h"
+#include "core/io/skeleton_builder.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 # cmake -DDIR=folder -DFORBIDDEN=regex -P CheckIncludes.cmake: fails if a source in DIR includes a forbidden header.
-file(GLOB files ${DIR}/*.h ${DIR}/*.cpp)
+file(GLOB_RECURSE files ${DIR}/*.h ${DIR}/*.cpp)
 set(bad "")
 foreach(f ${files})
   file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](${FORBIDDEN})")

@@ -1,30 +1,39 @@
-# modemorph_app: the command line (CLI11) and, when MODEMORPH_BUILD_GUI, the GLFW + ImGui panel.
+# The app layer, one library per interface over one shared folder (docs/ARCHITECTURE.md):
+#   modemorph_app_shared  manifest TOML, opening models, blend helpers, offscreen blend shots (core, render)
+#   modemorph_app_report  `modemorph report`: the tables and figures of docs/results.md (shared)
+#   modemorph_app_gui     the GLFW + Dear ImGui panel (shared, render, GLFW, ImGui)
+#   modemorph_app_cli     the command line (CLI11): every command, `gui` included (shared, report, gui)
+# Each folder includes only its own headers and those of the libraries it links (tests/CMakeLists.txt checks it).
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(Threads REQUIRED)
-file(GLOB MODEMORPH_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM MODEMORPH_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-if(NOT TARGET modemorph_render)
-  # Without GL the interactive app is left out (the command line keeps working).
-  list(FILTER MODEMORPH_APP_SOURCES EXCLUDE REGEX "/(gui_|panel_|scene_view|model_view|cmd_gui|imgui_)[^/]*\\.cpp$")
-endif()
-add_library(modemorph_app STATIC ${MODEMORPH_APP_SOURCES})
-target_link_libraries(modemorph_app PUBLIC modemorph_core tomlplusplus::tomlplusplus Threads::Threads
-                      PRIVATE modemorph_flags)
-modemorph_pch(modemorph_app app)
+find_package(glfw3 3.3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+function(modemorph_app_library name folder)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  add_library(${name} STATIC ${sources})
+  target_link_libraries(${name} PUBLIC ${ARGN} PRIVATE modemorph_flags)
+  target_compile_definitions(${name} PRIVATE MODEMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  modemorph_pch(${name} app)
+endfunction()
+
+modemorph_app_library(modemorph_app_shared shared modemorph_core modemorph_render tomlplusplus::tomlplusplus
+                      Threads::Threads)
+modemorph_app_library(modemorph_app_report report modemorph_app_shared)
+# The GUI: GLFW platform back end from libimgui.a, the OpenGL3 renderer back end compiled against GLAD
+# (render/CMakeLists.txt: modemorph_imgui_opengl3, linked before libimgui.a so that its object, which loads GL
+# through GLAD as the renderer does, wins over the archive's).
+modemorph_app_library(modemorph_app_gui gui modemorph_app_shared modemorph_imgui_opengl3 PkgConfig::IMGUI glfw)
+modemorph_app_library(modemorph_app_cli cli modemorph_app_shared modemorph_app_report modemorph_app_gui)
 if(TARGET CLI11::CLI11)
-  target_link_libraries(modemorph_app PUBLIC CLI11::CLI11)
-endif()
-if(TARGET modemorph_render)
-  # The GUI: GLFW platform back end from libimgui.a, the OpenGL3 renderer back end compiled against GLAD
-  # (render/CMakeLists.txt: modemorph_imgui_opengl3, linked before libimgui.a so its object wins; STACK.md trap 2).
-  find_package(glfw3 3.3 REQUIRED)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-  target_link_libraries(modemorph_app PUBLIC modemorph_render modemorph_imgui_opengl3 PkgConfig::IMGUI glfw)
-  target_compile_definitions(modemorph_app PUBLIC MODEMORPH_HAS_GUI=1
-                             PRIVATE MODEMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(modemorph_app_cli PUBLIC CLI11::CLI11)
 endif()
 
+# Everything the app has, for the tests, benchmarks and fuzz targets that drive it as a whole.
+add_library(modemorph_app INTERFACE)
+target_link_libraries(modemorph_app INTERFACE modemorph_app_cli)
+
 add_executable(modemorph main.cpp)
-target_link_libraries(modemorph PRIVATE modemorph_app modemorph_flags)
+target_link_libraries(modemorph PRIVATE modemorph_app_cli modemorph_flags)

@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "app/commands.h"
-#include "app/exit_codes.h"
+#include "app/cli/commands.h"
+#include "app/shared/exit_codes.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"modemorph: multi-mode (tensor) representation, alignment and morphing of motion capture"};
@@ -23,12 +23,7 @@ int main(int argc, char** argv) {
     return mm::app::kExitInternal;
   }
   if (app.get_subcommands().empty()) {
-#ifdef MODEMORPH_HAS_GUI
     return mm::app::runDefaultGui();  // no command: the interactive app on the default data set
-#else
-    std::fputs(app.help().c_str(), stdout);
-    return mm::app::kExitOk;
-#endif
   }
   return ctx.exitCode;
 }

@@ -1,5 +1,6 @@
 # modemorph_render: OpenGL 3.3 core drawing of skeletons; a window (GLFW) or offscreen (OSMesa) back end;
-# PNG files (stb). No ImGui here. GL is loaded by GLAD2 only; libGL/libOpenGL are never linked (STACK.md trap 1).
+# PNG files (stb). No ImGui here. GL is loaded by GLAD2 only; libGL/libOpenGL are never linked: with glvnd in the
+# process every gl* call would bind to it and draw nothing under OSMesa.
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
@@ -16,7 +17,8 @@ target_link_libraries(modemorph_render
   PRIVATE PkgConfig::STB PkgConfig::OSMESA glfw modemorph_flags)
 modemorph_pch(modemorph_render core)
 
-# For the app: the ImGui OpenGL3 back end compiled against the same GLAD loader (STACK.md trap 2). This object
+# For the app: the ImGui OpenGL3 back end compiled against the same GLAD loader (the prebuilt one in libimgui.a
+# loads GL through libGL and fails on OSMesa). This object
 # library replaces the copy inside libimgui.a; link it before PkgConfig::IMGUI.
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 set(MODEMORPH_IMGUI_GL3_SOURCE /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)

@@ -5,14 +5,14 @@
 #include <cmath>
 #include <string>
 
-#include "core/kinematics.h"
-#include "core/physics_features.h"
+#include "core/motion/kinematics.h"
+#include "core/physics/physics_features.h"
 #include "render/scene_builder.h"
 
 namespace mm::render {
 namespace {
 
-glm::vec3 toGlm(const Eigen::Vector3d& v) {
+glm::vec3 glmOf(const Eigen::Vector3d& v) {
   return glm::vec3(static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()));
 }
 
@@ -69,7 +69,7 @@ Result<FlightTrack> flightTrack(const Skeleton& skeleton, const Motion& motion) 
   track.flags = flightFlags(features->flight, motion.frameCount());
   track.phases = static_cast<int>(features->flight.size());
   track.com.reserve(static_cast<size_t>(features->com.rows()));
-  for (Eigen::Index f = 0; f < features->com.rows(); ++f) track.com.push_back(toGlm(features->com.row(f).transpose()));
+  for (Eigen::Index f = 0; f < features->com.rows(); ++f) track.com.push_back(glmOf(features->com.row(f).transpose()));
   return track;
 }
 
@@ -100,7 +100,7 @@ void addFootContacts(Scene& scene, const Skeleton& skeleton, const Motion& motio
     const auto idx = static_cast<size_t>(j);
     const Eigen::Vector3d v = (b.tip[idx] - a.tip[idx]) / dt;
     const double horizontal = std::hypot(v.x(), v.z());
-    const glm::vec3 tip = toGlm(p.tip[idx]) + offset;
+    const glm::vec3 tip = glmOf(p.tip[idx]) + offset;
     if (tip.y - floorY < heightMetres && horizontal < speed) {
       Marker m;
       m.position = glm::vec3(tip.x, floorY + 0.001f, tip.z);
@@ -147,7 +147,7 @@ float frontYawDegrees(const Skeleton& skeleton, const Motion& motion, int frame)
 glm::vec3 rootPosition(const Skeleton& skeleton, const Motion& motion, int frame) {
   if (motion.frameCount() == 0) return glm::vec3(0.0f);
   frame = std::clamp(frame, 0, motion.frameCount() - 1);
-  return toGlm(computePose(skeleton, motion.values.row(frame).data()).origin[0]);
+  return glmOf(computePose(skeleton, motion.values.row(frame).data()).origin[0]);
 }
 
 }  // namespace mm::render

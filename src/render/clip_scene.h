@@ -4,15 +4,15 @@
 
 #include <vector>
 
-#include "core/error.h"
-#include "core/motion.h"
-#include "core/skeleton.h"
+#include "core/base/error.h"
+#include "core/motion/motion.h"
+#include "core/motion/skeleton.h"
 #include "render/scene.h"
 
 namespace mm::render {
 
-// A clip's flight phases (core/flight.h: CoM acceleration close to gravity) and its centre of mass per frame,
-// computed once per clip (core/physics_features.h) and then looked up per frame.
+// A clip's flight phases (core/physics/flight.h: CoM acceleration close to gravity) and its centre of mass per frame,
+// computed once per clip (core/physics/physics_features.h) and then looked up per frame.
 struct FlightTrack {
   std::vector<int> flags;      // 1 on flight frames
   std::vector<glm::vec3> com;  // world, metres

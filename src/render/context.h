@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
-#include "core/error.h"
-#include "core/image.h"
+#include "core/base/error.h"
+#include "core/plot/image.h"
 
 struct GLFWwindow;
 

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/error.h"
-#include "core/image.h"
+#include "core/base/error.h"
+#include "core/plot/image.h"
 
 namespace mm::render {
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "core/image.h"
+#include "core/plot/image.h"
 
 namespace mm::render {
 

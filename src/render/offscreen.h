@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "core/error.h"
-#include "core/image.h"
+#include "core/base/error.h"
+#include "core/plot/image.h"
 #include "render/context.h"
 #include "render/renderer.h"
 #include "render/scene.h"

@@ -3,9 +3,9 @@
 
 #include <filesystem>
 
-#include "core/error.h"
-#include "core/file_io.h"
-#include "core/image.h"
+#include "core/base/error.h"
+#include "core/base/file_io.h"
+#include "core/plot/image.h"
 
 namespace mm::render {
 

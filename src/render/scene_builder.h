@@ -1,12 +1,12 @@
 // Builds render scenes from the core's skeletons and motions: figures from poses, onion skins, trails and
-// camera framing. The bridge between core/kinematics.h and render/scene.h.
+// camera framing. The bridge between core/motion/kinematics.h and render/scene.h.
 #pragma once
 
 #include <string>
 
-#include "core/kinematics.h"
-#include "core/motion.h"
-#include "core/skeleton.h"
+#include "core/motion/kinematics.h"
+#include "core/motion/motion.h"
+#include "core/motion/skeleton.h"
 #include "render/scene.h"
 
 namespace mm::render {

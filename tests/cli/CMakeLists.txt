@@ -10,6 +10,21 @@ else()
   set(MM_DATA ${PROJECT_SOURCE_DIR}/../shared/mocap)
 endif()
 
+# Tests defined in the blocks that need the mocap data carry the CTest label `data` (added at the end of this file,
+# after every LABELS property is set), so that `ctest -LE data` runs anywhere.
+set(MM_DATA_TEST_NAMES "")
+macro(mm_data_block_begin)
+  get_property(mm_tests_before DIRECTORY PROPERTY TESTS)
+endmacro()
+macro(mm_data_block_end)
+  get_property(mm_tests_after DIRECTORY PROPERTY TESTS)
+  foreach(t ${mm_tests_after})
+    if(NOT t IN_LIST mm_tests_before)
+      list(APPEND MM_DATA_TEST_NAMES ${t})
+    endif()
+  endforeach()
+endmacro()
+
 function(mm_cli_test name)
   cmake_parse_arguments(T "WILL_FAIL" "PASS;FAIL" "ARGS" ${ARGN})
   add_test(NAME cli.${name} COMMAND ${MM_CLI} ${T_ARGS})
@@ -57,6 +72,7 @@ mm_cli_test(preprocess_broken_message ARGS preprocess ${MM_FIXTURES}/small.asf $
             -o ${MM_OUT}/pre_bad.amc PASS "nan_value.amc:11:11: 'nan' is not a finite number")
 
 if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_data_block_begin()
   mm_cli_test(info_hdm05 ARGS info ${MM_DATA}/hdm05/asf/HDM_bd.asf
               ${MM_DATA}/hdm05/amc/squat1Reps/HDM_bd_squat1Reps_001_120.amc
               PASS "31 joints.*62 dofs.*standing height \\(rest pose\\): 1\\.[4-9][0-9]* m.*frames: 140.*frame rate: 120 Hz.*duration: 1\\.158 s")
@@ -70,6 +86,7 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
   mm_cli_test(preprocess_hdm05_50hz ARGS preprocess ${MM_DATA}/hdm05/asf/HDM_bd.asf
               ${MM_DATA}/hdm05/amc/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc -o ${MM_OUT}/pre_kick50.amc
               --fps 50 --filter-sigma 1.5 PASS "67 frames at 50 Hz.*filter gaussian sigma 1\\.5")
+  mm_data_block_end()
 else()
   message(STATUS "modemorph: mocap data not found at ${MM_DATA}; data-dependent CLI tests left out")
 endif()
@@ -117,6 +134,7 @@ mm_cli_exit(manifest_no_index CODE 1 ARGS manifest --data ${MM_WORK}/no_such_roo
 mm_cli_exit(manifest_no_styles CODE 2 ARGS manifest --data ${MM_WORK}/no_such_root PASS "--styles is required")
 
 if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_data_block_begin()
   # A small model, built twice: both files must be identical (determinism across runs).
   mm_cli_exit(build_model CODE 0 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -o ${MM_WORK}/model.mmm
               PASS "wrote" SETUP cli_model)
@@ -163,6 +181,7 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
   add_test(NAME cli.synth_earlier_intact COMMAND ${CMAKE_COMMAND} -E compare_files ${MM_WORK}/earlier.amc
            ${MM_WORK}/earlier.copy)
   set_tests_properties(cli.synth_earlier_intact PROPERTIES LABELS cli FIXTURES_REQUIRED "cli_earlier_copy;cli_disk_full")
+  mm_data_block_end()
 endif()
 # A truncated model file is bad input naming the file.
 mm_cli_exit(synth_truncated_model CODE 1 ARGS synth ${MM_CLI_FIXTURES}/truncated.mmm -o ${MM_WORK}/x.amc
@@ -197,6 +216,7 @@ mm_cli_expect(convert_bad_extension nonzero "unsupported output extension '.txt'
 
 # convert on real clips: AMC -> BVH -> AMC (+ ASF), and the input is never overwritten.
 if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_data_block_begin()
   mm_cli_expect(convert_amc_to_bvh 0 "wrote .*16_15.bvh: 31 joints, 471 frames at 120 Hz"
               convert ${MM_CLI_DATA}/cmu/amc/16_15.amc -o ${MM_CLI_OUT}/16_15.bvh --force)
   set_tests_properties(cli.convert_amc_to_bvh PROPERTIES FIXTURES_SETUP cli_bvh)
@@ -211,6 +231,7 @@ if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
   set_tests_properties(cli.convert_refuses_input_even_forced PROPERTIES FIXTURES_REQUIRED cli_bvh)
   mm_cli_expect(convert_real_bvh 0 "wrote .*imusim_16_15.amc: 471 frames"
               convert ${MM_CLI_DATA}/cmu/bvh/16_15.bvh -o ${MM_CLI_OUT}/imusim_16_15.amc --force)
+  mm_data_block_end()
 endif()
 
 # dtw: a real pair (IMDTW, picture and path written), an unknown feature, a one-frame clip.
@@ -218,20 +239,24 @@ mm_cli_expect(dtw_help 0 "--algorithm" dtw --help)
 mm_cli_expect(dtw_unknown_feature 1 "unknown feature 'nose_acc'; expected one of: com_acc"
               dtw ${MM_FIXTURES}/small.asf ${MM_FIXTURES}/small.amc --features nose_acc)
 if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_data_block_begin()
   mm_cli_expect(dtw_walks 0 "358 x 406 frames.*imdtw.*cost [0-9.]+.*cells evaluated [0-9]+.*wrote .*dtw_walks.png"
                 dtw ${MM_CLI_DATA}/cmu/amc/35_01.amc ${MM_CLI_DATA}/cmu/amc/35_02.amc --features com_acc,feet_acc:2
                 --png ${MM_CLI_OUT}/dtw_walks.png --path ${MM_CLI_OUT}/dtw_walks.csv --force)
   mm_cli_expect(dtw_exact 0 "exact.*cells evaluated 145348"
                 dtw ${MM_CLI_DATA}/cmu/amc/35_01.amc ${MM_CLI_DATA}/cmu/amc/35_02.amc --features com_acc,feet_acc:2
                 --algorithm exact)
+  mm_data_block_end()
 endif()
 
 # report: `report --quick` into a temporary folder (files, Markdown, links), a failed section, a read-only folder.
 if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_data_block_begin()
   add_test(NAME cli.report_quick
            COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:modemorph> -DDATA=${MM_DATA} -DWORK=${MM_WORK}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/report_check.cmake)
   set_tests_properties(cli.report_quick PROPERTIES LABELS cli TIMEOUT 300)
+  mm_data_block_end()
 endif()
 
 # --- decomp: build/table --method, and compare (exit codes, messages, outputs) ---
@@ -250,6 +275,7 @@ mm_cli_exit(table_unknown_method CODE 2 ARGS table ${MM_CLI_FIXTURES}/rotate_arm
             PASS "unknown decomposition method 'svd'")
 mm_cli_exit(compare_bad_sizes CODE 2 ARGS compare ${MM_CLI_FIXTURES}/rotate_arms.toml --sizes 0.1,1.5 PASS "--sizes '0.1,1.5'")
 if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_data_block_begin()
   mm_cli_exit(build_hooi CODE 0 ARGS build ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -o ${MM_WORK}/hooi.mmm
               --method hooi --ranks 5,8,2,1,2 --hooi-iterations 20
               PASS "truncated by hooi to 5 8 2 1 2: [0-9]+ stored numbers, E = [0-9.e+-]+ degrees.*HOOI: [0-9]+ sweeps.*wrote"
@@ -270,6 +296,7 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
               --sizes 0.1 --targets 2 --md /etc/passwd/x.md PASS "/etc/passwd/x.md")
   mm_cli_exit(compare_refuses_input CODE 4 ARGS compare ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -q
               --sizes 0.1 --targets 2 --md ${MM_CLI_FIXTURES}/rotate_arms.toml PASS "refusing to overwrite an input file")
+  mm_data_block_end()
 endif()
 
 # --- sparse data sets: manifests with empty cells, `modemorph holdout` ---
@@ -281,6 +308,7 @@ mm_cli_expect(holdout_hide_and_fraction 2 "excludes" holdout ${MM_CLI_FIXTURES}/
 mm_cli_expect(sparse_label_without_clip 1 "sparse_no_dg.toml[^\n]*label 'dg' of mode 'actor' has no observed cell"
               build ${MM_CLI_FIXTURES}/sparse_no_dg.toml -o ${MM_CLI_OUT}/never.mmm)
 if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_data_block_begin()
   mm_cli_expect(sparse_build 0 "2 missing cells estimated by low-rank completion \\(ranks [0-9]+ 62 3 1 1\\): [0-9]+ iterations.*full-rank reconstruction \\(observed cells\\): E = [0-9.e-]+ degrees.*wrote"
                 build ${MM_CLI_FIXTURES}/sparse_rotate_arms.toml --data ${MM_CLI_DATA} -o ${MM_CLI_OUT}/sparse.mmm --force)
   mm_cli_expect(sparse_manifest_allow_missing 0 "12 cells \\(2 actors x 1 styles x 6 repetitions\\), 2 of them empty"
@@ -295,9 +323,10 @@ if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
                 holdout ${MM_CLI_FIXTURES}/sparse_rotate_arms.toml --data ${MM_CLI_DATA} --hide 9)
   mm_cli_expect(holdout_write_under_a_file 4 "/etc/passwd/x.md"
                 holdout ${MM_CLI_FIXTURES}/sparse_rotate_arms.toml --data ${MM_CLI_DATA} --cells 1 --md /etc/passwd/x.md)
+  mm_data_block_end()
 endif()
-# --- harden2: every command's errors: exit code and message (missing inputs are bad input, 1, naming the file;
-# usage errors 2; no display 3; failed writes 4) ---
+# Every command's errors: exit code and message (missing inputs are bad input, 1, naming the file;
+# usage errors 2; no display 3; failed writes 4).
 set(MM_NOFILE ${MM_WORK}/no_such_file)
 set(MM_MISSING "no_such_file[^\n]*: cannot open: file does not exist")
 mm_cli_expect(info_missing_file 1 "${MM_MISSING}" info ${MM_NOFILE}.asf)
@@ -344,25 +373,31 @@ if(TARGET modemorph_render)
   mm_cli_expect(gui_missing_manifest 1 "${MM_MISSING}" gui ${MM_NOFILE}.toml)
 endif()
 if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_data_block_begin()
   # --ranks outside 1..full rank of a mode is an error naming the mode and its full rank (the GUI's sliders clamp).
   mm_cli_exit(synth_rank_above_full CODE 1 ARGS synth ${MM_WORK}/model.mmm --ranks 1,1,1,1,9 -o ${MM_WORK}/x.amc
               PASS "--ranks: rank 9 for mode 'repetition' is outside 1\\.\\.2 \\(its full rank is 2\\)" FIXTURES cli_model)
   mm_cli_exit(synth_rank_zero CODE 1 ARGS synth ${MM_WORK}/model.mmm --ranks 0,1,1,1,1 -o ${MM_WORK}/x.amc
               PASS "--ranks: rank 0 for mode '[a-z]+' is outside 1\\.\\.[0-9]+" FIXTURES cli_model)
+  mm_data_block_end()
 endif()
-# --- end harden2 ---
 
 # render: the centre of mass as a trail (de Leva body model) beside a joint trail, with flight marks.
 if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
+  mm_data_block_begin()
   mm_cli_expect(render_com_trail 0 "flight: 1 phase\\(s\\).*wrote .*hop_com.png \\(frame 50, 320x180\\)"
                 render ${MM_DATA}/hdm05/asf/HDM_bd.asf ${MM_DATA}/hdm05/amc/hopBothLegs1hops/HDM_bd_hopBothLegs1hops_004_120.amc
                 --frame 50 --trail com,lfoot --mark flight --size 320x180 -o ${MM_CLI_OUT}/hop_com.png --force)
+  mm_data_block_end()
 endif()
 
-# --- ci3: under ThreadSanitizer (preset tsan) the disk-full test cannot run: clang 14's TSan runtime itself dies
+# Under ThreadSanitizer (preset tsan) the disk-full test cannot run: clang 14's TSan runtime itself dies
 # with SIGBUS at start-up when the file size limit is small (even `modemorph --help` under `ulimit -f 1000`; fine
 # at 100000 blocks). The asan stage runs it; here it and the check that depends on it are disabled, not failed.
 if(MODEMORPH_TSAN AND TEST cli.synth_disk_full_keeps_earlier)
   set_tests_properties(cli.synth_disk_full_keeps_earlier cli.synth_earlier_intact PROPERTIES DISABLED TRUE)
 endif()
-# --- end ci3 ---
+
+foreach(t ${MM_DATA_TEST_NAMES})
+  set_property(TEST ${t} APPEND PROPERTY LABELS data)
+endforeach()

@@ -3,7 +3,9 @@
 set(MODEMORPH_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 target_compile_options(modemorph_core PRIVATE -fsanitize=fuzzer-no-link ${MODEMORPH_FUZZ_SANITIZERS})
 # The manifest and command-line targets need the app layer (toml++, CLI11): instrumented the same way.
-target_compile_options(modemorph_app PRIVATE -fsanitize=fuzzer-no-link ${MODEMORPH_FUZZ_SANITIZERS})
+foreach(lib modemorph_app_shared modemorph_app_report modemorph_app_gui modemorph_app_cli)
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${MODEMORPH_FUZZ_SANITIZERS})
+endforeach()
 file(GLOB MODEMORPH_FUZZERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
 foreach(src ${MODEMORPH_FUZZERS})
   get_filename_component(name ${src} NAME_WE)

@@ -8,9 +8,9 @@
 #include <cstring>
 #include <string_view>
 
-#include "core/amc.h"
-#include "core/asf.h"
-#include "core/skeleton_builder.h"
+#include "core/io/amc.h"
+#include "core/io/asf.h"
+#include "core/io/skeleton_builder.h"
 #include "amc_fuzz_skeleton.h"
 
 namespace {

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "core/asf.h"
-#include "core/skeleton_builder.h"
+#include "core/io/asf.h"
+#include "core/io/skeleton_builder.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -6,10 +6,10 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "core/amc.h"
-#include "core/asf.h"
-#include "core/bvh.h"
-#include "core/bvh_convert.h"
+#include "core/io/amc.h"
+#include "core/io/asf.h"
+#include "core/io/bvh.h"
+#include "core/io/bvh_convert.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

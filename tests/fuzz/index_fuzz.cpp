@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "core/mocap_index.h"
+#include "core/dataset/mocap_index.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 1 << 16) return 0;

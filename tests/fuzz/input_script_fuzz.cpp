@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "app/input_events.h"
+#include "app/gui/input_events.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 1 << 16) return 0;

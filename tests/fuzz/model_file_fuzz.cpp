@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/model_file.h"
+#include "core/tensor/tucker_file.h"
 
 namespace {
 

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "core/clip_io.h"
-#include "core/kinematics.h"
+#include "core/io/clip_io.h"
+#include "core/motion/kinematics.h"
 #include "render/clip_scene.h"
 #include "render/offscreen.h"
 #include "render/scene_builder.h"

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/clip_io.h"
-#include "core/kinematics.h"
+#include "core/io/clip_io.h"
+#include "core/motion/kinematics.h"
 #include "render/clip_scene.h"
 #include "render/scene_builder.h"
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/motion.h"
-#include "core/skeleton.h"
+#include "core/motion/motion.h"
+#include "core/motion/skeleton.h"
 
 namespace mm::render::test {
 

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "core/skeleton.h"
+#include "core/motion/skeleton.h"
 
 namespace mm::test {
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "app/gui_app.h"
+#include "app/gui/gui_app.h"
 
 namespace mm::test {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/clip_io.h"
+#include "core/io/clip_io.h"
 #include "support/test_data.h"
 
 namespace mm::test {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "app/commands.h"
-#include "app/exit_codes.h"
+#include "app/cli/commands.h"
+#include "app/shared/exit_codes.h"
 
 namespace mm::test {
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "core/manifest.h"
+#include "core/dataset/manifest.h"
 #include "support/test_data.h"
 
 namespace mm::test {

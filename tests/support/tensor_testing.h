@@ -5,8 +5,8 @@
 #include <Eigen/QR>
 #include <random>
 
-#include "core/hosvd.h"
-#include "core/tensor.h"
+#include "core/tensor/hosvd.h"
+#include "core/tensor/tensor.h"
 
 namespace mm::test {
 

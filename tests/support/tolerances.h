@@ -57,10 +57,10 @@ inline constexpr double kCrossFormatMedianCm = 0.3;     // per joint; measured a
 inline constexpr double kDrawnPoseCm = 1e-6;      // drawn synthetic pose vs FK of synthesize(), centimetres
 inline constexpr int kGoldenChannel = 24;         // app screenshot vs golden: per-channel difference counted
 inline constexpr double kGoldenShare = 0.01;      // ... and at most 1 % of the pixels may differ
-// --- app input events (gui2) ---
+// --- app input events ---
 inline constexpr double kCameraDegrees = 1e-3;    // scripted orbit vs the expected yaw and pitch (float camera)
 inline constexpr double kCameraMetres = 1e-4;     // scripted pan, zoom and follow vs the expected target/distance
-// --- decompositions and foot skating (decomp) ---
+// --- decompositions and foot skating ---
 inline constexpr double kSavedModelCm = 1e-6;          // synthesis of a truncated model before and after save/load
 inline constexpr double kPlantedFootCmPerS = 1e-6;     // a synthetic planted foot slides at 0 cm/s
 inline constexpr double kKnownSlideCmPerS = 1e-6;      // a synthetic foot sliding at a known constant speed
@@ -73,7 +73,7 @@ inline constexpr double kCompletionRecovery = 1e-6;  // hidden cells of an exact
 // against 6.95 for averaging the actor's other takes, 1.3 % worse; it may not be more than 5 % worse.
 inline constexpr double kHoldoutBaselineSlack = 1.05;
 
-// --- build speed (build5): work removed from the model build ---
+// --- build speed: work removed from the model build ---
 inline constexpr double kRebranchRadians = 1e-9;  // Euler branch chosen in the channels vs the quaternion round trip
 
 }  // namespace mm::test

@@ -1,0 +1,279 @@
+// buildMorphModel: manifest -> load -> preprocess -> align to the reference -> tensor -> lossless N-mode SVD.
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <optional>
+
+#include "core/io/clip_io.h"
+#include "core/motion/euler_branch.h"
+#include "core/align/feature_distance.h"
+#include "core/align/imdtw.h"
+#include "core/morph/morph_completion.h"
+#include "core/morph/morph_model.h"
+#include "core/morph/detail/morph_model_data.h"
+#include "core/base/parallel.h"
+#include "core/preprocess/preprocess.h"
+#include "core/align/warp.h"
+
+namespace mm {
+
+namespace {
+
+Error cellError(const Manifest& m, const ManifestCell& c, const std::string& what) {
+  return makeError(m.file.string(), c.line, 0, "cell (" + m.describe(c.at) + "): " + what);
+}
+
+// Skeletons of the ASF/AMC cells, each ASF read once for all the cells that share it (5 actors, 40 cells).
+using SkeletonCache = std::map<std::filesystem::path, Result<Skeleton>>;
+
+bool asfAmcCell(const ManifestCell& c) {
+  return !c.skeleton.empty() && lowerExtension(c.skeleton) == ".asf" && lowerExtension(c.motion) == ".amc";
+}
+
+SkeletonCache loadSkeletons(const Manifest& m, const std::vector<bool>& observed) {
+  SkeletonCache out;
+  for (const ManifestCell& c : m.cells)
+    if (!c.missing && asfAmcCell(c) && observed[static_cast<size_t>(m.linearIndex(c.at))])
+      if (const std::filesystem::path p = m.resolve(c.skeleton); !out.count(p)) out.emplace(p, loadAsf(p));
+  return out;
+}
+
+Result<Clip> loadCell(const Manifest& m, const ManifestCell& c, const SkeletonCache& skeletons) {
+  const auto motion = m.resolve(c.motion);
+  std::optional<std::filesystem::path> second;
+  if (!c.skeleton.empty()) second = m.resolve(c.skeleton);
+  if (const auto cached = second ? skeletons.find(*second) : skeletons.end(); cached != skeletons.end()) {
+    // What loadAsfAmc does, with the skeleton read once.
+    if (!cached->second) return cellError(m, c, cached->second.error().what());
+    Result<Motion> amc = loadAmc(motion, *cached->second, m.sourceFps);
+    if (!amc) return cellError(m, c, amc.error().what());
+    if (amc->frameCount() < 2) return cellError(m, c, "the clip has fewer than 2 frames");
+    return Clip{*cached->second, std::move(*amc), *second, motion};
+  }
+  // loadAnyClip takes the skeleton first for an ASF/AMC pair.
+  auto clip = second ? loadAnyClip(*second, motion, m.sourceFps) : loadAnyClip(motion, std::nullopt, m.sourceFps);
+  if (!clip) return cellError(m, c, clip.error().what());
+  if (clip->motion.frameCount() < 2) return cellError(m, c, "the clip has fewer than 2 frames");
+  return clip;
+}
+
+// `refBlocks`: the reference's feature blocks, extracted once for all cells.
+Result<Motion> alignToReference(const Manifest& m, const ManifestCell& c, const Clip& ref, const Clip& clip,
+                                const FeatureExtractor& extractor, const DtwFeatureOptions& features,
+                                const std::vector<FeatureBlock>& refBlocks) {
+  const int n = ref.motion.frameCount();
+  const int other = clip.motion.frameCount();
+  switch (m.alignment.method) {
+    case AlignmentMethod::kNone:
+      if (other != n)
+        return cellError(m, c, "has " + std::to_string(other) + " frames, the reference " + std::to_string(n) +
+                                   "; alignment 'none' needs clips of equal length (use 'linear' or 'dtw')");
+      return clip.motion;
+    case AlignmentMethod::kLinear: {
+      std::vector<double> times(static_cast<size_t>(n));
+      for (int i = 0; i < n; ++i) times[static_cast<size_t>(i)] = n > 1 ? i * double(other - 1) / (n - 1) : 0.0;
+      auto r = sampleMotion(clip.skeleton, clip.motion, times, ref.motion.fps);
+      if (!r) return cellError(m, c, r.error().what());
+      return r;
+    }
+    case AlignmentMethod::kDtw: break;
+  }
+  auto blocks = extractor.extract(features.features, clip.skeleton, clip.motion);
+  if (!blocks) return cellError(m, c, "features: " + blocks.error().what());
+  auto f = combineFeatures(refBlocks, *blocks);
+  if (!f) return cellError(m, c, "features: " + f.error().what());
+  f->a = windowFeatures(f->a, features.window);
+  f->b = windowFeatures(f->b, features.window);
+  WarpPath path;
+  if (m.alignment.algorithm == "exact") {
+    auto r = exactDtw(f->a, f->b);
+    if (!r) return cellError(m, c, r.error().what());
+    path = std::move(r->path);
+  } else {
+    ImdtwOptions o;
+    o.radius = m.alignment.radius;
+    auto r = imdtw(f->a, f->b, o);
+    if (!r) return cellError(m, c, r.error().what());
+    path = std::move(r->dtw.path);
+  }
+  auto w = warpToReference(clip.skeleton, clip.motion, path, n, ref.motion.fps, Reference::kFirst);
+  if (!w) return cellError(m, c, w.error().what());
+  return w;
+}
+
+}  // namespace
+
+Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& progress, const CancelToken* cancel,
+                                   int threads) {
+  if (Status s = manifest.validate(); !s) return s.error();
+  std::mutex reportMutex;
+  double reported = 0.0;
+  auto report = [&](double f, const std::string& what) {  // from any worker; one call at a time, never backwards
+    if (!progress) return;
+    std::lock_guard lock(reportMutex);
+    reported = std::max(reported, f);
+    progress(reported, what);
+  };
+  auto cancelled = [&] { return cancel && (*cancel)(); };
+  const size_t cells = manifest.cellCount();
+  const std::vector<bool> observed = manifest.observedCells();  // missing cells are estimated by completion
+
+  MorphModel model;
+  MorphModelData& d = model.data();
+  d.manifest = manifest;
+  d.fps = manifest.fps;
+  d.referenceCell = static_cast<int>(manifest.linearIndex(manifest.reference));
+
+  PreprocessOptions pre;
+  pre.filter = manifest.preprocess.filter;
+  pre.filterOptions.width = manifest.preprocess.filterWidth | 1;  // the binomial mask needs an odd width
+  pre.normalize = manifest.preprocess.normalize;
+  pre.resample = true;
+  pre.fps = manifest.fps;
+
+  // 1. Load and preprocess every cell, on the workers; errors are reported for the first failing cell in linear
+  // cell order, whatever the thread count.
+  std::vector<Clip> clips(cells);
+  std::vector<const ManifestCell*> byIndex(cells, nullptr);
+  for (const ManifestCell& c : manifest.cells)
+    if (!c.missing) byIndex[static_cast<size_t>(manifest.linearIndex(c.at))] = &c;
+  const SkeletonCache skeletons = loadSkeletons(manifest, observed);
+  std::vector<std::optional<Error>> failed(cells);
+  std::atomic<size_t> loaded{0};
+  const int workers = workerCount(threads, cells);
+  parallelFor(cells, workers, [&](size_t i) {
+    if (!observed[i]) return;
+    if (cancelled()) return void(failed[i] = makeError("model build cancelled"));
+    const ManifestCell& c = *byIndex[i];
+    report(0.45 * static_cast<double>(loaded++) / static_cast<double>(cells), "loading " + c.motion.filename().string());
+    auto clip = loadCell(manifest, c, skeletons);
+    if (!clip) return void(failed[i] = clip.error());
+    auto p = preprocess(clip->skeleton, clip->motion, pre);
+    if (!p) return void(failed[i] = cellError(manifest, c, "preprocess: " + p.error().what()));
+    clip->motion = std::move(*p);
+    clips[i] = std::move(*clip);
+  });
+  auto firstFailure = [&]() -> std::optional<Error> {
+    for (const std::optional<Error>& e : failed)
+      if (e) return e;
+    return std::nullopt;
+  };
+  if (auto e = firstFailure()) return *e;
+  int firstObserved = -1;
+  for (size_t i = 0; i < cells; ++i) {
+    if (!observed[i]) continue;
+    if (firstObserved < 0) firstObserved = static_cast<int>(i);
+    if (static_cast<int>(i) != firstObserved &&
+        !sameChannelLayout(clips[static_cast<size_t>(firstObserved)].skeleton, clips[i].skeleton))
+      return cellError(manifest, *byIndex[i], "its skeleton has other joints or channels than the first cell's; "
+                                              "every clip of a data set needs the same channel layout");
+  }
+  const Clip& ref = clips[static_cast<size_t>(d.referenceCell)];
+  d.frames = ref.motion.frameCount();
+  d.seed = ref.motion.values.row(0).transpose();
+
+  // 2. Align every clip to the reference's timeline.
+  const FeatureExtractor extractor = defaultFeatureExtractor();
+  DtwFeatureOptions features;
+  features.window = manifest.alignment.window;
+  if (manifest.alignment.method == AlignmentMethod::kDtw) {
+    auto fs = parseFeatureSet(manifest.alignment.features, manifest.file.string() + ": alignment.features");
+    if (!fs) return fs.error();
+    features.features = std::move(*fs);
+  }
+  std::vector<FeatureBlock> refBlocks;
+  if (manifest.alignment.method == AlignmentMethod::kDtw) {
+    auto b = extractor.extract(features.features, ref.skeleton, ref.motion);
+    if (!b) return cellError(manifest, *byIndex[static_cast<size_t>(d.referenceCell)], "features: " + b.error().what());
+    refBlocks = std::move(*b);
+  }
+  // 2. Every clip aligned to the reference's timeline, then its Euler angles put on the branch nearest the
+  // reference's first frame (the same poses, continuous in time), so that the tensor does not average 360-degree
+  // wraps or the two Euler solutions of a joint across clips (an upside-down root halfway between two clips
+  // otherwise). On the workers, one cell per item.
+  d.aligned.resize(cells);
+  std::atomic<size_t> aligned{0};
+  parallelFor(cells, workers, [&](size_t i) {
+    if (!observed[i]) return;
+    if (cancelled()) return void(failed[i] = makeError("model build cancelled"));
+    report(0.45 + 0.4 * static_cast<double>(aligned++) / static_cast<double>(cells),
+           "aligning " + byIndex[i]->motion.filename().string());
+    if (static_cast<int>(i) == d.referenceCell) {
+      d.aligned[i] = ref.motion;
+      return;
+    }
+    auto a = alignToReference(manifest, *byIndex[i], ref, clips[i], extractor, features, refBlocks);
+    if (!a) return void(failed[i] = a.error());
+    // The branch chosen in the channels themselves (euler_branch.h): what a round trip through quaternions
+    // (toMotion(toQuatMotion(a), seed)) gives, without its trigonometry and round-off.
+    if (Status s = rebranchMotion(clips[i].skeleton, *a, d.seed.data()); !s)
+      return void(failed[i] = cellError(manifest, *byIndex[i], s.error().what()));
+    d.aligned[i] = std::move(*a);
+  });
+  if (auto e = firstFailure()) return *e;
+
+  // 3. The data tensor: frames x dofs x natural modes; cell blocks contiguous in linear cell order.
+  auto codec = DofCodec::make(ref.skeleton, manifest.representation);
+  if (!codec) return codec.error();
+  d.codec.emplace(std::move(*codec));
+  const int dofs = d.codec->width();
+  TensorDims dims = {d.frames, dofs};
+  for (const NaturalMode& nm : manifest.modes) dims.push_back(static_cast<Eigen::Index>(nm.labels.size()));
+  d.data = Tensor(dims);
+  Eigen::VectorXd hemisphere;
+  for (size_t i = 0; i < cells; ++i) {
+    d.cellAt.push_back(manifest.cellLabels(i));
+    if (!observed[i]) {  // filled below by completion; shown on the reference's skeleton
+      d.skeletons.push_back(ref.skeleton);
+      continue;
+    }
+    const bool first = static_cast<int>(i) == firstObserved;
+    auto block = d.codec->encode(d.aligned[i], first ? nullptr : &hemisphere);
+    if (!block) return cellError(manifest, *byIndex[i], block.error().what());
+    if (first) hemisphere = block->row(0).transpose();
+    if (!block->allFinite()) return cellError(manifest, *byIndex[i], "non-finite values after alignment");
+    std::copy(block->data(), block->data() + block->size(),
+              d.data.data() + static_cast<Eigen::Index>(i) * d.frames * dofs);
+    d.skeletons.push_back(clips[i].skeleton);
+  }
+  // 3b. Sparse data sets: missing cells by low-rank completion, decoded as their "aligned clips".
+  d.estimated.assign(cells, false);
+  if (manifest.missingCellCount() > 0) {
+    report(0.85, "completing " + std::to_string(manifest.missingCellCount()) + " missing cells");
+    ProgressFn inner;
+    if (progress) inner = [&](double f, const std::string& what) { report(0.85 + 0.1 * f, what); };
+    auto done = completeMissingCells(d.data, manifest, observed, manifest.completion, inner);
+    if (!done) return makeError(manifest.file.string(), 0, 0, done.error().message);
+    d.completion = std::move(*done);
+    for (size_t i = 0; i < cells; ++i) {
+      if (observed[i]) continue;
+      d.estimated[i] = true;
+      const Eigen::Map<const Eigen::MatrixXd> block(d.data.data() + static_cast<Eigen::Index>(i) * d.frames * dofs,
+                                                    d.frames, dofs);
+      d.aligned[i] = d.codec->decode(block, d.fps, d.seed.data());
+      d.aligned[i].name = "estimated (" + manifest.describe(d.cellAt[i]) + ")";
+    }
+  }
+  // The quaternion hemisphere of each clip follows cell 0; re-decode the aligned clips so that originals and
+  // reconstructions share their Euler branch (the tensor holds exactly these values).
+  // 4. Lossless N-mode SVD in the manifest's arrangement.
+  report(0.95, "N-mode SVD");
+  if (cancelled()) return makeError("model build cancelled");
+  // The frame-dof arrangement is the data tensor itself: decomposed in place, not copied.
+  const bool reshape = manifest.arrangement != Arrangement::kFrameDof;
+  const Tensor reshaped = reshape ? d.arranged(manifest.arrangement) : Tensor();
+  const Tensor& x = reshape ? reshaped : d.data;
+  HosvdOptions h;
+  h.ranks = losslessRanks(x.dims());
+  auto full = computeHosvd(x, h);
+  if (!full) return full.error();
+  d.full = std::move(*full);
+  d.modeNames = manifest.arrangement == Arrangement::kData ? std::vector<std::string>{"data"}
+                                                           : std::vector<std::string>{"frame", "dof"};
+  for (const NaturalMode& nm : manifest.modes) d.modeNames.push_back(nm.name);
+  if (Status s = model.setRanks(model.fullRanks()); !s) return s.error();
+  report(1.0, "done");
+  return model;
+}
+
+}  // namespace mm

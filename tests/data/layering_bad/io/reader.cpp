@@ -1,0 +1,2 @@
+#include "core/morph/morph_model.h"
+#include "core/motion/skeleton.h"

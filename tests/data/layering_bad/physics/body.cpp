@@ -1,0 +1,2 @@
+#include "core/motion/skeleton.h"
+#include "core/motion/detail/kernel.h"
