@@ -1,6 +1,7 @@
 # GLAD2 OpenGL 3.3 core loader, generated at build time by Debian's python3-glad (`glad`), into the build tree.
 # One loader serves every context kind: gladLoadGL(OSMesaGetProcAddress) offscreen, gladLoadGL(glfwGetProcAddress)
-# in a window (see ../shared/STACK.md, traps 1 and 2). Provides the static library `modemorph_glad`, whose include
+# in a window: linking libGL (glvnd) instead would bind every gl* call to it and draw nothing under OSMesa, and
+# ImGui's own loader fails there too (render/CMakeLists.txt). Provides the static library `modemorph_glad`, whose include
 # directory holds <glad/gl.h> and <KHR/khrplatform.h>.
 find_program(GLAD_EXECUTABLE glad REQUIRED DOC "GLAD2 generator (Debian package python3-glad)")
 

@@ -82,6 +82,147 @@ int runModelRender(const RenderArgs& a, int width, int height, const std::vector
   return kExitOk;
 }
 
+// A clip's render: the steps and what they share. Each step returns kExitOk or the exit code of its failure
+// (its message printed). `options` points into `flight` and `comPath`, so the run is built in place.
+struct ClipRenderRun {
+  ClipRenderRun(const RenderArgs& args, int w, int h, const std::vector<double>& c)
+      : a(args), width(w), height(h), cam(c) {}
+  ClipRenderRun(const ClipRenderRun&) = delete;
+  ClipRenderRun& operator=(const ClipRenderRun&) = delete;
+
+  const RenderArgs& a;
+  const int width, height;
+  const std::vector<double>& cam;
+  std::filesystem::path first;
+  std::optional<std::filesystem::path> second;
+  Clip clip;
+  FrameRange range;
+  render::ClipSceneOptions options;
+  std::optional<render::FlightTrack> flight;
+  std::optional<render::FlightTrack> comPath;
+
+  int loadClip() {
+    first = a.inputs[0];
+    if (a.inputs.size() == 2) second = a.inputs[1];
+    auto loaded = loadAnyClip(first, second);
+    if (!loaded) return failRender(kExitBadInput, loaded.error().what());
+    clip = std::move(*loaded);
+    if (clip.motion.frameCount() == 0) return failRender(kExitBadInput, "the clip has no frames (give the AMC too)");
+    return kExitOk;
+  }
+
+  int readFrameRange() {
+    if (Status s = parseFrameRange(a.frames, a.frame, range); !s) return failRender(kExitUsage, s.error().what());
+    if (Status s = checkFrameRange(range, clip.motion.frameCount()); !s)
+      return failRender(kExitBadInput, s.error().what());
+    return kExitOk;
+  }
+
+  // Onion skin, foot contacts and (--mark flight) the flight phases, counted on stdout.
+  int addMarks() {
+    options.onion = a.onion;
+    options.onionStep = a.onionStep;
+    options.contacts = a.contacts;
+    for (const std::string& mark : a.marks) {
+      if (mark == "contacts") {
+        options.contacts = true;
+      } else if (mark == "flight") {
+        auto track = render::flightTrack(clip.skeleton, clip.motion);
+        if (!track) return failRender(kExitBadInput, "--mark flight: " + track.error().what());
+        flight = std::move(*track);
+        options.flight = &*flight;
+        std::printf("flight: %d phase(s), %d frame(s)\n", flight->phases,
+                    static_cast<int>(std::count(flight->flags.begin(), flight->flags.end(), 1)));
+      } else {
+        return failRender(kExitUsage, "--mark takes flight and/or contacts, got '" + mark + "'");
+      }
+    }
+    return kExitOk;
+  }
+
+  int addTrails() {
+    for (const std::string& name : a.trails) {
+      if (name == "com") {  // the centre of mass (de Leva body model), not a joint
+        auto track = render::flightTrack(clip.skeleton, clip.motion);
+        if (!track) return failRender(kExitBadInput, "--trail com: " + track.error().what());
+        comPath = std::move(*track);
+        options.comTrail = &*comPath;
+        continue;
+      }
+      const int j = clip.skeleton.findJoint(name);
+      if (j < 0) return failRender(kExitBadInput, "--trail: no joint named '" + name + "' in " + clip.skeleton.name);
+      options.trailJoints.push_back(j);
+    }
+    return kExitOk;
+  }
+
+  // The first frame's scene and its camera: a three-quarter front view unless --camera gives the angles.
+  render::Scene firstScene(float aspect) const {
+    const Skeleton& skeleton = clip.skeleton;
+    const Motion& motion = clip.motion;
+    const int f0 = range.first, f1 = range.last;
+    render::Scene scene;
+    scene.camera.yawDegrees = render::frontYawDegrees(skeleton, motion, f0) + 35.0f;  // a three-quarter front view
+    if (!cam.empty()) {
+      scene.camera.yawDegrees = static_cast<float>(cam[0]);
+      scene.camera.pitchDegrees = static_cast<float>(cam[1]);
+    }
+    // Fixed camera over the whole range, or (--follow) framed on the first frame and moved with the root.
+    render::addClipFrame(scene, skeleton, motion, f0, options);
+    if (a.follow)
+      render::frameClip(scene, skeleton, motion, f0, f0, aspect);
+    else
+      render::frameClip(scene, skeleton, motion, f0, f1, aspect);
+    if (cam.size() == 3) scene.camera.distance = static_cast<float>(cam[2]);
+    return scene;
+  }
+
+  // Every frame of the range rendered and written, numbered when there are several.
+  int renderFrames(render::Offscreen& out) {
+    const Skeleton& skeleton = clip.skeleton;
+    const Motion& motion = clip.motion;
+    const int f0 = range.first, f1 = range.last, step = range.step;
+    render::Scene scene = firstScene(out.aspect());
+    const render::Camera baseCamera = scene.camera;
+    const glm::vec3 root0 = render::rootPosition(skeleton, motion, f0);
+    const bool many = f1 > f0;
+    int index = 1;
+    WriteOptions w;
+    w.force = a.force;
+    w.inputs = {first};
+    if (second) w.inputs.push_back(*second);
+    for (int f = f0; f <= f1; f += step, ++index) {
+      scene.figures.clear();
+      scene.trails.clear();
+      scene.markers.clear();
+      render::addClipFrame(scene, skeleton, motion, f, options);
+      scene.camera = baseCamera;
+      if (a.follow) {
+        const glm::vec3 d = render::rootPosition(skeleton, motion, f) - root0;
+        scene.camera.target += glm::vec3(d.x, 0.0f, d.z);
+      }
+      if (auto s = out.render(scene); !s) return failRender(kExitInternal, s.error().what());
+      const std::filesystem::path path = numberedPath(a.output, index, many);
+      if (auto s = render::writePng(path, out.image(), w); !s) return failRender(kExitWriteFailed, s.error().what());
+      if (many && (index == 1 || f + step > f1)) std::printf("frame %d -> %s\n", f, path.string().c_str());
+      if (!many) std::printf("wrote %s (frame %d, %dx%d)\n", path.string().c_str(), f, width, height);
+    }
+    if (many) std::printf("wrote %d images\n", index - 1);
+    return kExitOk;
+  }
+};
+
+int runClipRender(const RenderArgs& a, int width, int height, const std::vector<double>& cam) {
+  ClipRenderRun run(a, width, height, cam);
+  if (int code = run.loadClip(); code != kExitOk) return code;
+  if (int code = run.readFrameRange(); code != kExitOk) return code;
+  if (int code = run.addMarks(); code != kExitOk) return code;
+  if (int code = run.addTrails(); code != kExitOk) return code;
+  auto offscreen = render::Offscreen::create(width, height, a.samples);
+  if (!offscreen) return failRender(kExitInternal, "cannot render offscreen: " + offscreen.error().what());
+  return run.renderFrames(**offscreen);
+}
+
 int runRender(const RenderArgs& a) {
   int width = 0, height = 0;
   std::vector<double> cam;
@@ -89,98 +230,9 @@ int runRender(const RenderArgs& a) {
   if (Status s = parseCameraSpec(a.camera, cam); !s) return failRender(kExitUsage, s.error().what());
   if (a.inputs.empty() || a.inputs.size() > 2) return failRender(kExitUsage, "give SKELETON.asf MOTION.amc");
   if (isModelPath(a.inputs[0])) return runModelRender(a, width, height, cam);
-  if (!a.weights.empty() || a.withOriginals) return failRender(kExitUsage, "--weights and --with-originals need a model (.mmm or .toml)");
-
-  const std::filesystem::path first = a.inputs[0];
-  std::optional<std::filesystem::path> second;
-  if (a.inputs.size() == 2) second = a.inputs[1];
-  auto clip = loadAnyClip(first, second);
-  if (!clip) return failRender(kExitBadInput, clip.error().what());
-  const Skeleton& skeleton = clip->skeleton;
-  const Motion& motion = clip->motion;
-  if (motion.frameCount() == 0) return failRender(kExitBadInput, "the clip has no frames (give the AMC too)");
-
-  FrameRange range;
-  if (Status s = parseFrameRange(a.frames, a.frame, range); !s) return failRender(kExitUsage, s.error().what());
-  if (Status s = checkFrameRange(range, motion.frameCount()); !s) return failRender(kExitBadInput, s.error().what());
-  const int f0 = range.first, f1 = range.last, step = range.step;
-  render::ClipSceneOptions options;
-  options.onion = a.onion;
-  options.onionStep = a.onionStep;
-  options.contacts = a.contacts;
-  std::optional<render::FlightTrack> flight;
-  for (const std::string& mark : a.marks) {
-    if (mark == "contacts") {
-      options.contacts = true;
-    } else if (mark == "flight") {
-      auto track = render::flightTrack(skeleton, motion);
-      if (!track) return failRender(kExitBadInput, "--mark flight: " + track.error().what());
-      flight = std::move(*track);
-      options.flight = &*flight;
-      std::printf("flight: %d phase(s), %d frame(s)\n", flight->phases,
-                  static_cast<int>(std::count(flight->flags.begin(), flight->flags.end(), 1)));
-    } else {
-      return failRender(kExitUsage, "--mark takes flight and/or contacts, got '" + mark + "'");
-    }
-  }
-  std::optional<render::FlightTrack> comPath;
-  for (const std::string& name : a.trails) {
-    if (name == "com") {  // the centre of mass (de Leva body model), not a joint
-      auto track = render::flightTrack(skeleton, motion);
-      if (!track) return failRender(kExitBadInput, "--trail com: " + track.error().what());
-      comPath = std::move(*track);
-      options.comTrail = &*comPath;
-      continue;
-    }
-    const int j = skeleton.findJoint(name);
-    if (j < 0) return failRender(kExitBadInput, "--trail: no joint named '" + name + "' in " + skeleton.name);
-    options.trailJoints.push_back(j);
-  }
-
-  auto offscreen = render::Offscreen::create(width, height, a.samples);
-  if (!offscreen) return failRender(kExitInternal, "cannot render offscreen: " + offscreen.error().what());
-  render::Offscreen& out = **offscreen;
-
-  render::Scene scene;
-  scene.camera.yawDegrees = render::frontYawDegrees(skeleton, motion, f0) + 35.0f;  // a three-quarter front view
-  if (!cam.empty()) {
-    scene.camera.yawDegrees = static_cast<float>(cam[0]);
-    scene.camera.pitchDegrees = static_cast<float>(cam[1]);
-  }
-  // Fixed camera over the whole range, or (--follow) framed on the first frame and moved with the root.
-  render::addClipFrame(scene, skeleton, motion, f0, options);
-  if (a.follow)
-    render::frameClip(scene, skeleton, motion, f0, f0, out.aspect());
-  else
-    render::frameClip(scene, skeleton, motion, f0, f1, out.aspect());
-  if (cam.size() == 3) scene.camera.distance = static_cast<float>(cam[2]);
-  const render::Camera baseCamera = scene.camera;
-  const glm::vec3 root0 = render::rootPosition(skeleton, motion, f0);
-
-  const bool many = f1 > f0;
-  int index = 1;
-  WriteOptions w;
-  w.force = a.force;
-  w.inputs = {first};
-  if (second) w.inputs.push_back(*second);
-  for (int f = f0; f <= f1; f += step, ++index) {
-    scene.figures.clear();
-    scene.trails.clear();
-    scene.markers.clear();
-    render::addClipFrame(scene, skeleton, motion, f, options);
-    scene.camera = baseCamera;
-    if (a.follow) {
-      const glm::vec3 d = render::rootPosition(skeleton, motion, f) - root0;
-      scene.camera.target += glm::vec3(d.x, 0.0f, d.z);
-    }
-    if (auto s = out.render(scene); !s) return failRender(kExitInternal, s.error().what());
-    const std::filesystem::path path = numberedPath(a.output, index, many);
-    if (auto s = render::writePng(path, out.image(), w); !s) return failRender(kExitWriteFailed, s.error().what());
-    if (many && (index == 1 || f + step > f1)) std::printf("frame %d -> %s\n", f, path.string().c_str());
-    if (!many) std::printf("wrote %s (frame %d, %dx%d)\n", path.string().c_str(), f, width, height);
-  }
-  if (many) std::printf("wrote %d images\n", index - 1);
-  return kExitOk;
+  if (!a.weights.empty() || a.withOriginals)
+    return failRender(kExitUsage, "--weights and --with-originals need a model (.mmm or .toml)");
+  return runClipRender(a, width, height, cam);
 }
 
 }  // namespace

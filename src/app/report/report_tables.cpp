@@ -70,8 +70,8 @@ const ErrorRow* rowWithRank(const std::vector<const ErrorRow*>& rows, size_t ind
 
 std::string e2(const ErrorRow* r) { return r ? fixedNumber(r->errors.meanDegrees, 2) : "-"; }
 
-Result<SectionOutput> runTables(ReportContext& ctx) {
-  SectionOutput out;
+// Every set's error table computed and written (Markdown, CSV, Figures 3-6), with the command that makes them.
+Result<std::vector<SetTable>> tablesOfEverySet(ReportContext& ctx, SectionOutput& out) {
   std::vector<SetTable> tables;
   for (const std::string& manifest : reportDataSets(ctx.quick())) {
     auto model = ctx.model(manifest);
@@ -90,8 +90,10 @@ Result<SectionOutput> runTables(ReportContext& ctx) {
     out.data.push_back(clipsNote(manifest, **model));
     tables.push_back({manifest, std::move(t.value())});
   }
-  const ErrorTable& main = tables.front().table;
-  std::ostringstream md;
+  return tables;
+}
+
+void tablesFileIndex(std::ostringstream& md, const ReportContext& ctx, const std::vector<SetTable>& tables) {
   md << "Full tables of every set (every row, Markdown and CSV) and Figures 3-6 of each:\n\n"
         "| set | tables | Fig. 3 data mode | Fig. 4 frame, DOF | Fig. 5 natural modes | Fig. 6 PCA |\n"
         "|---|---|---|---|---|---|\n";
@@ -101,11 +103,17 @@ Result<SectionOutput> runTables(ReportContext& ctx) {
     for (const std::string& p : errorPlotNames(st.table)) md << " | [png](" << ctx.link(p) << ")";
     md << " |\n";
   }
+}
+
+void tablesMainSet(std::ostringstream& md, const ReportContext& ctx, const ErrorTable& main) {
   md << "\n### `" << main.dataSet << "` (the paper's Table 2, Figures 3-6)\n\n" << errorTableMarkdown(main) << "\n";
   const std::vector<std::string> plots = errorPlotNames(main);
   const char* alts[] = {"data mode", "frame and DOF modes", "natural modes", "model against PCA"};
   for (size_t i = 0; i < plots.size(); ++i) md << ctx.image(plots[i], alts[i]) << "\n";
+}
 
+// PCA with k components against the DOF mode truncated to k and the best model at PCA's stored size.
+void tablesModelVsPca(std::ostringstream& md, const std::vector<SetTable>& tables) {
   md << "\n### The multi-linear model against PCA, every set\n\nE in degrees; the model column at PCA's size is the "
         "best frame x DOF truncation storing no more numbers (core + all factors) than PCA with k components "
         "(axes, scores and mean).\n\n| set | k | PCA E | PCA stored | DOF mode = k, E | model at PCA's size, E | "
@@ -123,7 +131,10 @@ Result<SectionOutput> runTables(ReportContext& ctx) {
          << (b ? std::to_string(b->storedNumbers) : "-") << " |\n";
     }
   }
-  // The reading, with the numbers of the main set.
+}
+
+// The paper's claim that few multi-linear components beat PCA, read on the main set.
+void tablesPcaReading(std::ostringstream& md, const ErrorTable& main) {
   const ErrorRow* p5 = rowWithRank(main.section("pca"), 0, 5);
   const ErrorRow* d5 = rowWithRank(main.section("dof", "frame-dof"), 1, 5);
   const ErrorRow* b5 = p5 ? bestAtSize(main, p5->storedNumbers) : nullptr;
@@ -142,6 +153,10 @@ Result<SectionOutput> runTables(ReportContext& ctx) {
         "score for every frame of every clip) it reaches " << e2(b5) << " instead of " << e2(p5)
      << " degrees on `" << main.dataSet << "`, because its frame mode "
         "compresses time and its natural modes share structure across clips. In this sense the claim holds.\n";
+}
+
+// The cost of truncating one component of each natural mode.
+void tablesNaturalModes(std::ostringstream& md, const ErrorTable& main) {
   md << "\n**Natural modes** (`" << main.dataSet << "`): truncating one component costs";
   bool first = true;
   for (const ErrorRow& r : main.rows) {
@@ -154,6 +169,10 @@ Result<SectionOutput> runTables(ReportContext& ctx) {
   md << ". The paper found the repetition mode cheapest to truncate; on HDM05 the takes of one actor differ "
         "(heights, steps, speeds) about as much as the actors do, and the style mode (two different actions) is "
         "the most expensive, as in the paper.\n";
+}
+
+// The main set's data mode beside the paper's Table 2.
+void tablesAgainstPaper(std::ostringstream& md, const ErrorTable& main) {
   const auto data = main.section("data", "data");
   if (!data.empty())
     md << "\n**Against the paper's numbers** (Table 2, grabbing: 58 of 4340 data-mode components lossless, 1 "
@@ -161,6 +180,20 @@ Result<SectionOutput> runTables(ReportContext& ctx) {
        << ") is lossless, as it must be, and 1 component gives " << e2(data.back()) << " degrees. Our style mode "
           "mixes a high grab and a deposit on the floor (HDM05 as we have it has no low or middle grab), which is "
           "harder to compress than the paper's three grab heights.\n";
+}
+
+Result<SectionOutput> runTables(ReportContext& ctx) {
+  SectionOutput out;
+  auto tables = tablesOfEverySet(ctx, out);
+  if (!tables) return tables.error();
+  const ErrorTable& main = tables->front().table;
+  std::ostringstream md;
+  tablesFileIndex(md, ctx, *tables);
+  tablesMainSet(md, ctx, main);
+  tablesModelVsPca(md, *tables);
+  tablesPcaReading(md, main);
+  tablesNaturalModes(md, main);
+  tablesAgainstPaper(md, main);
   out.markdown = md.str();
   return out;
 }

@@ -138,11 +138,8 @@ Status asciiOutsideStrings(std::string_view t, const std::string& file) {
   return okStatus();
 }
 
-}  // namespace
-
-Result<Manifest> parseManifest(std::string_view text, const std::string& fileName, const std::filesystem::path& dataRoot) {
-  Reader r{fileName};
-  if (Status st = asciiOutsideStrings(text, fileName); !st) return st.error();
+// The document, or the parser's first syntax error by line and column.
+Result<toml::table> parseTomlText(std::string_view text, const std::string& fileName) {
   toml::table doc;
   try {
     doc = toml::parse(text, fileName);
@@ -150,16 +147,19 @@ Result<Manifest> parseManifest(std::string_view text, const std::string& fileNam
     return makeError(fileName, static_cast<int>(e.source().begin.line), static_cast<int>(e.source().begin.column),
                      std::string("TOML syntax: ") + std::string(e.description()));
   }
-  Manifest m;
-  m.file = fileName;
-  m.dataRoot = dataRoot;
-  std::string root;
+  return doc;
+}
+
 #define MM_TRY(expr) if (Status s_ = (expr); !s_) return s_.error()
+
+// The top-level keys: name, description, data root, representation, arrangement and rates.
+Status parseManifestHeader(const Reader& r, const toml::table& doc, Manifest& m) {
+  std::string root;
   MM_TRY(r.get(doc, "name", m.name, "a string"));
   MM_TRY(r.get(doc, "description", m.description, "a string"));
   MM_TRY(r.get(doc, "data_root", root, "a string"));
   if (!root.empty()) m.dataRoot = std::filesystem::path(root).is_absolute() ? std::filesystem::path(root)
-                                  : std::filesystem::path(fileName).parent_path() / root;
+                                  : std::filesystem::path(r.file).parent_path() / root;
   int rep = 0, arr = 1;
   MM_TRY(parseEnum(r, doc, "representation", {"euler", "quaternion"}, rep));
   MM_TRY(parseEnum(r, doc, "arrangement", {"data", "frame-dof"}, arr));
@@ -168,7 +168,11 @@ Result<Manifest> parseManifest(std::string_view text, const std::string& fileNam
   MM_TRY(r.get(doc, "fps", m.fps, "a number"));
   MM_TRY(r.get(doc, "source_fps", m.sourceFps, "a number"));
   MM_TRY(r.get(doc, "body_mass", m.bodyMass, "a number (kg)"));
+  return okStatus();
+}
 
+// The [[mode]] tables, and a bound on the cells they span.
+Status parseManifestModes(const Reader& r, const toml::table& doc, Manifest& m) {
   const toml::node* modes = doc.get("mode");
   if (!modes || !modes->is_array_of_tables())
     return r.top("expected [[mode]] tables, one per natural mode (name = \"actor\", labels = [...])");
@@ -182,12 +186,18 @@ Result<Manifest> parseManifest(std::string_view text, const std::string& fileNam
     auto ls = r.strings(*labels, "labels");
     if (!ls) return ls.error();
     nm.labels = std::move(*ls);
-    if (nm.labels.size() > kMaxManifestCells) return r.at(*labels, "labels: too many (limit " + std::to_string(kMaxManifestCells) + ")");
+    if (nm.labels.size() > kMaxManifestCells)
+      return r.at(*labels, "labels: too many (limit " + std::to_string(kMaxManifestCells) + ")");
     m.modes.push_back(std::move(nm));
   }
   if (m.cellCount() > kMaxManifestCells)
-    return r.top("the modes span " + std::to_string(m.cellCount()) + " cells; the limit is " + std::to_string(kMaxManifestCells));
+    return r.top("the modes span " + std::to_string(m.cellCount()) + " cells; the limit is " +
+                 std::to_string(kMaxManifestCells));
+  return okStatus();
+}
 
+// The optional [alignment] and [preprocess] tables.
+Status parseManifestSettings(const Reader& r, const toml::table& doc, Manifest& m) {
   if (const toml::table* a = doc["alignment"].as_table()) {
     int method = 0;
     MM_TRY(parseEnum(r, *a, "method", {"dtw", "linear", "none"}, method));
@@ -202,6 +212,11 @@ Result<Manifest> parseManifest(std::string_view text, const std::string& fileNam
     MM_TRY(r.get(*p, "filter_width", m.preprocess.filterWidth, "an integer"));
     MM_TRY(r.get(*p, "normalize", m.preprocess.normalize, "true or false"));
   }
+  return okStatus();
+}
+
+// The reference cell: its labels, or the first label of every mode.
+Status parseManifestReference(const Reader& r, const toml::table& doc, Manifest& m) {
   if (const toml::node* ref = doc.get("reference")) {
     auto at = r.labels(*ref, m, "reference");
     if (!at) return at.error();
@@ -209,22 +224,32 @@ Result<Manifest> parseManifest(std::string_view text, const std::string& fileNam
   } else {
     m.reference.assign(m.modes.size(), 0);
   }
-  if (const toml::node* cn = doc.get("completion")) {
-    const toml::table* c = cn->as_table();
-    if (!c) return r.at(*cn, "completion: expected a table ([completion] ranks = [...], tolerance, max_iterations)");
-    if (const toml::node* rn = c->get("ranks")) {
-      const toml::array* a = rn->as_array();
-      if (!a) return r.at(*rn, "completion.ranks: expected an array of integers");
-      for (const toml::node& e : *a) {
-        if (!e.is_integer() || e.as_integer()->get() < 1 || e.as_integer()->get() > 1000000)
-          return r.at(e, "completion.ranks: expected integers of at least 1");
-        m.completion.ranks.push_back(static_cast<int>(e.as_integer()->get()));
-      }
+  return okStatus();
+}
+
+// The optional [completion] table of sparse data sets.
+Status parseManifestCompletion(const Reader& r, const toml::table& doc, Manifest& m) {
+  const toml::node* cn = doc.get("completion");
+  if (!cn) return okStatus();
+  const toml::table* c = cn->as_table();
+  if (!c) return r.at(*cn, "completion: expected a table ([completion] ranks = [...], tolerance, max_iterations)");
+  if (const toml::node* rn = c->get("ranks")) {
+    const toml::array* a = rn->as_array();
+    if (!a) return r.at(*rn, "completion.ranks: expected an array of integers");
+    for (const toml::node& e : *a) {
+      if (!e.is_integer() || e.as_integer()->get() < 1 || e.as_integer()->get() > 1000000)
+        return r.at(e, "completion.ranks: expected integers of at least 1");
+      m.completion.ranks.push_back(static_cast<int>(e.as_integer()->get()));
     }
-    MM_TRY(r.get(*c, "tolerance", m.completion.tolerance, "a number"));
-    MM_TRY(r.get(*c, "max_iterations", m.completion.maxIterations, "an integer"));
-    MM_TRY(r.get(*c, "center", m.completion.center, "true or false"));
   }
+  MM_TRY(r.get(*c, "tolerance", m.completion.tolerance, "a number"));
+  MM_TRY(r.get(*c, "max_iterations", m.completion.maxIterations, "an integer"));
+  MM_TRY(r.get(*c, "center", m.completion.center, "true or false"));
+  return okStatus();
+}
+
+// The [[cell]] tables: labels, motion and skeleton paths, or missing = true.
+Status parseManifestCells(const Reader& r, const toml::table& doc, Manifest& m) {
   const toml::node* cells = doc.get("cell");
   if (!cells || !cells->is_array_of_tables()) return r.top("expected [[cell]] tables (at = [...], motion = \"...\")");
   for (const toml::node& cn : *cells->as_array()) {
@@ -248,7 +273,25 @@ Result<Manifest> parseManifest(std::string_view text, const std::string& fileNam
     c.skeleton = skeleton;
     m.cells.push_back(std::move(c));
   }
+  return okStatus();
+}
+
 #undef MM_TRY
+
+}  // namespace
+
+Result<Manifest> parseManifest(std::string_view text, const std::string& fileName,
+                               const std::filesystem::path& dataRoot) {
+  Reader r{fileName};
+  if (Status st = asciiOutsideStrings(text, fileName); !st) return st.error();
+  auto doc = parseTomlText(text, fileName);
+  if (!doc) return doc.error();
+  Manifest m;
+  m.file = fileName;
+  m.dataRoot = dataRoot;
+  for (auto step : {parseManifestHeader, parseManifestModes, parseManifestSettings, parseManifestReference,
+                    parseManifestCompletion, parseManifestCells})
+    if (Status s = step(r, *doc, m); !s) return s.error();
   if (Status s = m.validate(); !s) return s.error();
   return m;
 }

@@ -129,73 +129,114 @@ std::string asfName(std::string name, const Skeleton& taken) {
   return out;
 }
 
-}  // namespace
-
-Result<Clip> bvhToAsf(const Skeleton& bvh, const Motion& motion) {
+Status checkBvhForAsf(const Skeleton& bvh, const Motion& motion) {
   if (auto s = checkInput(bvh, motion); !s) return s.error();
   if (bvh.convention != EulerConvention::kFirstOutermost)
     return makeError("bvhToAsf expects a BVH skeleton (first listed rotation outermost)");
   for (const Joint& j : bvh.joints)
     if (hasLength(j)) return makeError("joint '" + j.name + "' has a length channel, which BVH skeletons do not have");
-  constexpr double kSamePoint = 1e-9;  // metres
-  const int n = bvh.jointCount();
-  Clip out;
-  Skeleton& a = out.skeleton;
-  a.name = bvh.name;
-  a.convention = EulerConvention::kFirstInnermost;
-  a.lengthToMetres = bvh.lengthToMetres;
-  a.sourceAnglesInDegrees = true;
-  std::vector<int> newIndex(static_cast<size_t>(n), -1);
-  std::vector<int> source;  // per new joint: its BVH joint, or -1 for an inserted link bone
-  // The root sits at the origin and moves by TX TY TZ (its OFFSET folded into them); its children start at one
-  // point: 0 if one of them is there, else the first child's offset.
+  return Ok{};
+}
+
+constexpr double kAsfSamePoint = 1e-9;  // metres
+
+// The root sits at the origin and moves by TX TY TZ (its OFFSET folded into them); its children start at one
+// point: 0 if one of them is there, else the first child's offset.
+Eigen::Vector3d asfRootPoint(const Skeleton& bvh) {
   const std::vector<int> rootKids = bvh.children(0);
   Eigen::Vector3d rootPoint = Eigen::Vector3d::Zero();
   if (!rootKids.empty()) rootPoint = bvh.joints[static_cast<size_t>(rootKids[0])].offset;
   for (int k : rootKids)
-    if (bvh.joints[static_cast<size_t>(k)].offset.norm() <= kSamePoint) rootPoint.setZero();
-  for (int i = 0; i < n; ++i) {
+    if (bvh.joints[static_cast<size_t>(k)].offset.norm() <= kAsfSamePoint) rootPoint.setZero();
+  return rootPoint;
+}
+
+// The ASF channels of BVH joint i: the root's six; else its translations, then three rotations (or its one or
+// two in reverse order: the same matrix under the ASF convention).
+std::vector<Channel> asfChannelsOf(const Joint& src, int i) {
+  if (i == 0) return {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRx, Channel::kRy, Channel::kRz};
+  std::vector<Channel> channels;
+  std::vector<Channel> rot;
+  for (Channel c : src.channels)
+    if (isRotation(c)) rot.push_back(c);
+  const bool fixedRotation = !src.axis.isIdentity(0.0) || !src.rest.isIdentity(0.0);
+  if (hasTranslation(src)) channels = {Channel::kTx, Channel::kTy, Channel::kTz};
+  if (rot.size() == 3 || fixedRotation) {
+    for (Channel c : {Channel::kRx, Channel::kRy, Channel::kRz}) channels.push_back(c);
+  } else {
+    channels.insert(channels.end(), rot.rbegin(), rot.rend());  // same matrix under the ASF convention
+  }
+  return channels;
+}
+
+// The ASF skeleton of a BVH one, joint by joint in BVH order.
+struct AsfSkeletonBuilder {
+  AsfSkeletonBuilder(const Skeleton& b, Skeleton& out)
+      : bvh(b), a(out), rootPoint(asfRootPoint(b)), newIndex(static_cast<size_t>(b.jointCount()), -1) {}
+
+  const Skeleton& bvh;
+  Skeleton& a;
+  const Eigen::Vector3d rootPoint;
+  std::vector<int> newIndex;  // per BVH joint: its ASF joint
+  std::vector<int> source;    // per new joint: its BVH joint, or -1 for an inserted link bone
+
+  void add(int i) {
     const Joint& src = bvh.joints[static_cast<size_t>(i)];
     Joint j;
     j.name = asfName(src.name, a);
     j.tip = i == 0 ? Eigen::Vector3d::Zero() : src.tip;  // an ASF root has no segment
-    std::vector<Channel> rot;
-    for (Channel c : src.channels)
-      if (isRotation(c)) rot.push_back(c);
-    const bool fixedRotation = !src.axis.isIdentity(0.0) || !src.rest.isIdentity(0.0);
-    if (i == 0) {
-      j.channels = {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRx, Channel::kRy, Channel::kRz};
-    } else {
-      if (hasTranslation(src)) j.channels = {Channel::kTx, Channel::kTy, Channel::kTz};
-      if (rot.size() == 3 || fixedRotation) {
-        for (Channel c : {Channel::kRx, Channel::kRy, Channel::kRz}) j.channels.push_back(c);
-      } else {
-        j.channels.insert(j.channels.end(), rot.rbegin(), rot.rend());  // same matrix under the ASF convention
-      }
-      // ASF bones chain tip to origin: a joint elsewhere hangs from a dof-less link bone that reaches it.
-      int parent = newIndex[static_cast<size_t>(src.parent)];
-      const Eigen::Vector3d start = src.parent == 0 ? rootPoint : bvh.joints[static_cast<size_t>(src.parent)].tip;
-      j.offset = src.offset;
-      if ((src.offset - start).norm() > kSamePoint) {
-        Joint link;
-        link.name = asfName(j.name + "_link", a);
-        link.parent = parent;
-        link.offset = start;
-        link.tip = src.offset - start;
-        a.joints.push_back(std::move(link));
-        source.push_back(-1);
-        parent = a.jointCount() - 1;
-        j.offset = src.offset - start;
-      }
-      j.parent = parent;
-    }
+    j.channels = asfChannelsOf(src, i);
+    if (i != 0) hang(src, j);
     newIndex[static_cast<size_t>(i)] = a.jointCount();
     a.joints.push_back(std::move(j));
     source.push_back(i);
   }
-  a.assignDofIndices();
 
-  Motion& m = out.motion;
+  // ASF bones chain tip to origin: a joint elsewhere hangs from a dof-less link bone that reaches it.
+  void hang(const Joint& src, Joint& j) {
+    int parent = newIndex[static_cast<size_t>(src.parent)];
+    const Eigen::Vector3d start = src.parent == 0 ? rootPoint : bvh.joints[static_cast<size_t>(src.parent)].tip;
+    j.offset = src.offset;
+    if ((src.offset - start).norm() > kAsfSamePoint) {
+      Joint link;
+      link.name = asfName(j.name + "_link", a);
+      link.parent = parent;
+      link.offset = start;
+      link.tip = src.offset - start;
+      a.joints.push_back(std::move(link));
+      source.push_back(-1);
+      parent = a.jointCount() - 1;
+      j.offset = src.offset - start;
+    }
+    j.parent = parent;
+  }
+};
+
+// One ASF joint's values of a frame from its BVH joint's: translations in the ASF axes (the root's OFFSET folded
+// in), three rotations as Euler angles of the same matrix, one or two copied to their axis' slots.
+void putAsfJointValues(const Skeleton& bvh, int si, const Joint& j, const double* in, const double* prev,
+                       double* row) {
+  const Joint& src = bvh.joints[static_cast<size_t>(si)];
+  if (hasTranslation(j)) {
+    Eigen::Vector3d t = src.axis * channelTranslation(bvh, si, in);
+    if (si == 0) t += src.offset;
+    for (int k = 0; k < 3; ++k) row[j.firstDof + k] = t[k];
+  }
+  const int nrot = static_cast<int>(std::count_if(j.channels.begin(), j.channels.end(), isRotation));
+  if (nrot == 3) {
+    putEuler(localRotation(bvh, si, in), kZyx, j, prev, row);  // M = Rz * Ry * Rx: dof rx ry rz
+  } else {
+    for (size_t k = 0; k < j.channels.size(); ++k) {  // copy each rotation value to its axis' slot
+      if (!isRotation(j.channels[k])) continue;
+      for (size_t q = 0; q < src.channels.size(); ++q)
+        if (src.channels[q] == j.channels[k])
+          row[j.firstDof + static_cast<int>(k)] = in[src.firstDof + static_cast<int>(q)];
+    }
+  }
+}
+
+Motion asfMotionOf(const Skeleton& bvh, const Motion& motion, const Skeleton& a, const std::vector<int>& source) {
+  Motion m;
   m.fps = motion.fps;
   m.name = motion.name;
   m.values = RowMatrix::Zero(motion.frameCount(), a.dofCount());
@@ -205,27 +246,26 @@ Result<Clip> bvhToAsf(const Skeleton& bvh, const Motion& motion) {
     const double* prev = f > 0 ? m.values.row(f - 1).data() : nullptr;
     for (int ai = 0; ai < a.jointCount(); ++ai) {
       const int si = source[static_cast<size_t>(ai)];
-      if (si < 0) continue;
-      const Joint& src = bvh.joints[static_cast<size_t>(si)];
-      const Joint& j = a.joints[static_cast<size_t>(ai)];
-      if (hasTranslation(j)) {
-        Eigen::Vector3d t = src.axis * channelTranslation(bvh, si, in);
-        if (si == 0) t += src.offset;
-        for (int k = 0; k < 3; ++k) row[j.firstDof + k] = t[k];
-      }
-      const int nrot = static_cast<int>(std::count_if(j.channels.begin(), j.channels.end(), isRotation));
-      if (nrot == 3) {
-        putEuler(localRotation(bvh, si, in), kZyx, j, prev, row);  // M = Rz * Ry * Rx: dof rx ry rz
-      } else {
-        for (size_t k = 0; k < j.channels.size(); ++k) {  // copy each rotation value to its axis' slot
-          if (!isRotation(j.channels[k])) continue;
-          for (size_t q = 0; q < src.channels.size(); ++q)
-            if (src.channels[q] == j.channels[k])
-              row[j.firstDof + static_cast<int>(k)] = in[src.firstDof + static_cast<int>(q)];
-        }
-      }
+      if (si >= 0) putAsfJointValues(bvh, si, a.joints[static_cast<size_t>(ai)], in, prev, row);
     }
   }
+  return m;
+}
+
+}  // namespace
+
+Result<Clip> bvhToAsf(const Skeleton& bvh, const Motion& motion) {
+  if (auto s = checkBvhForAsf(bvh, motion); !s) return s.error();
+  Clip out;
+  Skeleton& a = out.skeleton;
+  a.name = bvh.name;
+  a.convention = EulerConvention::kFirstInnermost;
+  a.lengthToMetres = bvh.lengthToMetres;
+  a.sourceAnglesInDegrees = true;
+  AsfSkeletonBuilder builder(bvh, a);
+  for (int i = 0; i < bvh.jointCount(); ++i) builder.add(i);
+  a.assignDofIndices();
+  out.motion = asfMotionOf(bvh, motion, a, builder.source);
   return out;
 }
 

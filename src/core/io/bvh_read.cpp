@@ -106,6 +106,19 @@ bool parseNumber(std::string_view t, double& out) {
   return ec == std::errc() && p == t.data() + t.size() && std::isfinite(out);
 }
 
+// The HIERARCHY's joints and End Sites still open (innermost last), and each joint's End Site.
+struct BvhOpenJoints {
+  struct Open {
+    int joint;     // index of the joint, or of the End Site's joint
+    bool endSite;
+    int line;      // where it opened
+    bool hasOffset = false;
+  };
+  std::vector<Open> stack;
+  std::vector<Eigen::Vector3d> endSite;  // per joint; NaN-free zero when none
+  std::vector<bool> hasEndSite;
+};
+
 struct Parser {
   Scanner sc;
   const BvhReadOptions& opt;
@@ -134,6 +147,11 @@ struct Parser {
   }
   Status channels(Joint& j);
   Status hierarchy();
+  Status openJoint(BvhOpenJoints& h, int parent);
+  Status hierarchyEntry(BvhOpenJoints& h);
+  Status offset(BvhOpenJoints& h, const std::string& where);
+  Status openEndSite(BvhOpenJoints& h, const std::string& where);
+  void setTips(const BvhOpenJoints& h);
   Status motion();
 };
 
@@ -166,83 +184,106 @@ Status Parser::channels(Joint& j) {
 Status Parser::hierarchy() {
   if (auto s = expect("HIERARCHY", "'HIERARCHY' at the start of a BVH file"); !s) return s;
   if (auto s = expect("ROOT", "'ROOT' after HIERARCHY"); !s) return s;
+  BvhOpenJoints h;
+  if (auto s = openJoint(h, -1); !s) return s;
+  while (!h.stack.empty())
+    if (auto s = hierarchyEntry(h); !s) return s;
+  setTips(h);
   Skeleton& sk = clip.skeleton;
-  struct Open {
-    int joint;     // index of the joint, or of the End Site's joint
-    bool endSite;
-    int line;      // where it opened
-    bool hasOffset = false;
-  };
-  std::vector<Open> stack;
-  std::vector<Eigen::Vector3d> endSite;  // per joint; NaN-free zero when none
-  std::vector<bool> hasEndSite;
-  auto open = [&](int parent) -> Status {
-    const int line = sc.line();
-    auto name = jointName();
-    if (!name) return name.error();
-    if (sk.findJoint(*name) >= 0) return sc.error("duplicate joint name '" + *name + "'");
-    if (sk.jointCount() >= kMaxJoints) return sc.error("more than " + std::to_string(kMaxJoints) + " joints");
-    if (auto s = expect("{", "'{' after the joint name"); !s) return s;
-    Joint j;
-    j.name = std::move(*name);
-    j.parent = parent;
-    sk.joints.push_back(std::move(j));
-    endSite.emplace_back(Eigen::Vector3d::Zero());
-    hasEndSite.push_back(false);
-    stack.push_back({sk.jointCount() - 1, false, line});
-    return Ok{};
-  };
-  if (auto s = open(-1); !s) return s;
-  while (!stack.empty()) {
-    Open& top = stack.back();
-    const std::string_view t = sc.next();
-    const std::string where = top.endSite ? "End Site of '" + sk.joints[top.joint].name + "'"
-                                          : "joint '" + sk.joints[top.joint].name + "'";
-    if (t.empty())
-      return sc.errorHere("file ends inside " + where + " opened on line " + std::to_string(top.line) +
-                          ": expected '}'");
-    if (iequals(t, "MOTION") || iequals(t, "ROOT"))
-      return sc.error("found " + quote(t) + " while " + where + " (opened on line " + std::to_string(top.line) +
-                      ") is still open: expected '}'");
-    if (iequals(t, "OFFSET")) {
-      if (top.hasOffset) return sc.error("second OFFSET in " + where);
-      Eigen::Vector3d v;
-      for (int k = 0; k < 3; ++k) {
-        auto x = number("an OFFSET coordinate");
-        if (!x) return x.error();
-        v[k] = *x * opt.lengthToMetres;
-      }
-      top.hasOffset = true;
-      if (top.endSite) {
-        endSite[top.joint] = v;
-      } else {
-        sk.joints[top.joint].offset = v;
-      }
-    } else if (iequals(t, "CHANNELS") && !top.endSite) {
-      if (auto s = channels(sk.joints[top.joint]); !s) return s;
-    } else if (iequals(t, "JOINT") && !top.endSite) {
-      if (!top.hasOffset) return sc.error("expected OFFSET in " + where + " before its first JOINT");
-      if (auto s = open(top.joint); !s) return s;
-    } else if (iequals(t, "End") && !top.endSite) {
-      const int line = sc.line();
-      if (auto s = expect("Site", "'Site' after 'End'"); !s) return s;
-      if (auto s = expect("{", "'{' after 'End Site'"); !s) return s;
-      if (hasEndSite[top.joint]) return sc.error("second End Site in " + where);
-      hasEndSite[top.joint] = true;
-      stack.push_back({top.joint, true, line});
-    } else if (t == "}") {
-      if (!top.hasOffset) return sc.error("expected OFFSET in " + where + " before its '}'");
-      stack.pop_back();
-    } else {
-      return sc.error(std::string("expected ") + (top.endSite ? "OFFSET or '}'" : "OFFSET, CHANNELS, JOINT, End Site or '}'") +
-                      " in " + where + ", found " + quote(t));
-    }
+  sk.convention = EulerConvention::kFirstOutermost;
+  sk.lengthToMetres = opt.lengthToMetres;
+  sk.sourceAnglesInDegrees = true;
+  sk.assignDofIndices();
+  return Ok{};
+}
+
+// A joint's name and '{' (ROOT or JOINT already read).
+Status Parser::openJoint(BvhOpenJoints& h, int parent) {
+  Skeleton& sk = clip.skeleton;
+  const int line = sc.line();
+  auto name = jointName();
+  if (!name) return name.error();
+  if (sk.findJoint(*name) >= 0) return sc.error("duplicate joint name '" + *name + "'");
+  if (sk.jointCount() >= kMaxJoints) return sc.error("more than " + std::to_string(kMaxJoints) + " joints");
+  if (auto s = expect("{", "'{' after the joint name"); !s) return s;
+  Joint j;
+  j.name = std::move(*name);
+  j.parent = parent;
+  sk.joints.push_back(std::move(j));
+  h.endSite.emplace_back(Eigen::Vector3d::Zero());
+  h.hasEndSite.push_back(false);
+  h.stack.push_back({sk.jointCount() - 1, false, line});
+  return Ok{};
+}
+
+// The next entry of the innermost open joint or End Site: OFFSET, CHANNELS, JOINT, End Site or its '}'.
+Status Parser::hierarchyEntry(BvhOpenJoints& h) {
+  Skeleton& sk = clip.skeleton;
+  BvhOpenJoints::Open& top = h.stack.back();
+  const std::string_view t = sc.next();
+  const std::string where = top.endSite ? "End Site of '" + sk.joints[top.joint].name + "'"
+                                        : "joint '" + sk.joints[top.joint].name + "'";
+  if (t.empty())
+    return sc.errorHere("file ends inside " + where + " opened on line " + std::to_string(top.line) +
+                        ": expected '}'");
+  if (iequals(t, "MOTION") || iequals(t, "ROOT"))
+    return sc.error("found " + quote(t) + " while " + where + " (opened on line " + std::to_string(top.line) +
+                    ") is still open: expected '}'");
+  if (iequals(t, "OFFSET")) return offset(h, where);
+  if (iequals(t, "CHANNELS") && !top.endSite) return channels(sk.joints[top.joint]);
+  if (iequals(t, "JOINT") && !top.endSite) {
+    if (!top.hasOffset) return sc.error("expected OFFSET in " + where + " before its first JOINT");
+    return openJoint(h, top.joint);
   }
-  // Tips: the End Site, else the common offset of the children.
+  if (iequals(t, "End") && !top.endSite) return openEndSite(h, where);
+  if (t == "}") {
+    if (!top.hasOffset) return sc.error("expected OFFSET in " + where + " before its '}'");
+    h.stack.pop_back();
+    return Ok{};
+  }
+  return sc.error(std::string("expected ") +
+                  (top.endSite ? "OFFSET or '}'" : "OFFSET, CHANNELS, JOINT, End Site or '}'") + " in " + where +
+                  ", found " + quote(t));
+}
+
+// The three coordinates after OFFSET, of the innermost joint or End Site.
+Status Parser::offset(BvhOpenJoints& h, const std::string& where) {
+  BvhOpenJoints::Open& top = h.stack.back();
+  if (top.hasOffset) return sc.error("second OFFSET in " + where);
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) {
+    auto x = number("an OFFSET coordinate");
+    if (!x) return x.error();
+    v[k] = *x * opt.lengthToMetres;
+  }
+  top.hasOffset = true;
+  if (top.endSite) {
+    h.endSite[top.joint] = v;
+  } else {
+    clip.skeleton.joints[top.joint].offset = v;
+  }
+  return Ok{};
+}
+
+// 'Site' and '{' after End, at most once per joint.
+Status Parser::openEndSite(BvhOpenJoints& h, const std::string& where) {
+  const int joint = h.stack.back().joint;
+  const int line = sc.line();
+  if (auto s = expect("Site", "'Site' after 'End'"); !s) return s;
+  if (auto s = expect("{", "'{' after 'End Site'"); !s) return s;
+  if (h.hasEndSite[joint]) return sc.error("second End Site in " + where);
+  h.hasEndSite[joint] = true;
+  h.stack.push_back({joint, true, line});
+  return Ok{};
+}
+
+// Tips: the End Site, else the common offset of the children.
+void Parser::setTips(const BvhOpenJoints& h) {
+  Skeleton& sk = clip.skeleton;
   for (int j = 0; j < sk.jointCount(); ++j) {
     Joint& joint = sk.joints[static_cast<size_t>(j)];
-    if (hasEndSite[static_cast<size_t>(j)]) {
-      joint.tip = endSite[static_cast<size_t>(j)];
+    if (h.hasEndSite[static_cast<size_t>(j)]) {
+      joint.tip = h.endSite[static_cast<size_t>(j)];
       continue;
     }
     const std::vector<int> kids = sk.children(j);
@@ -251,11 +292,6 @@ Status Parser::hierarchy() {
     for (int k : kids)
       if ((sk.joints[static_cast<size_t>(k)].offset - joint.tip).norm() > 1e-12) joint.tip.setZero();
   }
-  sk.convention = EulerConvention::kFirstOutermost;
-  sk.lengthToMetres = opt.lengthToMetres;
-  sk.sourceAnglesInDegrees = true;
-  sk.assignDofIndices();
-  return Ok{};
 }
 
 Status Parser::motion() {

@@ -61,19 +61,26 @@ Status checkWritable(const Skeleton& sk, const Motion& m) {
   return Ok{};
 }
 
-}  // namespace
-
-Result<std::string> writeBvh(const Skeleton& sk, const Motion& m, const BvhWriteOptions& opt) {
-  if (auto s = checkWritable(sk, m); !s) return s.error();
+// Each joint's children, in index order.
+std::vector<std::vector<int>> bvhChildren(const Skeleton& sk) {
   const int n = sk.jointCount();
   std::vector<std::vector<int>> kids(static_cast<size_t>(n));
   for (int j = 1; j < n; ++j) kids[static_cast<size_t>(sk.joints[static_cast<size_t>(j)].parent)].push_back(j);
+  return kids;
+}
 
-  std::string out = "HIERARCHY\n";
+// The HIERARCHY section, appended to `out` joint by joint, depth-first with an explicit stack.
+struct BvhHierarchyWriter {
+  BvhHierarchyWriter(const Skeleton& s, const BvhWriteOptions& o, std::string& text) : sk(s), opt(o), out(text) {}
+
+  const Skeleton& sk;
+  const BvhWriteOptions& opt;
+  std::string& out;
   std::vector<int> order;  // depth-first pre-order: the order of the values in each frame
-  auto indent = [&](int depth) { out.append(static_cast<size_t>(depth) * 2, ' '); };
-  bool overflow = false;  // a length that becomes infinite in the output unit
-  auto vec = [&](const Eigen::Vector3d& v) {
+  bool overflow = false;   // a length that becomes infinite in the output unit
+
+  void indent(int depth) { out.append(static_cast<size_t>(depth) * 2, ' '); }
+  void vec(const Eigen::Vector3d& v) {
     for (int k = 0; k < 3; ++k) {
       out += ' ';
       const double x = v[k] * opt.metresToUnit;
@@ -81,66 +88,81 @@ Result<std::string> writeBvh(const Skeleton& sk, const Motion& m, const BvhWrite
       appendNumber(out, x, opt.decimals);
     }
     out += '\n';
-  };
-  struct Item {
-    int joint;
-    int depth;
-    bool close;
-  };
-  std::vector<Item> stack{{0, 0, false}};
-  while (!stack.empty()) {
-    const Item it = stack.back();
-    stack.pop_back();
-    const Joint& j = sk.joints[static_cast<size_t>(it.joint)];
-    if (it.close) {
-      indent(it.depth);
-      out += "}\n";
-      continue;
-    }
-    order.push_back(it.joint);
-    indent(it.depth);
-    out += it.joint == 0 ? "ROOT " : "JOINT ";
+  }
+
+  // ROOT or JOINT, its name, '{', OFFSET and CHANNELS.
+  void openJoint(int joint, int depth) {
+    const Joint& j = sk.joints[static_cast<size_t>(joint)];
+    order.push_back(joint);
+    indent(depth);
+    out += joint == 0 ? "ROOT " : "JOINT ";
     out += j.name;
     out += '\n';
-    indent(it.depth);
+    indent(depth);
     out += "{\n";
     Eigen::Vector3d offset = j.offset;
     for (Channel c : j.channels)
       if (isTranslation(c)) offset[channelAxis(c)] = 0.0;  // the channel carries it (absolute positions)
-    indent(it.depth + 1);
+    indent(depth + 1);
     out += "OFFSET";
     vec(offset);
-    indent(it.depth + 1);
+    indent(depth + 1);
     out += "CHANNELS " + std::to_string(j.channels.size());
     for (Channel c : j.channels) {
       out += ' ';
       out += bvhChannelName(c);
     }
     out += '\n';
-    const std::vector<int>& ch = kids[static_cast<size_t>(it.joint)];
-    if (ch.empty()) {
-      indent(it.depth + 1);
-      out += "End Site\n";
-      indent(it.depth + 1);
-      out += "{\n";
-      indent(it.depth + 2);
-      out += "OFFSET";
-      vec(j.tip);
-      indent(it.depth + 1);
-      out += "}\n";
-    }
-    stack.push_back({it.joint, it.depth, true});
-    for (auto k = ch.rbegin(); k != ch.rend(); ++k) stack.push_back({*k, it.depth + 1, false});
   }
 
-  if (overflow) return makeError("an OFFSET or End Site is out of range in the BVH length unit");
-  out += "MOTION\nFrames: " + std::to_string(m.frameCount()) + "\nFrame Time: ";
-  {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, 1.0 / m.fps, std::chars_format::general, 10);
-    out.append(buf, r.ptr);
+  // A leaf's End Site at its tip.
+  void endSite(const Joint& j, int depth) {
+    indent(depth + 1);
+    out += "End Site\n";
+    indent(depth + 1);
+    out += "{\n";
+    indent(depth + 2);
+    out += "OFFSET";
+    vec(j.tip);
+    indent(depth + 1);
+    out += "}\n";
   }
+
+  void write(const std::vector<std::vector<int>>& kids) {
+    struct Item {
+      int joint;
+      int depth;
+      bool close;
+    };
+    std::vector<Item> stack{{0, 0, false}};
+    while (!stack.empty()) {
+      const Item it = stack.back();
+      stack.pop_back();
+      if (it.close) {
+        indent(it.depth);
+        out += "}\n";
+        continue;
+      }
+      openJoint(it.joint, it.depth);
+      const std::vector<int>& ch = kids[static_cast<size_t>(it.joint)];
+      if (ch.empty()) endSite(sk.joints[static_cast<size_t>(it.joint)], it.depth);
+      stack.push_back({it.joint, it.depth, true});
+      for (auto k = ch.rbegin(); k != ch.rend(); ++k) stack.push_back({*k, it.depth + 1, false});
+    }
+  }
+};
+
+void appendBvhMotionHeader(std::string& out, const Motion& m) {
+  out += "MOTION\nFrames: " + std::to_string(m.frameCount()) + "\nFrame Time: ";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, 1.0 / m.fps, std::chars_format::general, 10);
+  out.append(buf, r.ptr);
   out += '\n';
+}
+
+// One line per frame, the values in the hierarchy's `order`: degrees, and lengths in the output unit.
+Status appendBvhFrames(std::string& out, const Skeleton& sk, const Motion& m, const BvhWriteOptions& opt,
+                       const std::vector<int>& order) {
   constexpr double kDeg = 180.0 / std::numbers::pi;
   out.reserve(out.size() + static_cast<size_t>(m.frameCount()) * static_cast<size_t>(sk.dofCount()) *
                                static_cast<size_t>(opt.decimals + 6));
@@ -162,6 +184,19 @@ Result<std::string> writeBvh(const Skeleton& sk, const Motion& m, const BvhWrite
     }
     out += '\n';
   }
+  return Ok{};
+}
+
+}  // namespace
+
+Result<std::string> writeBvh(const Skeleton& sk, const Motion& m, const BvhWriteOptions& opt) {
+  if (auto s = checkWritable(sk, m); !s) return s.error();
+  std::string out = "HIERARCHY\n";
+  BvhHierarchyWriter hierarchy(sk, opt, out);
+  hierarchy.write(bvhChildren(sk));
+  if (hierarchy.overflow) return makeError("an OFFSET or End Site is out of range in the BVH length unit");
+  appendBvhMotionHeader(out, m);
+  if (auto s = appendBvhFrames(out, sk, m, opt, hierarchy.order); !s) return s.error();
   return out;
 }
 

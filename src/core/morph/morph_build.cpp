@@ -101,150 +101,193 @@ Result<Motion> alignToReference(const Manifest& m, const ManifestCell& c, const 
   return w;
 }
 
-}  // namespace
-
-Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& progress, const CancelToken* cancel,
-                                   int threads) {
-  if (Status s = manifest.validate(); !s) return s.error();
-  std::mutex reportMutex;
-  double reported = 0.0;
-  auto report = [&](double f, const std::string& what) {  // from any worker; one call at a time, never backwards
-    if (!progress) return;
-    std::lock_guard lock(reportMutex);
-    reported = std::max(reported, f);
-    progress(reported, what);
-  };
-  auto cancelled = [&] { return cancel && (*cancel)(); };
-  const size_t cells = manifest.cellCount();
-  const std::vector<bool> observed = manifest.observedCells();  // missing cells are estimated by completion
-
-  MorphModel model;
-  MorphModelData& d = model.data();
-  d.manifest = manifest;
-  d.fps = manifest.fps;
-  d.referenceCell = static_cast<int>(manifest.linearIndex(manifest.reference));
-
+PreprocessOptions morphPreprocessOptions(const Manifest& manifest) {
   PreprocessOptions pre;
   pre.filter = manifest.preprocess.filter;
   pre.filterOptions.width = manifest.preprocess.filterWidth | 1;  // the binomial mask needs an odd width
   pre.normalize = manifest.preprocess.normalize;
   pre.resample = true;
   pre.fps = manifest.fps;
+  return pre;
+}
 
-  // 1. Load and preprocess every cell, on the workers; errors are reported for the first failing cell in linear
-  // cell order, whatever the thread count.
-  std::vector<Clip> clips(cells);
-  std::vector<const ManifestCell*> byIndex(cells, nullptr);
-  for (const ManifestCell& c : manifest.cells)
-    if (!c.missing) byIndex[static_cast<size_t>(manifest.linearIndex(c.at))] = &c;
-  const SkeletonCache skeletons = loadSkeletons(manifest, observed);
-  std::vector<std::optional<Error>> failed(cells);
-  std::atomic<size_t> loaded{0};
-  const int workers = workerCount(threads, cells);
-  parallelFor(cells, workers, [&](size_t i) {
-    if (!observed[i]) return;
-    if (cancelled()) return void(failed[i] = makeError("model build cancelled"));
-    const ManifestCell& c = *byIndex[i];
-    report(0.45 * static_cast<double>(loaded++) / static_cast<double>(cells), "loading " + c.motion.filename().string());
-    auto clip = loadCell(manifest, c, skeletons);
-    if (!clip) return void(failed[i] = clip.error());
-    auto p = preprocess(clip->skeleton, clip->motion, pre);
-    if (!p) return void(failed[i] = cellError(manifest, c, "preprocess: " + p.error().what()));
-    clip->motion = std::move(*p);
-    clips[i] = std::move(*clip);
-  });
-  auto firstFailure = [&]() -> std::optional<Error> {
+// The state the steps of one model build share. The workers put each cell's error in its own slot, so that the
+// error reported is the first failing cell's in linear cell order, whatever the thread count.
+struct MorphBuildRun {
+  MorphBuildRun(const Manifest& m, const ProgressFn& p, const CancelToken* c, MorphModelData& data, int threads)
+      : manifest(m),
+        progress(p),
+        cancel(c),
+        d(data),
+        cells(m.cellCount()),
+        observed(m.observedCells()),
+        workers(workerCount(threads, cells)),
+        clips(cells),
+        byIndex(cells, nullptr),
+        failed(cells) {}
+
+  const Manifest& manifest;
+  const ProgressFn& progress;
+  const CancelToken* cancel;
+  MorphModelData& d;
+  const size_t cells;
+  const std::vector<bool> observed;  // missing cells are estimated by completion
+  const int workers;
+  std::vector<Clip> clips;                   // per cell, loaded and preprocessed
+  std::vector<const ManifestCell*> byIndex;  // per cell, null for a missing one
+  std::vector<std::optional<Error>> failed;  // per cell
+  int firstObserved = -1;
+  std::mutex reportMutex;
+  double reported = 0.0;
+
+  void report(double f, const std::string& what) {  // from any worker; one call at a time, never backwards
+    if (!progress) return;
+    std::lock_guard lock(reportMutex);
+    reported = std::max(reported, f);
+    progress(reported, what);
+  }
+  bool cancelled() const { return cancel && (*cancel)(); }
+  const Clip& ref() const { return clips[static_cast<size_t>(d.referenceCell)]; }
+  std::optional<Error> firstFailure() const {
     for (const std::optional<Error>& e : failed)
       if (e) return e;
     return std::nullopt;
-  };
-  if (auto e = firstFailure()) return *e;
-  int firstObserved = -1;
-  for (size_t i = 0; i < cells; ++i) {
-    if (!observed[i]) continue;
-    if (firstObserved < 0) firstObserved = static_cast<int>(i);
-    if (static_cast<int>(i) != firstObserved &&
-        !sameChannelLayout(clips[static_cast<size_t>(firstObserved)].skeleton, clips[i].skeleton))
-      return cellError(manifest, *byIndex[i], "its skeleton has other joints or channels than the first cell's; "
-                                              "every clip of a data set needs the same channel layout");
   }
-  const Clip& ref = clips[static_cast<size_t>(d.referenceCell)];
-  d.frames = ref.motion.frameCount();
-  d.seed = ref.motion.values.row(0).transpose();
 
-  // 2. Align every clip to the reference's timeline.
-  const FeatureExtractor extractor = defaultFeatureExtractor();
-  DtwFeatureOptions features;
-  features.window = manifest.alignment.window;
-  if (manifest.alignment.method == AlignmentMethod::kDtw) {
+  void startModel() {
+    d.manifest = manifest;
+    d.fps = manifest.fps;
+    d.referenceCell = static_cast<int>(manifest.linearIndex(manifest.reference));
+  }
+
+  // 1. Load and preprocess every cell, on the workers, one cell per item.
+  Status loadCells() {
+    const PreprocessOptions pre = morphPreprocessOptions(manifest);
+    for (const ManifestCell& c : manifest.cells)
+      if (!c.missing) byIndex[static_cast<size_t>(manifest.linearIndex(c.at))] = &c;
+    const SkeletonCache skeletons = loadSkeletons(manifest, observed);
+    std::atomic<size_t> loaded{0};
+    parallelFor(cells, workers, [&](size_t i) {
+      if (!observed[i]) return;
+      if (cancelled()) return void(failed[i] = makeError("model build cancelled"));
+      const ManifestCell& c = *byIndex[i];
+      report(0.45 * static_cast<double>(loaded++) / static_cast<double>(cells),
+             "loading " + c.motion.filename().string());
+      auto clip = loadCell(manifest, c, skeletons);
+      if (!clip) return void(failed[i] = clip.error());
+      auto p = preprocess(clip->skeleton, clip->motion, pre);
+      if (!p) return void(failed[i] = cellError(manifest, c, "preprocess: " + p.error().what()));
+      clip->motion = std::move(*p);
+      clips[i] = std::move(*clip);
+    });
+    if (auto e = firstFailure()) return *e;
+    return okStatus();
+  }
+
+  // Every clip of the tensor has the first observed clip's joints and channels.
+  Status checkChannelLayouts() {
+    for (size_t i = 0; i < cells; ++i) {
+      if (!observed[i]) continue;
+      if (firstObserved < 0) firstObserved = static_cast<int>(i);
+      if (static_cast<int>(i) != firstObserved &&
+          !sameChannelLayout(clips[static_cast<size_t>(firstObserved)].skeleton, clips[i].skeleton))
+        return cellError(manifest, *byIndex[i], "its skeleton has other joints or channels than the first cell's; "
+                                                "every clip of a data set needs the same channel layout");
+    }
+    return okStatus();
+  }
+
+  // The reference sets the frame count, and its first frame the Euler branch of every clip.
+  void takeReferenceTimeline() {
+    d.frames = ref().motion.frameCount();
+    d.seed = ref().motion.values.row(0).transpose();
+  }
+
+  // DTW alignment: the manifest's features, and the reference's feature blocks extracted once for all cells.
+  Status alignmentFeatures(const FeatureExtractor& extractor, DtwFeatureOptions& features,
+                           std::vector<FeatureBlock>& refBlocks) const {
+    features.window = manifest.alignment.window;
+    if (manifest.alignment.method != AlignmentMethod::kDtw) return okStatus();
     auto fs = parseFeatureSet(manifest.alignment.features, manifest.file.string() + ": alignment.features");
     if (!fs) return fs.error();
     features.features = std::move(*fs);
-  }
-  std::vector<FeatureBlock> refBlocks;
-  if (manifest.alignment.method == AlignmentMethod::kDtw) {
-    auto b = extractor.extract(features.features, ref.skeleton, ref.motion);
+    auto b = extractor.extract(features.features, ref().skeleton, ref().motion);
     if (!b) return cellError(manifest, *byIndex[static_cast<size_t>(d.referenceCell)], "features: " + b.error().what());
     refBlocks = std::move(*b);
+    return okStatus();
   }
+
   // 2. Every clip aligned to the reference's timeline, then its Euler angles put on the branch nearest the
   // reference's first frame (the same poses, continuous in time), so that the tensor does not average 360-degree
   // wraps or the two Euler solutions of a joint across clips (an upside-down root halfway between two clips
   // otherwise). On the workers, one cell per item.
-  d.aligned.resize(cells);
-  std::atomic<size_t> aligned{0};
-  parallelFor(cells, workers, [&](size_t i) {
-    if (!observed[i]) return;
-    if (cancelled()) return void(failed[i] = makeError("model build cancelled"));
-    report(0.45 + 0.4 * static_cast<double>(aligned++) / static_cast<double>(cells),
-           "aligning " + byIndex[i]->motion.filename().string());
-    if (static_cast<int>(i) == d.referenceCell) {
-      d.aligned[i] = ref.motion;
-      return;
-    }
-    auto a = alignToReference(manifest, *byIndex[i], ref, clips[i], extractor, features, refBlocks);
-    if (!a) return void(failed[i] = a.error());
-    // The branch chosen in the channels themselves (euler_branch.h): what a round trip through quaternions
-    // (toMotion(toQuatMotion(a), seed)) gives, without its trigonometry and round-off.
-    if (Status s = rebranchMotion(clips[i].skeleton, *a, d.seed.data()); !s)
-      return void(failed[i] = cellError(manifest, *byIndex[i], s.error().what()));
-    d.aligned[i] = std::move(*a);
-  });
-  if (auto e = firstFailure()) return *e;
+  Status alignCells() {
+    const FeatureExtractor extractor = defaultFeatureExtractor();
+    DtwFeatureOptions features;
+    std::vector<FeatureBlock> refBlocks;
+    if (Status s = alignmentFeatures(extractor, features, refBlocks); !s) return s;
+    d.aligned.resize(cells);
+    std::atomic<size_t> aligned{0};
+    parallelFor(cells, workers, [&](size_t i) {
+      if (!observed[i]) return;
+      if (cancelled()) return void(failed[i] = makeError("model build cancelled"));
+      report(0.45 + 0.4 * static_cast<double>(aligned++) / static_cast<double>(cells),
+             "aligning " + byIndex[i]->motion.filename().string());
+      if (static_cast<int>(i) == d.referenceCell) {
+        d.aligned[i] = ref().motion;
+        return;
+      }
+      auto a = alignToReference(manifest, *byIndex[i], ref(), clips[i], extractor, features, refBlocks);
+      if (!a) return void(failed[i] = a.error());
+      // The branch chosen in the channels themselves (euler_branch.h): what a round trip through quaternions
+      // (toMotion(toQuatMotion(a), seed)) gives, without its trigonometry and round-off.
+      if (Status s = rebranchMotion(clips[i].skeleton, *a, d.seed.data()); !s)
+        return void(failed[i] = cellError(manifest, *byIndex[i], s.error().what()));
+      d.aligned[i] = std::move(*a);
+    });
+    if (auto e = firstFailure()) return *e;
+    return okStatus();
+  }
 
   // 3. The data tensor: frames x dofs x natural modes; cell blocks contiguous in linear cell order.
-  auto codec = DofCodec::make(ref.skeleton, manifest.representation);
-  if (!codec) return codec.error();
-  d.codec.emplace(std::move(*codec));
-  const int dofs = d.codec->width();
-  TensorDims dims = {d.frames, dofs};
-  for (const NaturalMode& nm : manifest.modes) dims.push_back(static_cast<Eigen::Index>(nm.labels.size()));
-  d.data = Tensor(dims);
-  Eigen::VectorXd hemisphere;
-  for (size_t i = 0; i < cells; ++i) {
-    d.cellAt.push_back(manifest.cellLabels(i));
-    if (!observed[i]) {  // filled below by completion; shown on the reference's skeleton
-      d.skeletons.push_back(ref.skeleton);
-      continue;
+  Status fillTensor() {
+    auto codec = DofCodec::make(ref().skeleton, manifest.representation);
+    if (!codec) return codec.error();
+    d.codec.emplace(std::move(*codec));
+    const int dofs = d.codec->width();
+    TensorDims dims = {d.frames, dofs};
+    for (const NaturalMode& nm : manifest.modes) dims.push_back(static_cast<Eigen::Index>(nm.labels.size()));
+    d.data = Tensor(dims);
+    Eigen::VectorXd hemisphere;  // quaternions: every clip on the hemisphere of the first observed one's first frame
+    for (size_t i = 0; i < cells; ++i) {
+      d.cellAt.push_back(manifest.cellLabels(i));
+      if (!observed[i]) {  // filled below by completion; shown on the reference's skeleton
+        d.skeletons.push_back(ref().skeleton);
+        continue;
+      }
+      const bool first = static_cast<int>(i) == firstObserved;
+      auto block = d.codec->encode(d.aligned[i], first ? nullptr : &hemisphere);
+      if (!block) return cellError(manifest, *byIndex[i], block.error().what());
+      if (first) hemisphere = block->row(0).transpose();
+      if (!block->allFinite()) return cellError(manifest, *byIndex[i], "non-finite values after alignment");
+      std::copy(block->data(), block->data() + block->size(),
+                d.data.data() + static_cast<Eigen::Index>(i) * d.frames * dofs);
+      d.skeletons.push_back(clips[i].skeleton);
     }
-    const bool first = static_cast<int>(i) == firstObserved;
-    auto block = d.codec->encode(d.aligned[i], first ? nullptr : &hemisphere);
-    if (!block) return cellError(manifest, *byIndex[i], block.error().what());
-    if (first) hemisphere = block->row(0).transpose();
-    if (!block->allFinite()) return cellError(manifest, *byIndex[i], "non-finite values after alignment");
-    std::copy(block->data(), block->data() + block->size(),
-              d.data.data() + static_cast<Eigen::Index>(i) * d.frames * dofs);
-    d.skeletons.push_back(clips[i].skeleton);
+    return okStatus();
   }
+
   // 3b. Sparse data sets: missing cells by low-rank completion, decoded as their "aligned clips".
-  d.estimated.assign(cells, false);
-  if (manifest.missingCellCount() > 0) {
+  Status estimateMissingCells() {
+    d.estimated.assign(cells, false);
+    if (manifest.missingCellCount() == 0) return okStatus();
     report(0.85, "completing " + std::to_string(manifest.missingCellCount()) + " missing cells");
     ProgressFn inner;
-    if (progress) inner = [&](double f, const std::string& what) { report(0.85 + 0.1 * f, what); };
+    if (progress) inner = [this](double f, const std::string& what) { report(0.85 + 0.1 * f, what); };
     auto done = completeMissingCells(d.data, manifest, observed, manifest.completion, inner);
     if (!done) return makeError(manifest.file.string(), 0, 0, done.error().message);
     d.completion = std::move(*done);
+    const int dofs = d.codec->width();
     for (size_t i = 0; i < cells; ++i) {
       if (observed[i]) continue;
       d.estimated[i] = true;
@@ -253,26 +296,46 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
       d.aligned[i] = d.codec->decode(block, d.fps, d.seed.data());
       d.aligned[i].name = "estimated (" + manifest.describe(d.cellAt[i]) + ")";
     }
+    return okStatus();
   }
-  // The quaternion hemisphere of each clip follows cell 0; re-decode the aligned clips so that originals and
-  // reconstructions share their Euler branch (the tensor holds exactly these values).
+
   // 4. Lossless N-mode SVD in the manifest's arrangement.
-  report(0.95, "N-mode SVD");
-  if (cancelled()) return makeError("model build cancelled");
-  // The frame-dof arrangement is the data tensor itself: decomposed in place, not copied.
-  const bool reshape = manifest.arrangement != Arrangement::kFrameDof;
-  const Tensor reshaped = reshape ? d.arranged(manifest.arrangement) : Tensor();
-  const Tensor& x = reshape ? reshaped : d.data;
-  HosvdOptions h;
-  h.ranks = losslessRanks(x.dims());
-  auto full = computeHosvd(x, h);
-  if (!full) return full.error();
-  d.full = std::move(*full);
-  d.modeNames = manifest.arrangement == Arrangement::kData ? std::vector<std::string>{"data"}
-                                                           : std::vector<std::string>{"frame", "dof"};
-  for (const NaturalMode& nm : manifest.modes) d.modeNames.push_back(nm.name);
+  Status decompose() {
+    report(0.95, "N-mode SVD");
+    if (cancelled()) return makeError("model build cancelled");
+    // The frame-dof arrangement is the data tensor itself: decomposed in place, not copied.
+    const bool reshape = manifest.arrangement != Arrangement::kFrameDof;
+    const Tensor reshaped = reshape ? d.arranged(manifest.arrangement) : Tensor();
+    const Tensor& x = reshape ? reshaped : d.data;
+    HosvdOptions h;
+    h.ranks = losslessRanks(x.dims());
+    auto full = computeHosvd(x, h);
+    if (!full) return full.error();
+    d.full = std::move(*full);
+    d.modeNames = manifest.arrangement == Arrangement::kData ? std::vector<std::string>{"data"}
+                                                             : std::vector<std::string>{"frame", "dof"};
+    for (const NaturalMode& nm : manifest.modes) d.modeNames.push_back(nm.name);
+    return okStatus();
+  }
+};
+
+}  // namespace
+
+Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& progress, const CancelToken* cancel,
+                                   int threads) {
+  if (Status s = manifest.validate(); !s) return s.error();
+  MorphModel model;
+  MorphBuildRun run(manifest, progress, cancel, model.data(), threads);
+  run.startModel();
+  if (Status s = run.loadCells(); !s) return s.error();
+  if (Status s = run.checkChannelLayouts(); !s) return s.error();
+  run.takeReferenceTimeline();
+  if (Status s = run.alignCells(); !s) return s.error();
+  if (Status s = run.fillTensor(); !s) return s.error();
+  if (Status s = run.estimateMissingCells(); !s) return s.error();
+  if (Status s = run.decompose(); !s) return s.error();
   if (Status s = model.setRanks(model.fullRanks()); !s) return s.error();
-  report(1.0, "done");
+  run.report(1.0, "done");
   return model;
 }
 

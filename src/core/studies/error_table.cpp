@@ -53,19 +53,46 @@ ModelErrors pcaErrors(const MorphModel& model, const Eigen::MatrixXd& reconstruc
   return total;
 }
 
-Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& progress,
-                                     const ErrorTableOptions& options) {
-  if (!model.hasClips()) return makeError("error tables need the aligned clips: build the model from its manifest");
-  ErrorTable t;
-  t.dataSet = model.manifest().name;
-  t.method = toString(options.decomposition.method);
-  t.frames = model.frameCount();
-  t.dofs = model.dofCount();
-  t.cells = 0;  // observed cells: estimated ones have no original to compare with
-  t.cells = model.cellCount() - model.estimatedCellCount();
-  auto report = [&](double f, const std::string& s) { if (progress) progress(f, s); };
+namespace {
 
-  for (Arrangement arr : {Arrangement::kData, Arrangement::kFrameDof}) {
+// The state the steps of one error table share: the model, the options and the rows so far.
+struct ErrorTableRun {
+  ErrorTableRun(const MorphModel& m, const ErrorTableOptions& o, const ProgressFn& p)
+      : model(m), options(o), progress(p) {}
+
+  const MorphModel& model;
+  const ErrorTableOptions& options;
+  const ProgressFn& progress;
+  ErrorTable t;
+
+  void report(double f, const std::string& s) const { if (progress) progress(f, s); }
+
+  void describeTable() {
+    t.dataSet = model.manifest().name;
+    t.method = toString(options.decomposition.method);
+    t.frames = model.frameCount();
+    t.dofs = model.dofCount();
+    t.cells = model.cellCount() - model.estimatedCellCount();  // observed: estimated ones have no original
+  }
+
+  // The row of the model of `tensor` at `ranks`.
+  Status addTruncationRow(const Tensor& tensor, const TuckerModel& full, const TensorDims& ranks,
+                          const std::string& mode, const std::string& arrangement) {
+    auto tr = decomposeAt(tensor, full, ranks, options.decomposition);
+    if (!tr) return tr.error();
+    ErrorRow row;
+    row.mode = mode;
+    row.arrangement = arrangement;
+    row.ranks = toInts(ranks);
+    row.errors = model.errorsOf(*tr);
+    row.coreEntries = tr->coreEntries();
+    row.storedNumbers = tr->storedNumbers();
+    t.rows.push_back(std::move(row));
+    return okStatus();
+  }
+
+  // Each mode of the arrangement truncated alone, along its rank schedule.
+  Status addModeRows(Arrangement arr) {
     const Tensor tensor = model.arrangedTensor(arr);  // same clips; the arrangement decides the technical modes
     auto full = losslessModel(tensor);
     if (!full) return full.error();
@@ -82,41 +109,37 @@ Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& 
       for (int r : rankSchedule(fullRanks[mode])) {
         TensorDims ranks(full->ranks());
         ranks[mode] = r;
-        auto tr = decomposeAt(tensor, *full, ranks, options.decomposition);
-        if (!tr) return tr.error();
-        ErrorRow row;
-        row.mode = names[mode];
-        row.arrangement = toString(arr);
-        row.ranks = toInts(ranks);
-        row.errors = model.errorsOf(*tr);
-        row.coreEntries = tr->coreEntries();
-        row.storedNumbers = tr->storedNumbers();
-        t.rows.push_back(std::move(row));
+        if (Status s = addTruncationRow(tensor, *full, ranks, names[mode], toString(arr)); !s) return s;
       }
     }
+    return okStatus();
   }
 
   // PCA of the frames x DOFs matrix, k components (section 4.4, Figure 6).
-  report(0.85, "PCA");
-  const Eigen::MatrixXd x = pcaDataMatrix(model.dataTensor());
-  auto pca = computePca(x, t.dofs);
-  if (!pca) return pca.error();
-  for (int k : rankSchedule(t.dofs)) {
-    auto p = truncatePca(*pca, k);
-    if (!p) return p.error();
-    const ModelErrors total = pcaErrors(model, reconstructPca(*p));
-    ErrorRow row;
-    row.mode = "pca";
-    row.arrangement = "frames x dofs";
-    row.ranks = {k};
-    row.errors = total;
-    row.coreEntries = 0;
-    row.storedNumbers = p->storedNumbers();
-    t.rows.push_back(std::move(row));
+  Status addPcaRows() {
+    report(0.85, "PCA");
+    const Eigen::MatrixXd x = pcaDataMatrix(model.dataTensor());
+    auto pca = computePca(x, t.dofs);
+    if (!pca) return pca.error();
+    for (int k : rankSchedule(t.dofs)) {
+      auto p = truncatePca(*pca, k);
+      if (!p) return p.error();
+      const ModelErrors total = pcaErrors(model, reconstructPca(*p));
+      ErrorRow row;
+      row.mode = "pca";
+      row.arrangement = "frames x dofs";
+      row.ranks = {k};
+      row.errors = total;
+      row.coreEntries = 0;
+      row.storedNumbers = p->storedNumbers();
+      t.rows.push_back(std::move(row));
+    }
+    return okStatus();
   }
+
   // Frame and DOF modes truncated together: the multi-mode model at the stored size of each PCA row.
-  report(0.9, "frame x DOF grid");
-  {
+  Status addFrameDofGridRows() {
+    report(0.9, "frame x DOF grid");
     const Tensor tensor = model.arrangedTensor(Arrangement::kFrameDof);
     auto full = losslessModel(tensor);
     if (!full) return full.error();
@@ -125,20 +148,25 @@ Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& 
         TensorDims ranks(full->ranks());
         ranks[0] = fr;
         ranks[1] = dr;
-        auto tr = decomposeAt(tensor, *full, ranks, options.decomposition);
-        if (!tr) return tr.error();
-        ErrorRow row;
-        row.mode = "frame+dof";
-        row.arrangement = "frame-dof";
-        row.ranks = toInts(ranks);
-        row.errors = model.errorsOf(*tr);
-        row.coreEntries = tr->coreEntries();
-        row.storedNumbers = tr->storedNumbers();
-        t.rows.push_back(std::move(row));
+        if (Status s = addTruncationRow(tensor, *full, ranks, "frame+dof", "frame-dof"); !s) return s;
       }
+    return okStatus();
   }
-  report(1.0, "done");
-  return t;
+};
+
+}  // namespace
+
+Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& progress,
+                                     const ErrorTableOptions& options) {
+  if (!model.hasClips()) return makeError("error tables need the aligned clips: build the model from its manifest");
+  ErrorTableRun run(model, options, progress);
+  run.describeTable();
+  for (Arrangement arr : {Arrangement::kData, Arrangement::kFrameDof})
+    if (Status s = run.addModeRows(arr); !s) return s.error();
+  if (Status s = run.addPcaRows(); !s) return s.error();
+  if (Status s = run.addFrameDofGridRows(); !s) return s.error();
+  run.report(1.0, "done");
+  return std::move(run.t);
 }
 
 namespace {
