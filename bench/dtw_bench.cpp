@@ -130,35 +130,36 @@ void printSummary(const SummaryReporter& rep) {
   const auto* plain10 = rep.get("BM_PlainSum/10000");
   std::printf("\n== DTW summary (inputs: %s; CPU time)\n", mm::bench::sourceDescription().c_str());
   for (int coarsest : {32, 256})
-  for (int radius : {8, 16, 32}) {
-    const auto name = [radius, coarsest](int n) {
-      char buf[64];
-      std::snprintf(buf, sizeof(buf), "BM_Imdtw/%d/%d/%d", n, radius, coarsest);
-      return std::string(buf);
-    };
-    const auto* im1 = rep.get(name(1000));
-    const auto* im10 = rep.get(name(10000));
-    const auto* im100 = rep.get(name(100000));
-    std::printf("-- IMDTW radius %d, coarsest level >= %d windows\n", radius, coarsest);
-    if (exact1 && im1)
-      std::printf("n=1000:   IMDTW cost / exact cost - 1 = %+.4f%%, cells ratio %.1fx, time ratio %.1fx\n",
-                  100.0 * (im1->counters.at("cost") / exact1->counters.at("cost") - 1.0),
-                  exact1->counters.at("cells") / im1->counters.at("cells"), exact1->seconds / im1->seconds);
-    if (exact10 && im10) {
-      std::printf("n=10000:  IMDTW cost / exact cost - 1 = %+.4f%% (goal within 1%%)\n",
-                  100.0 * (im10->counters.at("cost") / exact10->counters.at("cost") - 1.0));
-      std::printf("n=10000:  exact/IMDTW cells %.1fx (goal >= 50x), time %.1fx (goal >= 20x)\n",
-                  exact10->counters.at("cells") / im10->counters.at("cells"), exact10->seconds / im10->seconds);
+    for (int radius : {8, 16, 32}) {
+      const auto name = [radius, coarsest](int n) {
+        char buf[64];
+        std::snprintf(buf, sizeof(buf), "BM_Imdtw/%d/%d/%d", n, radius, coarsest);
+        return std::string(buf);
+      };
+      const auto* im1 = rep.get(name(1000));
+      const auto* im10 = rep.get(name(10000));
+      const auto* im100 = rep.get(name(100000));
+      std::printf("-- IMDTW radius %d, coarsest level >= %d windows\n", radius, coarsest);
+      if (exact1 && im1)
+        std::printf("n=1000:   IMDTW cost / exact cost - 1 = %+.4f%%, cells ratio %.1fx, time ratio %.1fx\n",
+                    100.0 * (im1->counters.at("cost") / exact1->counters.at("cost") - 1.0),
+                    exact1->counters.at("cells") / im1->counters.at("cells"), exact1->seconds / im1->seconds);
+      if (exact10 && im10) {
+        std::printf("n=10000:  IMDTW cost / exact cost - 1 = %+.4f%% (goal within 1%%)\n",
+                    100.0 * (im10->counters.at("cost") / exact10->counters.at("cost") - 1.0));
+        std::printf("n=10000:  exact/IMDTW cells %.1fx (goal >= 50x), time %.1fx (goal >= 20x)\n",
+                    exact10->counters.at("cells") / im10->counters.at("cells"), exact10->seconds / im10->seconds);
+      }
+      if (im10 && im100)
+        std::printf("10000 -> 100000: IMDTW time x%.2f, peak memory x%.2f (goal <= 12x); %.3g cells/s at 100000\n",
+                    im100->seconds / im10->seconds, im100->counters.at("peak_bytes") / im10->counters.at("peak_bytes"),
+                    im100->counters.at("cells_per_s"));
     }
-    if (im10 && im100)
-      std::printf("10000 -> 100000: IMDTW time x%.2f, peak memory x%.2f (goal <= 12x); %.3g cells/s at 100000\n",
-                  im100->seconds / im10->seconds, im100->counters.at("peak_bytes") / im10->counters.at("peak_bytes"),
-                  im100->counters.at("cells_per_s"));
-  }
   if (exact10) {
     const double rate = exact10->counters.at("cells_per_s");
-    std::printf("n=100000: exact DTW not run (1e10 cells); estimated from its cells/s %.3g: %.1f s, full matrix %.0f GB\n",
-                rate, 1e10 / rate, 1e10 * 8 / 1e9);
+    std::printf(
+        "n=100000: exact DTW not run (1e10 cells); estimated from its cells/s %.3g: %.1f s, full matrix %.0f GB\n",
+        rate, 1e10 / rate, 1e10 * 8 / 1e9);
   }
   if (exact10 && plain10)
     std::printf("n=10000:  exact DTW cost-only %.3g cells/s, plain sum %.3g cells/s: speed ratio %.2f (goal > 0.5)\n",

@@ -11,23 +11,23 @@
 #include <string>
 #include <vector>
 
+#include "core/base/file_io.h"
 #include "core/io/amc.h"
 #include "core/io/asf.h"
 #include "core/io/clip_io.h"
-#include "core/base/file_io.h"
+#include "core/io/skeleton_builder.h"
 #include "core/motion/kinematics.h"
 #include "core/physics/physics_features.h"
-#include "core/io/skeleton_builder.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 struct Corpus {
-  std::vector<mm::Skeleton> skeletons;          // one per actor
-  std::vector<std::string> amcText;             // every clip's bytes
-  std::vector<size_t> skeletonOf;               // clip -> skeleton
-  std::vector<mm::Motion> motions;              // parsed once, for the features benchmark
+  std::vector<mm::Skeleton> skeletons;  // one per actor
+  std::vector<std::string> amcText;     // every clip's bytes
+  std::vector<size_t> skeletonOf;       // clip -> skeleton
+  std::vector<mm::Motion> motions;      // parsed once, for the features benchmark
   long long frames = 0;
 };
 
@@ -159,10 +159,10 @@ int main(int argc, char** argv) {
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   if (gParseSecondsPerFrame > 0.0 && gFeatureSecondsPerFrame > 0.0)
-    std::printf("features (CoM, acceleration, angular momentum with segments, flight) / AMC parse from memory: "
-                "%.3f  (%.0f vs %.0f frames/s)\n",
-                gFeatureSecondsPerFrame / gParseSecondsPerFrame, 1.0 / gFeatureSecondsPerFrame,
-                1.0 / gParseSecondsPerFrame);
+    std::printf(
+        "features (CoM, acceleration, angular momentum with segments, flight) / AMC parse from memory: "
+        "%.3f  (%.0f vs %.0f frames/s)\n",
+        gFeatureSecondsPerFrame / gParseSecondsPerFrame, 1.0 / gFeatureSecondsPerFrame, 1.0 / gParseSecondsPerFrame);
   benchmark::Shutdown();
   return 0;
 }

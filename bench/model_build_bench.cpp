@@ -9,16 +9,16 @@
 #include <cstdio>
 #include <ctime>
 
-#include "core/io/clip_io.h"
+#include "core/base/parallel.h"
 #include "core/dataset/data_root.h"
 #include "core/dataset/mocap_index.h"
+#include "core/io/clip_io.h"
 #include "core/morph/morph_model.h"
-#include "core/base/parallel.h"
 
 namespace {
 
 const mm::Manifest* reachManifest() {
-  static const mm::Manifest* m = [] () -> const mm::Manifest* {
+  static const mm::Manifest* m = []() -> const mm::Manifest* {
     auto index = mm::readIndex(mm::defaultDataRoot());
     if (!index) return nullptr;
     mm::ManifestRequest r;
@@ -46,7 +46,10 @@ long parseClips(const mm::Manifest& m) {
 
 void BM_ParseReachClips(benchmark::State& state) {
   const mm::Manifest* m = reachManifest();
-  if (!m) { state.SkipWithError("no data: set MODEMORPH_DATA"); return; }
+  if (!m) {
+    state.SkipWithError("no data: set MODEMORPH_DATA");
+    return;
+  }
   for (auto _ : state) benchmark::DoNotOptimize(parseClips(*m));
 }
 BENCHMARK(BM_ParseReachClips)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
@@ -54,10 +57,16 @@ BENCHMARK(BM_ParseReachClips)->Unit(benchmark::kMillisecond)->MeasureProcessCPUT
 // Arg: worker threads of the build (1: everything on one thread; 0: one per hardware thread).
 void BM_BuildReachModel(benchmark::State& state) {
   const mm::Manifest* m = reachManifest();
-  if (!m) { state.SkipWithError("no data: set MODEMORPH_DATA"); return; }
+  if (!m) {
+    state.SkipWithError("no data: set MODEMORPH_DATA");
+    return;
+  }
   for (auto _ : state) {
     auto model = mm::buildMorphModel(*m, {}, nullptr, static_cast<int>(state.range(0)));
-    if (!model) { state.SkipWithError(model.error().what().c_str()); return; }
+    if (!model) {
+      state.SkipWithError(model.error().what().c_str());
+      return;
+    }
     benchmark::DoNotOptimize(model->frameCount());
   }
 }
@@ -74,7 +83,10 @@ double processCpuSeconds() {
 // above. With one thread both ratios are the same work; with more, the wall-clock ratio falls, the CPU one not.
 void BM_BuildVsParse(benchmark::State& state) {
   const mm::Manifest* m = reachManifest();
-  if (!m) { state.SkipWithError("no data: set MODEMORPH_DATA"); return; }
+  if (!m) {
+    state.SkipWithError("no data: set MODEMORPH_DATA");
+    return;
+  }
   using Clock = std::chrono::steady_clock;
   double parse = 0.0, build = 0.0, parseCpu = 0.0, buildCpu = 0.0;
   for (auto _ : state) {
@@ -86,7 +98,10 @@ void BM_BuildVsParse(benchmark::State& state) {
     auto model = mm::buildMorphModel(*m, {}, nullptr, static_cast<int>(state.range(0)));
     const auto t2 = Clock::now();
     const double c2 = processCpuSeconds();
-    if (!model) { state.SkipWithError(model.error().what().c_str()); return; }
+    if (!model) {
+      state.SkipWithError(model.error().what().c_str());
+      return;
+    }
     parse += std::chrono::duration<double>(t1 - t0).count();
     build += std::chrono::duration<double>(t2 - t1).count();
     parseCpu += c1 - c0;
@@ -100,9 +115,15 @@ BENCHMARK(BM_BuildVsParse)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTi
 
 void BM_SliderMove(benchmark::State& state) {
   const mm::Manifest* m = reachManifest();
-  if (!m) { state.SkipWithError("no data: set MODEMORPH_DATA"); return; }
+  if (!m) {
+    state.SkipWithError("no data: set MODEMORPH_DATA");
+    return;
+  }
   auto model = mm::buildMorphModel(*m);
-  if (!model) { state.SkipWithError(model.error().what().c_str()); return; }
+  if (!model) {
+    state.SkipWithError(model.error().what().c_str());
+    return;
+  }
   std::vector<int> ranks = model->fullRanks();
   ranks[0] = 20;
   ranks[1] = 30;
@@ -111,8 +132,8 @@ void BM_SliderMove(benchmark::State& state) {
   for (auto _ : state) {
     t += 0.01;
     const double w = 0.5 + 0.5 * std::sin(t);
-    auto clip = model->synthesize({Eigen::VectorXd::Constant(5, 0.2), Eigen::Vector2d(w, 1.0 - w),
-                                   Eigen::VectorXd::Constant(4, 0.25)});
+    auto clip = model->synthesize(
+        {Eigen::VectorXd::Constant(5, 0.2), Eigen::Vector2d(w, 1.0 - w), Eigen::VectorXd::Constant(4, 0.25)});
     benchmark::DoNotOptimize(clip->values.data());
   }
 }

@@ -15,9 +15,9 @@
 
 #include <sys/resource.h>
 
+#include "core/base/file_io.h"
 #include "core/io/amc.h"
 #include "core/io/clip_io.h"
-#include "core/base/file_io.h"
 
 namespace {
 
@@ -111,8 +111,7 @@ bool runWc(const Corpus& c) {
   std::FILE* pipe = popen(c.wcCommand.c_str(), "r");
   if (!pipe) return false;
   char buf[256];
-  while (std::fread(buf, 1, sizeof buf, pipe) > 0) {
-  }
+  while (std::fread(buf, 1, sizeof buf, pipe) > 0) {}
   return pclose(pipe) == 0;
 }
 

@@ -14,21 +14,21 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "core/base/file_io.h"
+#include "core/dataset/data_root.h"
 #include "core/io/amc.h"
 #include "core/io/asf.h"
 #include "core/io/clip_io.h"
-#include "core/dataset/data_root.h"
-#include "core/base/file_io.h"
+#include "core/io/skeleton_builder.h"
 #include "core/physics/physics_features.h"
 #include "core/preprocess/preprocess.h"
-#include "core/io/skeleton_builder.h"
 
 namespace {
 
@@ -37,9 +37,9 @@ namespace fs = std::filesystem;
 struct Corpus {
   std::vector<mm::Skeleton> skeletons;
   std::vector<mm::BodyModel> bodies;  // per skeleton, built once like the skeleton (the parse gets it built too)
-  std::vector<std::string> amcText;  // in-memory AMC files
-  std::vector<int> skeletonOf;       // index into skeletons per clip
-  std::vector<mm::Motion> motions;   // parsed once, input of the chain
+  std::vector<std::string> amcText;   // in-memory AMC files
+  std::vector<int> skeletonOf;        // index into skeletons per clip
+  std::vector<mm::Motion> motions;    // parsed once, input of the chain
   long frames = 0;
 };
 
@@ -191,7 +191,7 @@ void BM_ChainVsParse(benchmark::State& state) {
     benchmark::DoNotOptimize(parseAll(c));
     const auto t1 = Clock::now();
     const double c1 = threadCpuSeconds();
-    benchmark::DoNotOptimize(state.range(0) == 1 ? chainWithFeatures(c, o)
+    benchmark::DoNotOptimize(state.range(0) == 1   ? chainWithFeatures(c, o)
                              : state.range(0) == 2 ? chainWithFeatures30(c, o)
                                                    : chainAll(c, o));
     const auto t2 = Clock::now();
@@ -204,8 +204,8 @@ void BM_ChainVsParse(benchmark::State& state) {
   const double n = static_cast<double>(state.iterations());
   state.counters["parse_frames_per_second"] = static_cast<double>(c.frames) * n / parse;
   state.counters["chain_frames_per_second"] = static_cast<double>(c.frames) * n / chain;
-  state.counters["chain_over_parse"] = chain / parse;               // wall-clock
-  state.counters["chain_over_parse_cpu"] = chainCpu / parseCpu;     // CPU time of this thread (the figure to quote)
+  state.counters["chain_over_parse"] = chain / parse;            // wall-clock
+  state.counters["chain_over_parse_cpu"] = chainCpu / parseCpu;  // CPU time of this thread (the figure to quote)
   state.counters["chain_over_two_step_parse_cpu"] = chainCpu / twoStepCpu;  // against parseAmc + buildMotion
 }
 // Clip by clip as the tool loads and preprocesses (morph_build: load a cell, preprocess it): each clip parsed,

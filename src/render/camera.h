@@ -8,9 +8,9 @@
 namespace mm::render {
 
 struct Camera {
-  float yawDegrees = 30.0f;     // 0 looks along -Z (eye on +Z); positive turns the eye towards +X
-  float pitchDegrees = 15.0f;   // eye height angle above the target's horizon, in (-89, 89)
-  float distance = 4.0f;        // metres from the target
+  float yawDegrees = 30.0f;    // 0 looks along -Z (eye on +Z); positive turns the eye towards +X
+  float pitchDegrees = 15.0f;  // eye height angle above the target's horizon, in (-89, 89)
+  float distance = 4.0f;       // metres from the target
   glm::vec3 target{0.0f, 0.9f, 0.0f};
   float fovYDegrees = 35.0f;
   float nearPlane = 0.05f;

@@ -129,8 +129,8 @@ void frameClip(Scene& scene, const Skeleton& skeleton, const Motion& motion, int
 
 float frontYawDegrees(const Skeleton& skeleton, const Motion& motion, int frame) {
   if (motion.frameCount() == 0) return 0.0f;
-  static const char* const kPairs[][2] = {{"lfemur", "rfemur"}, {"LeftUpLeg", "RightUpLeg"}, {"LeftHip", "RightHip"},
-                                          {"lhipjoint", "rhipjoint"}};
+  static const char* const kPairs[][2] = {
+      {"lfemur", "rfemur"}, {"LeftUpLeg", "RightUpLeg"}, {"LeftHip", "RightHip"}, {"lhipjoint", "rhipjoint"}};
   for (const auto& pair : kPairs) {
     const int l = skeleton.findJoint(pair[0]), r = skeleton.findJoint(pair[1]);
     if (l < 0 || r < 0) continue;

@@ -27,12 +27,12 @@ Result<FlightTrack> flightTrack(const Skeleton& skeleton, const Motion& motion);
 struct ClipSceneOptions {
   glm::vec3 colour = kRed;
   glm::vec3 offset{0.0f};
-  int onion = 0;        // past and future ghosts on each side
-  int onionStep = 12;   // frames between ghosts
-  std::vector<int> trailJoints;  // joints whose path is drawn over the trail window
-  int trailFrames = 120;         // trail window: frames before (and after) the current one
-  bool contacts = false;         // green discs under feet that touch the floor
-  const FlightTrack* flight = nullptr;  // when set: a violet ring on the floor under the CoM on flight frames
+  int onion = 0;                          // past and future ghosts on each side
+  int onionStep = 12;                     // frames between ghosts
+  std::vector<int> trailJoints;           // joints whose path is drawn over the trail window
+  int trailFrames = 120;                  // trail window: frames before (and after) the current one
+  bool contacts = false;                  // green discs under feet that touch the floor
+  const FlightTrack* flight = nullptr;    // when set: a violet ring on the floor under the CoM on flight frames
   const FlightTrack* comTrail = nullptr;  // when set: the centre of mass's path over the trail window (orange)
 };
 

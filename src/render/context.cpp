@@ -15,8 +15,10 @@ Result<std::unique_ptr<Context>> createContext(const ContextOptions& options) {
     return makeError("render size must be positive, got " + std::to_string(options.width) + "x" +
                      std::to_string(options.height));
   switch (options.backend) {
-    case Backend::kOffscreen: return createOffscreenContext(options);
-    case Backend::kWindow: return createWindowContext(options);
+    case Backend::kOffscreen:
+      return createOffscreenContext(options);
+    case Backend::kWindow:
+      return createWindowContext(options);
   }
   return makeError("unknown render back end");
 }

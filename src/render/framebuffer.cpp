@@ -21,8 +21,8 @@ void Framebuffer::release() {
 }
 
 Status Framebuffer::resize(int width, int height, int samples) {
-  if (width <= 0 || height <= 0) return makeError("framebuffer size must be positive, got " +
-                                                  std::to_string(width) + "x" + std::to_string(height));
+  if (width <= 0 || height <= 0)
+    return makeError("framebuffer size must be positive, got " + std::to_string(width) + "x" + std::to_string(height));
   GLint maxSamples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
   samples = std::clamp(samples, 0, static_cast<int>(maxSamples));

@@ -70,12 +70,24 @@ std::string drainGlErrors() {
     if (e == GL_NO_ERROR) break;
     if (!out.empty()) out += ", ";
     switch (e) {
-      case GL_INVALID_ENUM: out += "GL_INVALID_ENUM"; break;
-      case GL_INVALID_VALUE: out += "GL_INVALID_VALUE"; break;
-      case GL_INVALID_OPERATION: out += "GL_INVALID_OPERATION"; break;
-      case GL_INVALID_FRAMEBUFFER_OPERATION: out += "GL_INVALID_FRAMEBUFFER_OPERATION"; break;
-      case GL_OUT_OF_MEMORY: out += "GL_OUT_OF_MEMORY"; break;
-      default: out += "GL error " + std::to_string(e); break;
+      case GL_INVALID_ENUM:
+        out += "GL_INVALID_ENUM";
+        break;
+      case GL_INVALID_VALUE:
+        out += "GL_INVALID_VALUE";
+        break;
+      case GL_INVALID_OPERATION:
+        out += "GL_INVALID_OPERATION";
+        break;
+      case GL_INVALID_FRAMEBUFFER_OPERATION:
+        out += "GL_INVALID_FRAMEBUFFER_OPERATION";
+        break;
+      case GL_OUT_OF_MEMORY:
+        out += "GL_OUT_OF_MEMORY";
+        break;
+      default:
+        out += "GL error " + std::to_string(e);
+        break;
     }
   }
   return out;

@@ -87,7 +87,8 @@ Result<std::unique_ptr<Context>> createWindowContext(const ContextOptions& optio
     const bool noDisplay = (display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0');
     std::string message = noDisplay ? "cannot open a window: there is no display (DISPLAY is not set)"
                                     : "cannot open a window on display " + std::string(display ? display : "");
-    message += " (" + lastGlfwError() + "). Run under a virtual display (xvfb-run -a modemorph ...) or use the "
+    message += " (" + lastGlfwError() +
+               "). Run under a virtual display (xvfb-run -a modemorph ...) or use the "
                "offscreen command `modemorph render`, which needs no display.";
     return makeError(message);
   }

@@ -9,7 +9,7 @@
 namespace mm::render {
 
 struct ImageTolerance {
-  int channelThreshold = 16;        // 0..255 per channel
+  int channelThreshold = 16;         // 0..255 per channel
   double maxDifferingShare = 0.002;  // 0.2 % of the pixels
 };
 

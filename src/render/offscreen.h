@@ -28,7 +28,7 @@ class Offscreen {
 
  private:
   Offscreen() = default;
-  std::unique_ptr<Context> context_;    // declared first: destroyed last
+  std::unique_ptr<Context> context_;  // declared first: destroyed last
   std::unique_ptr<Renderer> renderer_;
   Image image_;
 };

@@ -28,7 +28,8 @@ class OffscreenContext final : public Context {
     if (OSMesaGetCurrentContext() != ctx_ && !OSMesaMakeCurrent(ctx_, winsys_, GL_UNSIGNED_BYTE, 1, 1))
       return makeError("OSMesaMakeCurrent failed");
     // Every OSMesa context shares one set of GL entry points; reload only when GLAD points elsewhere (a window).
-    if (glad_glGetString == reinterpret_cast<PFNGLGETSTRINGPROC>(OSMesaGetProcAddress("glGetString"))) return okStatus();
+    if (glad_glGetString == reinterpret_cast<PFNGLGETSTRINGPROC>(OSMesaGetProcAddress("glGetString")))
+      return okStatus();
     if (gladLoadGL(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress)) == 0)
       return makeError("could not load OpenGL functions from OSMesa");
     return okStatus();
@@ -58,8 +59,17 @@ class OffscreenContext final : public Context {
 }  // namespace
 
 Result<std::unique_ptr<Context>> createOffscreenContext(const ContextOptions& options) {
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
   OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
   if (ctx == nullptr) return makeError("OSMesa could not create an OpenGL 3.3 core context (libosmesa6 installed?)");
   auto context = std::make_unique<OffscreenContext>(ctx, options.samples);

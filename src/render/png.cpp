@@ -16,8 +16,7 @@ void appendBytes(void* context, void* data, int size) {
 Status writePng(const std::filesystem::path& path, const Image& image, const WriteOptions& options) {
   if (image.width <= 0 || image.height <= 0) return makeError(path.string(), 0, 0, "cannot write an empty image");
   std::string bytes;
-  if (!stbi_write_png_to_func(appendBytes, &bytes, image.width, image.height, 3, image.pixels.data(),
-                              image.width * 3))
+  if (!stbi_write_png_to_func(appendBytes, &bytes, image.width, image.height, 3, image.pixels.data(), image.width * 3))
     return makeError(path.string(), 0, 0, "PNG encoding failed");
   return writeFileAtomic(path, bytes, options);
 }

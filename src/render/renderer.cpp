@@ -58,9 +58,9 @@ Status Renderer::init() {
   const GLuint i = impostorProgram_, d = decalProgram_, b = backdropProgram_;
   iu_ = {loc(i, "uView"), loc(i, "uProjection"), loc(i, "uLightDir"), loc(i, "uSkyColour"), loc(i, "uGroundColour")};
   du_ = {loc(d, "uViewProj"), loc(d, "uViewDir"), loc(d, "uLightDir"), loc(d, "uSkyColour"), loc(d, "uGroundColour")};
-  bu_ = {loc(b, "uRight"),      loc(b, "uUp"),          loc(b, "uForward"),    loc(b, "uEye"),
-         loc(b, "uFloorHeight"), loc(b, "uTile"),       loc(b, "uDrawFloor"),  loc(b, "uSkyTop"),
-         loc(b, "uSkyHorizon"), loc(b, "uFloorLight"),  loc(b, "uFloorDark"),  loc(b, "uFadeDistance")};
+  bu_ = {loc(b, "uRight"),       loc(b, "uUp"),         loc(b, "uForward"),   loc(b, "uEye"),
+         loc(b, "uFloorHeight"), loc(b, "uTile"),       loc(b, "uDrawFloor"), loc(b, "uSkyTop"),
+         loc(b, "uSkyHorizon"),  loc(b, "uFloorLight"), loc(b, "uFloorDark"), loc(b, "uFadeDistance")};
   const GLuint f = floorShadowProgram_;
   fsu_ = {loc(f, "uViewProj"), loc(f, "uShadowRect"), loc(f, "uFloorHeight"), loc(f, "uShadow")};
   su_ = {loc(shadowProgram_, "uShadowRect")};
@@ -75,8 +75,7 @@ Status Renderer::init() {
   glGenBuffers(1, &shadowBuffer_);
   glBindBuffer(GL_ARRAY_BUFFER, shadowBuffer_);
   shadowCapacity_ = kInitialInstances;
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(shadowCapacity_ * sizeof(glm::vec4)), nullptr,
-               GL_DYNAMIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(shadowCapacity_ * sizeof(glm::vec4)), nullptr, GL_DYNAMIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(glm::vec4), nullptr);
   glVertexAttribDivisor(0, 1);
@@ -93,8 +92,7 @@ void Renderer::initBatch(Batch& batch) {
   glGenBuffers(1, &batch.buffer);
   glBindBuffer(GL_ARRAY_BUFFER, batch.buffer);
   batch.capacity = kInitialInstances;
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(batch.capacity * sizeof(Instance)), nullptr,
-               GL_DYNAMIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(batch.capacity * sizeof(Instance)), nullptr, GL_DYNAMIC_DRAW);
   for (GLuint a = 0; a < 3; ++a) {
     glEnableVertexAttribArray(2 + a);
     glVertexAttribPointer(2 + a, 4, GL_FLOAT, GL_FALSE, sizeof(Instance), byteOffset(a * sizeof(glm::vec4)));

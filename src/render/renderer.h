@@ -79,10 +79,10 @@ class Renderer {
   GLuint emptyVao_ = 0, shadowVao_ = 0, shadowBuffer_ = 0, shadowFbo_ = 0, shadowTexture_ = 0;
   size_t shadowCapacity_ = 0;
   Batch opaque_, ghosts_, decals_;
-  std::vector<Instance> unsorted_;                // translucent instances in scene order
+  std::vector<Instance> unsorted_;                           // translucent instances in scene order
   std::vector<std::pair<float, std::uint32_t>> depthOrder_;  // (depth, index) for the back-to-front sort
-  std::vector<glm::vec4> blobs_;  // x, z, radius, strength
-  glm::vec4 shadowRect_{0.0f, 0.0f, 1.0f, 1.0f};  // x0, z0, 1 / width, 1 / depth
+  std::vector<glm::vec4> blobs_;                             // x, z, radius, strength
+  glm::vec4 shadowRect_{0.0f, 0.0f, 1.0f, 1.0f};             // x0, z0, 1 / width, 1 / depth
   FrameStats stats_;
   // Backdrop cache: a framebuffer like the target holding the last sky + floor, and what it was drawn for.
   struct BackdropKey {

@@ -11,8 +11,7 @@ Instance sphereAt(const glm::vec3& centre, float radius, const glm::vec3& colour
   return {glm::vec4(centre, radius), glm::vec4(centre, 0.0f), glm::vec4(colour, opacity)};
 }
 
-Instance capsuleBetween(const glm::vec3& a, const glm::vec3& b, float radius, const glm::vec3& colour,
-                        float opacity) {
+Instance capsuleBetween(const glm::vec3& a, const glm::vec3& b, float radius, const glm::vec3& colour, float opacity) {
   return {glm::vec4(a, radius), glm::vec4(b, 0.0f), glm::vec4(colour, opacity)};
 }
 
@@ -42,8 +41,8 @@ void Renderer::collect(const Scene& scene) {
     }
     for (size_t i = 0; i < f.points.size(); ++i) {
       const bool head = static_cast<int>(i) == f.headPoint;
-      out.push_back(sphereAt(f.points[i] + f.offset, head ? f.headRadius : f.jointRadius,
-                             head ? f.colour : jointColour, f.opacity));
+      out.push_back(sphereAt(f.points[i] + f.offset, head ? f.headRadius : f.jointRadius, head ? f.colour : jointColour,
+                             f.opacity));
     }
     if (!f.castsShadow || scene.style.shadowStrength <= 0.0f || !scene.style.drawFloor) continue;
     // Soft contact shadow: a blob under every joint and bone middle, wider and fainter with height.
@@ -51,8 +50,8 @@ void Renderer::collect(const Scene& scene) {
       const float h = std::max(p.y - floorY, 0.0f);
       const float fall = std::clamp(1.0f - h / 2.2f, 0.0f, 1.0f);
       if (fall <= 0.0f) return;
-      blobs_.push_back(glm::vec4(p.x, p.z, 3.5f * f.jointRadius + 0.32f * h,
-                                 scene.style.shadowStrength * weight * fall));
+      blobs_.push_back(
+          glm::vec4(p.x, p.z, 3.5f * f.jointRadius + 0.32f * h, scene.style.shadowStrength * weight * fall));
     };
     for (const glm::vec3& p : f.points) blob(p + f.offset, 1.0f);
     for (const auto& s : f.segments)
@@ -85,9 +84,8 @@ void Renderer::sortTranslucent(const Camera& camera) {
     const glm::vec3 middle = 0.5f * (glm::vec3(in.start) + glm::vec3(in.end));
     depthOrder_.emplace_back(glm::dot(middle - eye, forward), static_cast<std::uint32_t>(i));
   }
-  std::sort(depthOrder_.begin(), depthOrder_.end(), [](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first > b.first : a.second < b.second;
-  });
+  std::sort(depthOrder_.begin(), depthOrder_.end(),
+            [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
   for (const auto& [depth, index] : depthOrder_) ghosts_.items.push_back(unsorted_[index]);
 }
 

@@ -18,8 +18,7 @@ constexpr int kShadowTextureSize = 128;
 Status Renderer::initShadowTarget() {
   glGenTextures(1, &shadowTexture_);
   glBindTexture(GL_TEXTURE_2D, shadowTexture_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kShadowTextureSize, kShadowTextureSize, 0, GL_RED, GL_UNSIGNED_BYTE,
-               nullptr);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kShadowTextureSize, kShadowTextureSize, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -68,8 +67,7 @@ bool Renderer::backdropCacheValid(const Scene& scene, int width, int height, int
          k.camera.pitchDegrees == c.pitchDegrees && k.camera.distance == c.distance && k.camera.target == c.target &&
          k.camera.fovYDegrees == c.fovYDegrees && k.camera.nearPlane == c.nearPlane &&
          k.camera.farPlane == c.farPlane && sameBytes(&k.style.skyTop, &s.skyTop, sizeof(glm::vec3) * 4) &&
-         k.style.tileMetres == s.tileMetres && k.style.floorHeight == s.floorHeight &&
-         k.style.drawFloor == s.drawFloor;
+         k.style.tileMetres == s.tileMetres && k.style.floorHeight == s.floorHeight && k.style.drawFloor == s.drawFloor;
 }
 
 void Renderer::drawCachedBackdrop(const Scene& scene, int width, int height, GLuint target) {

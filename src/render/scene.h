@@ -24,11 +24,11 @@ struct Figure {
   std::vector<glm::vec3> points;
   std::vector<std::array<int, 2>> segments;
   glm::vec3 colour = kRed;
-  float opacity = 1.0f;               // < 1: a ghost (onion skin), drawn blended, back to front, after the opaque
-  glm::vec3 offset{0.0f};             // added to every point (side-by-side comparisons)
-  float boneRadius = 0.022f;          // metres
+  float opacity = 1.0f;       // < 1: a ghost (onion skin), drawn blended, back to front, after the opaque
+  glm::vec3 offset{0.0f};     // added to every point (side-by-side comparisons)
+  float boneRadius = 0.022f;  // metres
   float jointRadius = 0.030f;
-  int headPoint = -1;                 // drawn as a larger sphere when >= 0
+  int headPoint = -1;  // drawn as a larger sphere when >= 0
   float headRadius = 0.095f;
   bool castsShadow = true;
 };
@@ -57,7 +57,7 @@ struct Style {
   glm::vec3 floorDark{0.82f, 0.83f, 0.84f};
   float tileMetres = 0.5f;
   float floorHeight = 0.0f;
-  float shadowStrength = 0.7f;   // 0 = no contact shadows
+  float shadowStrength = 0.7f;  // 0 = no contact shadows
   bool drawFloor = true;
 };
 

@@ -133,7 +133,8 @@ void frameScene(Scene& scene, float aspect, float margin) {
     // Keep the floor just under the feet in view, for the contact shadow.
     if (scene.style.drawFloor && !f.points.empty() && lowest > scene.style.floorHeight)
       for (const glm::vec3& p : f.points)
-        if (p.y + f.offset.y - lowest < 0.05f) points.push_back(glm::vec3(p.x + f.offset.x, scene.style.floorHeight, p.z + f.offset.z));
+        if (p.y + f.offset.y - lowest < 0.05f)
+          points.push_back(glm::vec3(p.x + f.offset.x, scene.style.floorHeight, p.z + f.offset.z));
   }
   for (const Trail& t : scene.trails) points.insert(points.end(), t.points.begin(), t.points.end());
   for (const Marker& m : scene.markers) points.push_back(m.position);

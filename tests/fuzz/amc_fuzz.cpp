@@ -8,13 +8,12 @@
 #include <cstring>
 #include <string_view>
 
+#include "amc_fuzz_skeleton.h"
 #include "core/io/amc.h"
 #include "core/io/asf.h"
 #include "core/io/skeleton_builder.h"
-#include "amc_fuzz_skeleton.h"
 
 namespace {
-
 
 const mm::Skeleton& skeleton() {
   static const mm::Skeleton s = [] {

@@ -80,7 +80,6 @@ TEST(FlightMarks, HopClipMarksFlightFramesOnly) {
               clip->motion.frameCount(), violet[0], violet[1]);
 }
 
-
 // The centre-of-mass trail (`render --trail com`): the CoM path over the window, one point every other frame,
 // equal to the track's CoM; on a hop its highest point lies inside a flight phase (a ballistic apex).
 TEST(FlightMarks, ComTrailFollowsTheCentreOfMassAndPeaksInFlight) {

@@ -13,11 +13,13 @@
 
 namespace mm::render::golden {
 
-inline const char* const kStandingAmc = "hdm05/amc/rotateArmsBothBackward1Reps/HDM_bd_rotateArmsBothBackward1Reps_001_120.amc";
+inline const char* const kStandingAmc =
+    "hdm05/amc/rotateArmsBothBackward1Reps/HDM_bd_rotateArmsBothBackward1Reps_001_120.amc";
 inline const char* const kStandingAsf = "hdm05/asf/HDM_bd.asf";
 
 inline Result<Clip> loadCmu(const std::filesystem::path& root, const std::string& trial) {
-  return loadAsfAmc(root / "cmu/asf" / (trial.substr(0, trial.find('_')) + ".asf"), root / "cmu/amc" / (trial + ".amc"));
+  return loadAsfAmc(root / "cmu/asf" / (trial.substr(0, trial.find('_')) + ".asf"),
+                    root / "cmu/amc" / (trial + ".amc"));
 }
 
 inline Result<Clip> loadStanding(const std::filesystem::path& root) {

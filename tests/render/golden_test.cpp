@@ -3,7 +3,8 @@
 // pixels magenta) are written to golden_out/ in the test's working directory (build/tests).
 //
 // Re-bless after an intended change:  MODEMORPH_BLESS=1 ctest --test-dir build -R Golden
-// README screenshots (960x540):       MODEMORPH_DOCS_DIR=docs/images build/tests/render_tests --gtest_filter=GoldenDocs*
+// README screenshots (960x540):       MODEMORPH_DOCS_DIR=docs/images build/tests/render_tests
+// --gtest_filter=GoldenDocs*
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -160,7 +161,8 @@ TEST(GoldenDocs, WriteReadmeScreenshots) {
   ASSERT_TRUE(hop.ok()) << hop.error().what();
   auto track = flightTrack(hop->skeleton, hop->motion);
   ASSERT_TRUE(track.ok()) << track.error().what();
-  const int flying = static_cast<int>(std::find(track->flags.begin(), track->flags.end(), 1) - track->flags.begin()) + 15;
+  const int flying =
+      static_cast<int>(std::find(track->flags.begin(), track->flags.end(), 1) - track->flags.begin()) + 15;
   ClipSceneOptions o;
   o.flight = &*track;
   Scene flight = golden::singleScene(*hop, flying, aspect, o);

@@ -19,10 +19,8 @@ inline Skeleton handMadeSkeleton() {
     j.parent = parent;
     j.offset = offset;
     j.tip = tip;
-    if (parent < 0)
-      j.channels = {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRz, Channel::kRy, Channel::kRx};
-    else
-      j.channels = {Channel::kRz, Channel::kRy, Channel::kRx};
+    if (parent < 0) j.channels = {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRz, Channel::kRy, Channel::kRx};
+    else j.channels = {Channel::kRz, Channel::kRy, Channel::kRx};
     s.joints.push_back(j);
     return s.jointCount() - 1;
   };

@@ -19,10 +19,15 @@ namespace mm::test {
 
 inline Clip generatedLaneClip(int frames = 361, double fps = 120.0) {
   using C = Channel;
-  const std::vector<std::vector<Channel>> orders = {
-      {C::kRx, C::kRy, C::kRz}, {C::kRx, C::kRz, C::kRy}, {C::kRy, C::kRx, C::kRz}, {C::kRy, C::kRz, C::kRx},
-      {C::kRz, C::kRx, C::kRy}, {C::kRz, C::kRy, C::kRx}, {C::kRx},                 {C::kRz, C::kRx},
-      {C::kRy, C::kRz}};
+  const std::vector<std::vector<Channel>> orders = {{C::kRx, C::kRy, C::kRz},
+                                                    {C::kRx, C::kRz, C::kRy},
+                                                    {C::kRy, C::kRx, C::kRz},
+                                                    {C::kRy, C::kRz, C::kRx},
+                                                    {C::kRz, C::kRx, C::kRy},
+                                                    {C::kRz, C::kRy, C::kRx},
+                                                    {C::kRx},
+                                                    {C::kRz, C::kRx},
+                                                    {C::kRy, C::kRz}};
   Clip clip;
   Skeleton& s = clip.skeleton;
   s = asfLikeSkeleton();
@@ -39,8 +44,8 @@ inline Clip generatedLaneClip(int frames = 361, double fps = 120.0) {
     r[3] = 0.1 * std::sin(2.3 * t), r[4] = 0.4 + 1.5 * t, r[5] = 0.08 * std::cos(3.1 * t);    // radians
     for (int k = 6; k < s.dofCount(); ++k) {
       double a = 0.5 * std::sin(1.9 * t + 0.7 * k) + 0.25 * std::cos(5.3 * t + k);
-      if (k % 7 == 1) a = 1.6 * std::sin(2.2 * t + k);                        // past +-90 degrees
-      if (k % 11 == 3) a = 2.0 * std::numbers::pi * (0.8 * t) - 0.3 * k;       // whole turns: wraps
+      if (k % 7 == 1) a = 1.6 * std::sin(2.2 * t + k);                    // past +-90 degrees
+      if (k % 11 == 3) a = 2.0 * std::numbers::pi * (0.8 * t) - 0.3 * k;  // whole turns: wraps
       r[k] = a;
     }
   }

@@ -16,8 +16,9 @@ inline Manifest rotateArmsManifest(Representation rep = Representation::kEuler,
   m.name = "test-rotate-arms";
   m.dataRoot = dataRoot();
   m.modes = {{"actor", {"bd", "bk"}}, {"style", {"rotateArms"}}, {"repetition", {"1", "2"}}};
-  const char* files[2][2] = {{"HDM_bd_rotateArmsBothBackward1Reps_001_120.amc", "HDM_bd_rotateArmsBothBackward1Reps_002_120.amc"},
-                             {"HDM_bk_rotateArmsBothBackward1Reps_005_120.amc", "HDM_bk_rotateArmsBothBackward1Reps_006_120.amc"}};
+  const char* files[2][2] = {
+      {"HDM_bd_rotateArmsBothBackward1Reps_001_120.amc", "HDM_bd_rotateArmsBothBackward1Reps_002_120.amc"},
+      {"HDM_bk_rotateArmsBothBackward1Reps_005_120.amc", "HDM_bk_rotateArmsBothBackward1Reps_006_120.amc"}};
   const char* asf[2] = {"hdm05/asf/HDM_bd.asf", "hdm05/asf/HDM_bk.asf"};
   for (int a = 0; a < 2; ++a)
     for (int r = 0; r < 2; ++r) {

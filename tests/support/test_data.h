@@ -30,11 +30,11 @@ inline std::filesystem::path fixture(const std::string& name) {
 
 }  // namespace mm::test
 
-#define MM_REQUIRE_DATA()                                                                           \
-  do {                                                                                              \
-    if (!::mm::test::dataAvailable()) {                                                             \
-      if (::mm::test::inCI()) FAIL() << "motion data missing in CI: " << ::mm::test::dataRoot();    \
-      GTEST_SKIP() << "motion data not found at " << ::mm::test::dataRoot()                         \
-                   << " (set MODEMORPH_DATA to the mocap folder)";                                  \
-    }                                                                                               \
+#define MM_REQUIRE_DATA()                                                                        \
+  do {                                                                                           \
+    if (!::mm::test::dataAvailable()) {                                                          \
+      if (::mm::test::inCI()) FAIL() << "motion data missing in CI: " << ::mm::test::dataRoot(); \
+      GTEST_SKIP() << "motion data not found at " << ::mm::test::dataRoot()                      \
+                   << " (set MODEMORPH_DATA to the mocap folder)";                               \
+    }                                                                                            \
   } while (0)

@@ -9,10 +9,10 @@
 #include "app/shared/exit_codes.h"
 #include "app/shared/manifest_toml.h"
 #include "app/shared/terminal_progress.h"
-#include "core/studies/blend_study.h"
 #include "core/dataset/data_root.h"
-#include "core/studies/decomposition_study.h"
 #include "core/morph/morph_decomposition.h"
+#include "core/studies/blend_study.h"
+#include "core/studies/decomposition_study.h"
 
 namespace mm::app {
 
@@ -44,7 +44,11 @@ Result<std::vector<double>> parseNumbers(const std::string& text, const char* op
     const std::string item = text.substr(s, e - s);
     size_t used = 0;
     double v = 0;
-    try { v = std::stod(item, &used); } catch (...) { used = 0; }
+    try {
+      v = std::stod(item, &used);
+    } catch (...) {
+      used = 0;
+    }
     if (used == 0 || used != item.size() || !(v > lo) || !(v <= hi)) {
       std::string msg = std::string(option) + " '" + text + "': expected numbers in (";
       msg += std::to_string(lo) + ", " + std::to_string(hi) + "] separated by commas";
@@ -112,9 +116,10 @@ int runCompare(const CompareArgs& a) {
       cmd += value;
     }
   char opts[256];
-  std::snprintf(opts, sizeof opts, " --hooi-iterations %d --hooi-tolerance %g --blend-size %g --flip-degrees %g "
-                "--contact-height %g --contact-speed %g", a.hooiIterations, a.hooiTolerance, a.blendSize, a.flipDegrees,
-                a.contactHeightCm, a.contactSpeedCm);
+  std::snprintf(opts, sizeof opts,
+                " --hooi-iterations %d --hooi-tolerance %g --blend-size %g --flip-degrees %g "
+                "--contact-height %g --contact-speed %g",
+                a.hooiIterations, a.hooiTolerance, a.blendSize, a.flipDegrees, a.contactHeightCm, a.contactSpeedCm);
   cmd += opts;
   std::string header = "Made from the real clips by\n\n```sh\n";
   header += cmd;
@@ -125,10 +130,9 @@ int runCompare(const CompareArgs& a) {
   const std::pair<const std::string*, std::string> outputs[] = {
       {&a.markdown, a.markdown.empty() ? std::string() : md},
       {&a.csv, a.csv.empty() ? std::string() : decompositionStudyCsv(studies)},
-      {&a.skatingMarkdown,
-       a.skatingMarkdown.empty() ? std::string()
-                                 : "# Joint flips and foot skating of originals and blends\n\n" + header +
-                                       blendStudyMarkdown(blends)},
+      {&a.skatingMarkdown, a.skatingMarkdown.empty() ? std::string()
+                                                     : "# Joint flips and foot skating of originals and blends\n\n" +
+                                                           header + blendStudyMarkdown(blends)},
       {&a.skatingCsv, a.skatingCsv.empty() ? std::string() : blendStudyCsv(blends)}};
   for (const auto& [path, text] : outputs) {
     if (Status s = writeOut(*path, text, w); !s) return fail(s.error(), kExitWriteFailed);
@@ -142,19 +146,22 @@ int runCompare(const CompareArgs& a) {
 void addCompareCommand(CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<CompareArgs>();
   CLI::App* c = app.add_subcommand(
-      "compare", "Truncated HOSVD, ST-HOSVD and HOOI at equal size, against PCA at equal error; flips and foot skating");
+      "compare",
+      "Truncated HOSVD, ST-HOSVD and HOOI at equal size, against PCA at equal error; flips and foot skating");
   c->add_option("manifests", a->manifests, "Manifests (.toml)")->required()->check(inputFile());
   c->add_option("--md", a->markdown, "Write the decomposition tables (Markdown) here instead of standard output");
   c->add_option("--csv", a->csv, "Write every decomposition row as CSV");
   c->add_option("--skating-md", a->skatingMarkdown, "Write the flip and foot-skating tables (Markdown)");
   c->add_option("--skating-csv", a->skatingCsv, "Write the flip and foot-skating rows as CSV");
-  c->add_option("--sizes", a->sizes, "Stored-size budgets as shares of the raw clip numbers (default 0.3,0.1,0.05,0.02,0.01)");
+  c->add_option("--sizes", a->sizes,
+                "Stored-size budgets as shares of the raw clip numbers (default 0.3,0.1,0.05,0.02,0.01)");
   c->add_option("--targets", a->targets, "Target errors E in degrees (default 0.5,1,2,4)");
   c->add_option("--hooi-iterations", a->hooiIterations, "HOOI: at most this many sweeps (default 50)")
       ->check(CLI::Range(1, 100000));
   c->add_option("--hooi-tolerance", a->hooiTolerance, "HOOI: relative fit change to stop at (default 1e-8)")
       ->check(CLI::NonNegativeNumber);
-  c->add_option("--blend-size", a->blendSize, "Budget of the truncated (HOOI) model whose blends are measured too (default 0.05)")
+  c->add_option("--blend-size", a->blendSize,
+                "Budget of the truncated (HOOI) model whose blends are measured too (default 0.05)")
       ->check(CLI::Range(1e-6, 1.0));
   c->add_option("--flip-degrees", a->flipDegrees, "A joint turning more than this in one frame is a flip (default 45)")
       ->check(CLI::PositiveNumber);

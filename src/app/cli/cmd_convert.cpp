@@ -20,8 +20,8 @@ struct ConvertArgs {
   std::string input;
   std::string output;
   std::string asf;
-  double fps = 0.0;          // 0: the input's own rate (AMC: 120 Hz)
-  double bvhUnit = 0.01;     // metres per BVH length unit
+  double fps = 0.0;       // 0: the input's own rate (AMC: 120 Hz)
+  double bvhUnit = 0.01;  // metres per BVH length unit
   bool force = false;
 };
 
@@ -82,7 +82,8 @@ int runConvert(const ConvertArgs& a) {
     if (!bvh) return fail(bvh.error().what(), kExitBadInput);
     BvhWriteOptions o;
     o.metresToUnit = 1.0 / a.bvhUnit;
-    if (Status s = saveBvh(a.output, bvh->skeleton, bvh->motion, o, w); !s) return fail(s.error().what(), kExitWriteFailed);
+    if (Status s = saveBvh(a.output, bvh->skeleton, bvh->motion, o, w); !s)
+      return fail(s.error().what(), kExitWriteFailed);
     std::printf("wrote %s: %d joints, %d frames at %g Hz\n", a.output.c_str(), bvh->skeleton.jointCount(),
                 bvh->motion.frameCount(), bvh->motion.fps);
     return kExitOk;

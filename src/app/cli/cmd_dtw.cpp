@@ -6,12 +6,12 @@
 
 #include "app/cli/commands.h"
 #include "app/shared/exit_codes.h"
-#include "core/io/clip_io.h"
 #include "core/align/dtw.h"
-#include "core/plot/dtw_image.h"
 #include "core/align/feature_distance.h"
-#include "core/base/file_io.h"
 #include "core/align/imdtw.h"
+#include "core/base/file_io.h"
+#include "core/io/clip_io.h"
+#include "core/plot/dtw_image.h"
 #include "render/png.h"
 
 namespace mm::app {
@@ -102,7 +102,8 @@ int runDtw(const DtwArgs& args) {
   w.force = args.force;
   w.inputs = {args.a, args.b, *asfA, *asfB};
   if (!args.path.empty()) {
-    if (Status s = writeFileAtomic(args.path, pathCsv(result.path), w); !s) return fail(kExitWriteFailed, s.error().what());
+    if (Status s = writeFileAtomic(args.path, pathCsv(result.path), w); !s)
+      return fail(kExitWriteFailed, s.error().what());
     std::printf("wrote %s\n", args.path.c_str());
   }
   if (!args.png.empty()) {
@@ -124,23 +125,32 @@ void addDtwCommand(CLI::App& app, CommandContext& ctx) {
   c->add_option("b", args->b, "Clip B (.amc)")->required();
   c->add_option("--asf", args->asfA, "Skeleton of A (default: the paired ASF of the mocap layout)");
   c->add_option("--asf-b", args->asfB, "Skeleton of B (default: its paired ASF, else --asf)");
-  c->add_option("--features", args->features, "Frame features name[:weight],... (" +
-                                                  [] {
-                                                    std::string s;
-                                                    for (const auto& n : knownFeatureNames()) s += (s.empty() ? "" : " ") + n;
-                                                    return s;
-                                                  }() + ")")
+  c->add_option(
+       "--features", args->features,
+       "Frame features name[:weight],... (" +
+           [] {
+             std::string s;
+             for (const auto& n : knownFeatureNames()) s += (s.empty() ? "" : " ") + n;
+             return s;
+           }() +
+           ")")
       ->capture_default_str();
   c->add_option("--algorithm", args->algorithm, "exact or imdtw")
       ->check(CLI::IsMember({"exact", "imdtw"}))
       ->capture_default_str();
-  c->add_option("--radius", args->radius, "IMDTW tube radius, cells")->check(CLI::NonNegativeNumber)->capture_default_str();
+  c->add_option("--radius", args->radius, "IMDTW tube radius, cells")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   c->add_option("--coarsest", args->coarsest, "IMDTW: coarsen while the shorter clip keeps this many windows")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  c->add_option("--window", args->window, "Frames summed into a window feature")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--window", args->window, "Frames summed into a window feature")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   c->add_option("--png", args->png, "Write the cost matrix with the path (PNG)");
-  c->add_option("--image-size", args->imageSize, "Longer side of the picture, pixels")->check(CLI::Range(16, 8192))->capture_default_str();
+  c->add_option("--image-size", args->imageSize, "Longer side of the picture, pixels")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
   c->add_option("--path", args->path, "Write the warping path (CSV a_frame,b_frame)");
   c->add_flag("--force", args->force, "Allow replacing an input file");
   c->callback([args, &ctx] { ctx.exitCode = runDtw(*args); });

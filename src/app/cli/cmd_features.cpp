@@ -9,9 +9,9 @@
 #include "app/cli/commands.h"
 #include "app/shared/exit_codes.h"
 #include "core/io/clip_io.h"
-#include "core/plot/feature_plot.h"
 #include "core/physics/features_csv.h"
 #include "core/physics/physics_features.h"
+#include "core/plot/feature_plot.h"
 #include "render/png.h"
 
 namespace mm::app {
@@ -94,7 +94,8 @@ void addFeaturesCommand(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<FeaturesArgs>();
   CLI::App* c = app.add_subcommand(
       "features", "Physics features of a clip: centre of mass, its acceleration, angular momentum, flight phases");
-  c->add_option("inputs", args->inputs, "[SKELETON.asf] MOTION.amc (the ASF is found from the mocap layout if left out)")
+  c->add_option("inputs", args->inputs,
+                "[SKELETON.asf] MOTION.amc (the ASF is found from the mocap layout if left out)")
       ->required()
       ->expected(1, 2)
       ->check(inputFile());
@@ -106,8 +107,9 @@ void addFeaturesCommand(CLI::App& app, CommandContext& ctx) {
   c->add_option("--window", args->window, "Savitzky-Golay window in seconds (cubic)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  c->add_option("--sex", args->sex, "de Leva table column")->capture_default_str()->check(
-      CLI::IsMember({"male", "female"}));
+  c->add_option("--sex", args->sex, "de Leva table column")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"male", "female"}));
   c->add_flag("--force", args->force, "Allow overwriting an input file");
   c->callback([args, &ctx] { ctx.exitCode = runFeatures(*args); });
 }

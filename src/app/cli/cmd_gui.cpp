@@ -3,8 +3,8 @@
 #include <cstdio>
 
 #include "app/cli/commands.h"
-#include "app/shared/exit_codes.h"
 #include "app/gui/gui_app.h"
+#include "app/shared/exit_codes.h"
 
 namespace mm::app {
 namespace {
@@ -23,7 +23,8 @@ void addGuiCommand(CLI::App& app, CommandContext& ctx) {
   auto manifest = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("gui", "Open the interactive app (the default when no command is given)");
   cmd->add_option("manifest", *manifest,
-                  "Data set manifest (.toml) or model file (.mmm); default: assets/datasets/hdm05-reach.toml when the data is present, "
+                  "Data set manifest (.toml) or model file (.mmm); default: assets/datasets/hdm05-reach.toml when the "
+                  "data is present, "
                   "else the built-in walking set")
       ->check(inputFile());
   cmd->add_flag("--builtin", options->builtin, "Use the built-in walking data set");

@@ -72,10 +72,11 @@ int runHoldout(const HoldoutArgs& a) {
   if (!a.csv.empty())
     if (Status s = writeFileAtomic(a.csv, holdoutCsv(*report), w); !s) return failHoldout(s.error(), kExitWriteFailed);
   const HoldoutSummary& s = report->summary;
-  std::printf("holdout %s: %d hidden cells; E completion %.2f, baseline %.2f degrees; joints %.2f / %.2f cm; "
-              "completion better in %d (E) / %d (cm)\n",
-              report->dataSet.c_str(), s.cells, s.completed.meanDegrees, s.baseline.meanDegrees, s.completed.meanCm,
-              s.baseline.meanCm, s.completionBetterDegrees, s.completionBetterCm);
+  std::printf(
+      "holdout %s: %d hidden cells; E completion %.2f, baseline %.2f degrees; joints %.2f / %.2f cm; "
+      "completion better in %d (E) / %d (cm)\n",
+      report->dataSet.c_str(), s.cells, s.completed.meanDegrees, s.baseline.meanDegrees, s.completed.meanCm,
+      s.baseline.meanCm, s.completionBetterDegrees, s.completionBetterCm);
   return kExitOk;
 }
 
@@ -83,21 +84,26 @@ int runHoldout(const HoldoutArgs& a) {
 
 void addHoldoutCommand(CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<HoldoutArgs>();
-  CLI::App* c = app.add_subcommand("holdout", "Hide existing cells, estimate them by tensor completion and compare "
-                                              "with the real clips and with averaging the actor's other takes");
+  CLI::App* c = app.add_subcommand("holdout",
+                                   "Hide existing cells, estimate them by tensor completion and compare "
+                                   "with the real clips and with averaging the actor's other takes");
   c->add_option("manifest", a->manifest, "Manifest (.toml)")->required()->check(inputFile());
-  auto* hide = c->add_option("--hide", a->hide, "Cells hidden at once (1: each cell in turn)")->check(CLI::Range(1, 4096));
+  auto* hide =
+      c->add_option("--hide", a->hide, "Cells hidden at once (1: each cell in turn)")->check(CLI::Range(1, 4096));
   c->add_option("--fraction", a->fraction, "Hide this share of the cells at once (0 < F < 1)")
       ->check(CLI::Range(0.0, 1.0))
       ->excludes(hide);
   c->add_flag("--groups", a->groups, "Hide every take of one actor+style group at once, each group in turn")
       ->excludes(hide);
   c->add_flag("--center", a->center, "Complete the deviations from the mean visible clip");
-  c->add_option("--trials", a->trials, "Random draws when hiding several cells")->check(CLI::Range(1, 10000))->capture_default_str();
+  c->add_option("--trials", a->trials, "Random draws when hiding several cells")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   c->add_option("--cells", a->maxCells, "One at a time: only the first N cells (0: all)")->check(CLI::Range(0, 4096));
   c->add_option("--seed", a->seed, "Seed of the random draws")->capture_default_str();
-  c->add_option("--ranks", a->ranks, "Completion ranks: one per natural mode, or frames,dofs,natural... "
-                                     "(default: the manifest's [completion], else full ranks but 1 for the last natural mode)");
+  c->add_option("--ranks", a->ranks,
+                "Completion ranks: one per natural mode, or frames,dofs,natural... "
+                "(default: the manifest's [completion], else full ranks but 1 for the last natural mode)");
   c->add_option("--tolerance", a->tolerance, "Stop when the imputed entries change by less than this (relative)")
       ->check(CLI::PositiveNumber);
   c->add_option("--max-iterations", a->maxIterations, "Iteration cap of the completion")->check(CLI::Range(1, 100000));

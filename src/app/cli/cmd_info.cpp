@@ -31,11 +31,11 @@ std::string channelList(const Joint& j) {
 void printClip(const Clip& clip, bool bones) {
   const Skeleton& s = clip.skeleton;
   const Motion& m = clip.motion;
-  std::printf("skeleton: %s%s%s\n", clip.skeletonFile.string().c_str(), s.name.empty() ? "" : "  name: ",
-              s.name.c_str());
+  std::printf("skeleton: %s%s%s\n", clip.skeletonFile.string().c_str(),
+              s.name.empty() ? "" : "  name: ", s.name.c_str());
   std::printf("  %d joints (root + %d bones), %d dofs\n", s.jointCount(), s.jointCount() - 1, s.dofCount());
-  std::printf("  units: 1 length unit = %.6g m (ASF length %.6g), angles in %s (stored in radians)\n",
-              s.lengthToMetres, 0.0254 / s.lengthToMetres, s.sourceAnglesInDegrees ? "degrees" : "radians");
+  std::printf("  units: 1 length unit = %.6g m (ASF length %.6g), angles in %s (stored in radians)\n", s.lengthToMetres,
+              0.0254 / s.lengthToMetres, s.sourceAnglesInDegrees ? "degrees" : "radians");
   std::printf("  standing height (rest pose): %.3f m\n", restHeight(s));
   if (bones) {
     for (const Joint& j : s.joints)
@@ -76,8 +76,8 @@ int runInfo(const InfoOptions& o) {
 
 void addInfoCommand(CLI::App& app, CommandContext& ctx) {
   auto opts = std::make_shared<InfoOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "info", "Describe a clip: bones, dofs, units, standing height, frames, frame rate, duration");
+  CLI::App* cmd =
+      app.add_subcommand("info", "Describe a clip: bones, dofs, units, standing height, frames, frame rate, duration");
   cmd->add_option("files", opts->files,
                   "SKELETON.asf [MOTION.amc], or MOTION.amc alone (its ASF is looked for beside it and in ../asf)")
       ->required()

@@ -4,8 +4,8 @@
 #include "app/cli/commands.h"
 #include "app/shared/exit_codes.h"
 #include "app/shared/manifest_toml.h"
-#include "core/dataset/data_root.h"
 #include "core/base/file_io.h"
+#include "core/dataset/data_root.h"
 #include "core/dataset/mocap_index.h"
 
 namespace mm::app {

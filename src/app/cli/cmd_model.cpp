@@ -8,9 +8,9 @@
 #include "app/shared/model_open.h"
 #include "app/shared/terminal_progress.h"
 #include "app/shared/weights_spec.h"
+#include "core/dataset/data_root.h"
 #include "core/io/clip_export.h"
 #include "core/io/clip_io.h"
-#include "core/dataset/data_root.h"
 #include "core/morph/morph_decomposition.h"
 #include "core/morph/morph_model.h"
 
@@ -87,7 +87,8 @@ int runBuild(const BuildArgs& a) {
                 c.converged ? "" : " (iteration cap reached)", c.lastChange, c.residual);
   }
   const ModelErrors e = model->errors();
-  std::printf("full-rank reconstruction (observed cells): E = %.3g degrees, mean %.3g cm, max %.3g cm\n", e.meanDegrees, e.meanCm, e.maxCm);
+  std::printf("full-rank reconstruction (observed cells): E = %.3g degrees, mean %.3g cm, max %.3g cm\n", e.meanDegrees,
+              e.meanCm, e.maxCm);
   if (!ranks.empty()) {
     DecompositionOptions o;
     o.method = *method;
@@ -135,7 +136,9 @@ int runSynth(SynthArgs a) {
     while (s < a.ranks.size()) {
       size_t e = a.ranks.find(',', s);
       if (e == std::string::npos) e = a.ranks.size();
-      try { r.push_back(std::stoi(a.ranks.substr(s, e - s))); } catch (...) {
+      try {
+        r.push_back(std::stoi(a.ranks.substr(s, e - s)));
+      } catch (...) {
         return fail("synth", makeError("--ranks '" + a.ranks + "': expected integers separated by commas"), kExitUsage);
       }
       s = e + 1;
@@ -163,18 +166,21 @@ void addModelCommands(CLI::App& app, CommandContext& ctx) {
   build->add_option("-o,--output", b->output, "Model file to write (.mmm)")->required();
   build->add_option("--data", b->dataRoot, "Data root (default: $MODEMORPH_DATA or ../shared/mocap)");
   build->add_flag("--force", b->force, "Allow replacing an input file");
-  build->add_option("--threads", b->threads,
-                    "Threads that load, preprocess and align the clips (default 0: one per hardware thread; "
-                    "the model is the same for any count)")
+  build
+      ->add_option("--threads", b->threads,
+                   "Threads that load, preprocess and align the clips (default 0: one per hardware thread; "
+                   "the model is the same for any count)")
       ->check(CLI::Range(0, 256));
   build->add_option("--method", b->method,
                     "With --ranks: st-hosvd (default, computed at the ranks), hosvd (lossless HOSVD truncated) or "
                     "hooi (st-hosvd refined by Tucker ALS); the truncated model is what the file stores");
-  build->add_option("--ranks", b->ranks, "Store a truncated model, one rank per mode (technical first), e.g. 20,40,5,2,4");
+  build->add_option("--ranks", b->ranks,
+                    "Store a truncated model, one rank per mode (technical first), e.g. 20,40,5,2,4");
   auto* hi = build->add_option("--hooi-iterations", b->hooiIterations, "HOOI: at most this many sweeps (default 50)")
                  ->check(CLI::Range(1, 100000));
-  auto* ht = build->add_option("--hooi-tolerance", b->hooiTolerance,
-                               "HOOI: stop when the relative fit change is below this (default 1e-10)")
+  auto* ht = build
+                 ->add_option("--hooi-tolerance", b->hooiTolerance,
+                              "HOOI: stop when the relative fit change is below this (default 1e-10)")
                  ->check(CLI::NonNegativeNumber);
   build->callback([b, hi, ht, &ctx] {
     b->hooiOptionGiven = hi->count() > 0 || ht->count() > 0;

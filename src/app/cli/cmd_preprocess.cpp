@@ -56,7 +56,7 @@ int runPreprocess(const PreprocessArgs& a) {
     std::fprintf(stderr, "modemorph preprocess: %s\n", s.error().what().c_str());
     return kExitWriteFailed;
   }
-  const std::string filter = !o.filter                ? std::string("off")
+  const std::string filter = !o.filter               ? std::string("off")
                              : a.gaussianSigma > 0.0 ? "gaussian sigma " + std::to_string(a.gaussianSigma)
                                                      : "binomial " + std::to_string(a.filterWidth);
   std::printf("wrote %s: %d frames at %g Hz (from %d at %g Hz; filter %s, normalise %s)\n", a.output.c_str(),
@@ -74,8 +74,9 @@ void addPreprocessCommand(CLI::App& app, CommandContext& ctx) {
   c->add_option("skeleton", args->asf, "Skeleton (.asf)")->required();
   c->add_option("motion", args->amc, "Motion (.amc)")->required();
   c->add_option("-o,--output", args->output, "Output .amc")->required();
-  c->add_option("--input-fps", args->inputFps, "Frame rate of the input AMC")->capture_default_str()->check(
-      CLI::Range(1.0, 10000.0));
+  c->add_option("--input-fps", args->inputFps, "Frame rate of the input AMC")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 10000.0));
   c->add_option("--filter-width", args->filterWidth, "Binomial mask width in frames (odd)")
       ->capture_default_str()
       ->check(CLI::Range(1, 201));

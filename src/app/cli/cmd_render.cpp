@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "app/shared/blend_scene.h"
 #include "app/cli/commands.h"
+#include "app/shared/blend_scene.h"
 #include "app/shared/exit_codes.h"
 #include "app/shared/model_open.h"
 #include "app/shared/render_args.h"
@@ -169,10 +169,8 @@ struct ClipRenderRun {
     }
     // Fixed camera over the whole range, or (--follow) framed on the first frame and moved with the root.
     render::addClipFrame(scene, skeleton, motion, f0, options);
-    if (a.follow)
-      render::frameClip(scene, skeleton, motion, f0, f0, aspect);
-    else
-      render::frameClip(scene, skeleton, motion, f0, f1, aspect);
+    if (a.follow) render::frameClip(scene, skeleton, motion, f0, f0, aspect);
+    else render::frameClip(scene, skeleton, motion, f0, f1, aspect);
     if (cam.size() == 3) scene.camera.distance = static_cast<float>(cam[2]);
     return scene;
   }
@@ -239,19 +237,23 @@ int runRender(const RenderArgs& a) {
 
 void addRenderCommand(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* c = app.add_subcommand("render", "Render frames of a clip, or of a model blend (Figures 7-9), to PNG offscreen");
-  c->add_option("inputs", args->inputs,
-                "SKELETON.asf MOTION.amc (or MOTION.amc alone, its ASF found beside it), or a model MODEL.mmm|MANIFEST.toml")
+  CLI::App* c =
+      app.add_subcommand("render", "Render frames of a clip, or of a model blend (Figures 7-9), to PNG offscreen");
+  c->add_option(
+       "inputs", args->inputs,
+       "SKELETON.asf MOTION.amc (or MOTION.amc alone, its ASF found beside it), or a model MODEL.mmm|MANIFEST.toml")
       ->required();
   c->add_option("--frame", args->frame, "Frame to render (0-based)")->capture_default_str();
   c->add_option("--frames", args->frames, "A range first:last[:step] (inclusive); files get _0001, _0002, ...");
   c->add_option("-o,--output", args->output, "PNG file, or a pattern like shot_%04d.png")->capture_default_str();
   c->add_option("--size", args->size, "WIDTHxHEIGHT")->capture_default_str();
-  c->add_option("--camera", args->camera, "yaw,pitch[,distance] in degrees and metres (default: three-quarter front view, pitch 15, framed)");
+  c->add_option("--camera", args->camera,
+                "yaw,pitch[,distance] in degrees and metres (default: three-quarter front view, pitch 15, framed)");
   c->add_flag("--follow", args->follow, "Move the camera with the root");
   c->add_option("--onion", args->onion, "Ghost poses before and after the frame")->capture_default_str();
   c->add_option("--onion-step", args->onionStep, "Frames between ghost poses")->capture_default_str();
-  c->add_option("--trail", args->trails, "Joints whose path to draw (e.g. lhand,rtoes), or com for the centre of mass")->delimiter(',');
+  c->add_option("--trail", args->trails, "Joints whose path to draw (e.g. lhand,rtoes), or com for the centre of mass")
+      ->delimiter(',');
   c->add_flag("--contacts", args->contacts, "Mark foot contacts with green discs");
   c->add_option("--mark", args->marks,
                 "What to mark: flight (violet ring under the CoM on flight frames), contacts (green discs)")

@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "app/cli/commands.h"
-#include "app/shared/model_open.h"
 #include "app/report/report.h"
+#include "app/shared/model_open.h"
 
 #ifndef MODEMORPH_SOURCE_DIR
 #define MODEMORPH_SOURCE_DIR "."
@@ -26,8 +26,8 @@ struct ReportArgs {
 
 int runReportCommand(const ReportArgs& a) {
   if (a.list) {
-    for (const ReportSection& s : reportSections()) std::printf("%-15s %s\n  writes: %s\n", s.name.c_str(),
-                                                                s.title.c_str(), s.writes.c_str());
+    for (const ReportSection& s : reportSections())
+      std::printf("%-15s %s\n  writes: %s\n", s.name.c_str(), s.title.c_str(), s.writes.c_str());
     return 0;
   }
   ReportSettings s;

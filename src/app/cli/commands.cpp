@@ -26,8 +26,7 @@ CLI::Validator inputFile() {
       [](std::string& path) -> std::string {
         std::error_code ec;
         const auto status = std::filesystem::status(path, ec);
-        if (!std::filesystem::exists(status))
-          throw InputFileError(path + ": cannot open: file does not exist");
+        if (!std::filesystem::exists(status)) throw InputFileError(path + ": cannot open: file does not exist");
         if (std::filesystem::is_directory(status)) throw InputFileError(path + ": is a folder, expected a file");
         return {};
       },

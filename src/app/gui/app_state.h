@@ -15,11 +15,11 @@
 #include "app/gui/model_job.h"
 #include "app/gui/playback.h"
 #include "app/gui/weights.h"
-#include "core/plot/image.h"
-#include "core/motion/kinematics.h"
 #include "core/morph/morph_model.h"
+#include "core/motion/kinematics.h"
 #include "core/motion/motion.h"
 #include "core/motion/skeleton.h"
+#include "core/plot/image.h"
 #include "render/clip_scene.h"
 #include "render/scene.h"
 
@@ -40,27 +40,27 @@ struct LoadedClip {
 
 // The model being shown, its synthesis weights and truncation.
 struct ModelView {
-  std::unique_ptr<BuiltModel> built;           // null until a build finished
-  std::vector<Eigen::VectorXd> weights;        // one per natural mode
-  std::vector<WeightMode> weightModes;         // one per natural mode
-  std::vector<int> ranks;                      // one per mode (technical first)
-  bool weightsChanged = true;                  // synthesise on the next frame
-  bool ranksChanged = false;                   // setRanks on the next frame
-  bool errorsStale = true;                     // recompute errors() (after a rank slider is released)
-  Motion synthesized;                          // on model->skeleton()
+  std::unique_ptr<BuiltModel> built;     // null until a build finished
+  std::vector<Eigen::VectorXd> weights;  // one per natural mode
+  std::vector<WeightMode> weightModes;   // one per natural mode
+  std::vector<int> ranks;                // one per mode (technical first)
+  bool weightsChanged = true;            // synthesise on the next frame
+  bool ranksChanged = false;             // setRanks on the next frame
+  bool errorsStale = true;               // recompute errors() (after a rank slider is released)
+  Motion synthesized;                    // on model->skeleton()
   bool synthesizedOk = false;
   ModelErrors errors;
   size_t storedNumbers = 0;
-  long synthesisCount = 0;                     // how often synthesize() ran (tests, benchmark)
-  std::vector<char> showCell;                  // overlay toggle per cell
+  long synthesisCount = 0;     // how often synthesize() ran (tests, benchmark)
+  std::vector<char> showCell;  // overlay toggle per cell
   bool showSynthesized = true;
-  bool showBlended = true;                     // originals with a non-zero weight product
-  int selectedCell = 0;                        // plots, reconstruction error
-  render::Trail trail;                         // root path of the synthesized motion
-  render::FlightTrack flight;                  // flight frames of the synthesized motion (when markFlight)
-  long flightFor = -1;                         // the synthesisCount `flight` was computed for
-  std::vector<float> frameErrorCm;             // per-frame reconstruction error of selectedCell
-  int frameErrorCell = -1;                     // which cell frameErrorCm belongs to
+  bool showBlended = true;          // originals with a non-zero weight product
+  int selectedCell = 0;             // plots, reconstruction error
+  render::Trail trail;              // root path of the synthesized motion
+  render::FlightTrack flight;       // flight frames of the synthesized motion (when markFlight)
+  long flightFor = -1;              // the synthesisCount `flight` was computed for
+  std::vector<float> frameErrorCm;  // per-frame reconstruction error of selectedCell
+  int frameErrorCell = -1;          // which cell frameErrorCm belongs to
 
   MorphModel* model() { return built ? &built->model : nullptr; }
   const MorphModel* model() const { return built ? &built->model : nullptr; }
@@ -69,14 +69,14 @@ struct ModelView {
 struct ViewOptions {
   render::Camera camera;
   bool follow = false;
-  bool sideBySide = false;   // originals beside the synthetic figure instead of overlaid
-  float spacing = 0.8f;      // metres between figures side by side
+  bool sideBySide = false;  // originals beside the synthetic figure instead of overlaid
+  float spacing = 0.8f;     // metres between figures side by side
   bool onionSkin = false;
-  bool trails = true;        // root trail of the synthetic figure
-  bool markFlight = false;   // violet ring under the synthetic figure's CoM on its flight frames (scene_view.cpp)
-  bool framed = false;       // camera framed on the data once
+  bool trails = true;       // root trail of the synthetic figure
+  bool markFlight = false;  // violet ring under the synthetic figure's CoM on its flight frames (scene_view.cpp)
+  bool framed = false;      // camera framed on the data once
   int viewportX = 0, viewportY = 0, viewportW = 1, viewportH = 1;  // 3D view, GL pixels (origin bottom left)
-  float viewLeft = 0, viewTop = 0, viewWidth = 0, viewHeight = 0;   // the same in window coordinates (top left)
+  float viewLeft = 0, viewTop = 0, viewWidth = 0, viewHeight = 0;  // the same in window coordinates (top left)
 };
 
 // What the renderer was given in the last frame: which figure, and its pose (tests compare these with FK).
@@ -98,9 +98,9 @@ struct AppState {
   std::string datasetName;
   std::filesystem::path manifestPath;  // "" for the built-in set
   ModelJob job;
-  DtwJob dtwJob;              // the DTW inspector's worker (dtw_view.h)
-  long modelGeneration = 0;   // counts installed models; background results of older ones are dropped
-  long dtwGeneration = 0;     // the model generation the running DTW job was started for
+  DtwJob dtwJob;             // the DTW inspector's worker (dtw_view.h)
+  long modelGeneration = 0;  // counts installed models; background results of older ones are dropped
+  long dtwGeneration = 0;    // the model generation the running DTW job was started for
   ModelView view;
   ViewOptions options;
   Playback playback;

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/plot/image.h"
 #include "core/dataset/manifest.h"
 #include "core/physics/physics_features.h"
+#include "core/plot/image.h"
 
 namespace mm::app {
 

@@ -4,11 +4,11 @@
 #include <chrono>
 
 #include "app/shared/clip_files.h"
-#include "core/plot/dtw_image.h"
 #include "core/align/feature_distance.h"
 #include "core/align/feature_set.h"
 #include "core/align/imdtw.h"
 #include "core/physics/physics_features.h"
+#include "core/plot/dtw_image.h"
 
 namespace mm::app {
 namespace {

@@ -16,11 +16,11 @@
 
 #include "app/gui/background_job.h"
 #include "core/base/error.h"
-#include "core/plot/image.h"
+#include "core/base/progress.h"
 #include "core/dataset/manifest.h"
 #include "core/motion/motion.h"
-#include "core/base/progress.h"
 #include "core/motion/skeleton.h"
+#include "core/plot/image.h"
 
 namespace mm {
 class FeatureExtractor;
@@ -61,9 +61,9 @@ struct DtwView {
   int cellA = 0, cellB = 1;
   std::string features = "com_acc,feet_acc:2,hands_acc";
   int window = 4;
-  bool multiscale = false;    // IMDTW instead of exact DTW
-  bool requested = false;     // compute as soon as the worker is free
-  bool pending = false;       // a computation was started and its result not yet taken
+  bool multiscale = false;  // IMDTW instead of exact DTW
+  bool requested = false;   // compute as soon as the worker is free
+  bool pending = false;     // a computation was started and its result not yet taken
   bool computed = false;
   std::string error;
   std::shared_ptr<const DtwClip> a, b;  // null until computed
@@ -71,11 +71,11 @@ struct DtwView {
   double cost = 0.0;
   double seconds = 0.0;
   Image image;
-  unsigned texture = 0;       // GL texture of `image` (made by the panel, kept across models)
+  unsigned texture = 0;  // GL texture of `image` (made by the panel, kept across models)
   bool textureStale = false;
   double pathPosition = 0.0;  // index into path (fractional while playing)
   bool playing = false;
-  bool showInScene = true;    // draw both clips, in sync along the path, in the 3D view
+  bool showInScene = true;  // draw both clips, in sync along the path, in the 3D view
 };
 
 // The feature extractor of the inspector: the core's kinematic features plus the physics ones (com_*).

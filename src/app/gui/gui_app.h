@@ -30,13 +30,13 @@ struct GuiOptions {
   int frames = 0;                  // > 0: headless, run this many frames then stop
   std::filesystem::path screenshot;
   int width = 1280, height = 720;
-  std::vector<std::string> sets;   // --set mode=label:w,... applied before the first frame
-  bool offscreen = false;          // OSMesa even when a display exists
-  std::string tab;                 // panel tab to open first: morph, truncation, dtw, plots, files
-  bool persistSettings = true;     // ImGui ini in the user's config dir (headless runs never persist)
+  std::vector<std::string> sets;      // --set mode=label:w,... applied before the first frame
+  bool offscreen = false;             // OSMesa even when a display exists
+  std::string tab;                    // panel tab to open first: morph, truncation, dtw, plots, files
+  bool persistSettings = true;        // ImGui ini in the user's config dir (headless runs never persist)
   std::filesystem::path inputScript;  // --input: scripted window events (input_events.h), replayed by frame
-  bool syncJobs = false;           // wait for background jobs (DTW) the frame after they start: deterministic
-                                   // headless frames (runGui sets it for --frames N)
+  bool syncJobs = false;              // wait for background jobs (DTW) the frame after they start: deterministic
+                                      // headless frames (runGui sets it for --frames N)
 };
 
 // The default manifest (assets/datasets/hdm05-reach.toml from the source tree) when its first clip exists

@@ -92,10 +92,9 @@ void GuiSession::drawView() {
   view_->bind();
   renderer_->draw(state_.scene, o.viewportW, o.viewportH);
   view_->resolve();
-  ImGui::GetBackgroundDrawList()->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(view_->texture())),
-                                           ImVec2(o.viewLeft, o.viewTop),
-                                           ImVec2(o.viewLeft + o.viewWidth, o.viewTop + o.viewHeight), ImVec2(0, 1),
-                                           ImVec2(1, 0));
+  ImGui::GetBackgroundDrawList()->AddImage(
+      reinterpret_cast<ImTextureID>(static_cast<intptr_t>(view_->texture())), ImVec2(o.viewLeft, o.viewTop),
+      ImVec2(o.viewLeft + o.viewWidth, o.viewTop + o.viewHeight), ImVec2(0, 1), ImVec2(1, 0));
 }
 
 void GuiSession::saveScreenshot() {

@@ -17,11 +17,21 @@ bool overView(const ViewOptions& o, double x, double y) {
 
 void pressKey(AppState& state, InputKey key) {
   switch (key) {
-    case InputKey::kFollow: state.options.follow = !state.options.follow; break;
-    case InputKey::kPlay: togglePlay(state.playback); break;
-    case InputKey::kStepBack: step(state.playback, -1); break;
-    case InputKey::kStepForward: step(state.playback, 1); break;
-    case InputKey::kFrameView: state.options.framed = false; break;
+    case InputKey::kFollow:
+      state.options.follow = !state.options.follow;
+      break;
+    case InputKey::kPlay:
+      togglePlay(state.playback);
+      break;
+    case InputKey::kStepBack:
+      step(state.playback, -1);
+      break;
+    case InputKey::kStepForward:
+      step(state.playback, 1);
+      break;
+    case InputKey::kFrameView:
+      state.options.framed = false;
+      break;
   }
 }
 
@@ -45,12 +55,23 @@ void onKey(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) 
   AppState* s = stateOf(window);
   if (!s || action != GLFW_PRESS || mods != 0) return;
   switch (key) {
-    case GLFW_KEY_F: s->input.events.push_back(InputEvent::keyPress(InputKey::kFollow)); break;
-    case GLFW_KEY_SPACE: s->input.events.push_back(InputEvent::keyPress(InputKey::kPlay)); break;
-    case GLFW_KEY_LEFT: s->input.events.push_back(InputEvent::keyPress(InputKey::kStepBack)); break;
-    case GLFW_KEY_RIGHT: s->input.events.push_back(InputEvent::keyPress(InputKey::kStepForward)); break;
-    case GLFW_KEY_HOME: s->input.events.push_back(InputEvent::keyPress(InputKey::kFrameView)); break;
-    default: break;
+    case GLFW_KEY_F:
+      s->input.events.push_back(InputEvent::keyPress(InputKey::kFollow));
+      break;
+    case GLFW_KEY_SPACE:
+      s->input.events.push_back(InputEvent::keyPress(InputKey::kPlay));
+      break;
+    case GLFW_KEY_LEFT:
+      s->input.events.push_back(InputEvent::keyPress(InputKey::kStepBack));
+      break;
+    case GLFW_KEY_RIGHT:
+      s->input.events.push_back(InputEvent::keyPress(InputKey::kStepForward));
+      break;
+    case GLFW_KEY_HOME:
+      s->input.events.push_back(InputEvent::keyPress(InputKey::kFrameView));
+      break;
+    default:
+      break;
   }
 }
 
@@ -74,7 +95,8 @@ void processInput(AppState& state, InputCapture capture) {
         p.x = e.x;
         p.y = e.y;
         p.known = true;
-        if (p.dragging[0]) cam.orbit(-kOrbitDegreesPerPixel * static_cast<float>(dx), kOrbitDegreesPerPixel * static_cast<float>(dy));
+        if (p.dragging[0])
+          cam.orbit(-kOrbitDegreesPerPixel * static_cast<float>(dx), kOrbitDegreesPerPixel * static_cast<float>(dy));
         if (p.dragging[1] || p.dragging[2]) {
           const float k = cam.distance * kPanPerPixel;
           cam.pan(-k * static_cast<float>(dx), k * static_cast<float>(dy));
@@ -117,7 +139,9 @@ void feedImGui(const std::vector<InputEvent>& events) {
   ImGuiIO& io = ImGui::GetIO();
   for (const InputEvent& e : events) {
     switch (e.kind) {
-      case InputEvent::Kind::kCursor: io.MousePos = ImVec2(static_cast<float>(e.x), static_cast<float>(e.y)); break;
+      case InputEvent::Kind::kCursor:
+        io.MousePos = ImVec2(static_cast<float>(e.x), static_cast<float>(e.y));
+        break;
       case InputEvent::Kind::kButton:
         if (e.button >= 0 && e.button < 3) io.MouseDown[e.button] = e.pressed;
         break;
@@ -126,7 +150,8 @@ void feedImGui(const std::vector<InputEvent>& events) {
         io.MouseWheelH += static_cast<float>(e.x);
         break;
       case InputEvent::Kind::kKey:
-      case InputEvent::Kind::kDrop: break;
+      case InputEvent::Kind::kDrop:
+        break;
     }
   }
 }

@@ -9,10 +9,10 @@
 
 #include <chrono>
 
-#include "app/shared/exit_codes.h"
 #include "app/gui/gui_app.h"
-#include "app/shared/manifest_toml.h"
 #include "app/gui/model_view.h"
+#include "app/shared/exit_codes.h"
+#include "app/shared/manifest_toml.h"
 #include "core/dataset/data_root.h"
 
 #ifndef MODEMORPH_SOURCE_DIR
@@ -74,8 +74,10 @@ std::filesystem::path defaultManifest() {
 }
 
 std::filesystem::path settingsFile() {
-  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) return std::filesystem::path(x) / "modemorph" / "imgui.ini";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".config" / "modemorph" / "imgui.ini";
+  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x)
+    return std::filesystem::path(x) / "modemorph" / "imgui.ini";
+  if (const char* h = std::getenv("HOME"); h && *h)
+    return std::filesystem::path(h) / ".config" / "modemorph" / "imgui.ini";
   return {};
 }
 

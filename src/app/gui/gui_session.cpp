@@ -11,11 +11,11 @@
 #include <iterator>
 #include <optional>
 
-#include "app/shared/builtin_dataset.h"
 #include "app/gui/gui_app.h"
 #include "app/gui/gui_input.h"
 #include "app/gui/gui_settings.h"
 #include "app/gui/model_view.h"
+#include "app/shared/builtin_dataset.h"
 #include "core/base/parallel.h"
 #include "render/context.h"
 #include "render/framebuffer.h"
@@ -25,9 +25,11 @@ namespace mm::app {
 namespace {
 
 std::optional<AppState::Tab> tabNamed(const std::string& name) {
-  static constexpr std::pair<const char*, AppState::Tab> kTabs[] = {
-      {"morph", AppState::Tab::kMorph}, {"truncation", AppState::Tab::kTruncation}, {"dtw", AppState::Tab::kDtw},
-      {"plots", AppState::Tab::kPlots}, {"files", AppState::Tab::kFiles}};
+  static constexpr std::pair<const char*, AppState::Tab> kTabs[] = {{"morph", AppState::Tab::kMorph},
+                                                                    {"truncation", AppState::Tab::kTruncation},
+                                                                    {"dtw", AppState::Tab::kDtw},
+                                                                    {"plots", AppState::Tab::kPlots},
+                                                                    {"files", AppState::Tab::kFiles}};
   for (const auto& [n, tab] : kTabs) {
     if (name == n) return tab;
   }

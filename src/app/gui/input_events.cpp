@@ -159,9 +159,11 @@ Status inputScriptScroll(InputScriptLine& l, int f, ScriptedEvents& out) {
 }
 
 Status inputScriptKey(const InputScriptLine& l, int f, ScriptedEvents& out) {
-  static constexpr std::pair<const char*, InputKey> kKeys[] = {
-      {"follow", InputKey::kFollow}, {"play", InputKey::kPlay}, {"back", InputKey::kStepBack},
-      {"forward", InputKey::kStepForward}, {"frame", InputKey::kFrameView}};
+  static constexpr std::pair<const char*, InputKey> kKeys[] = {{"follow", InputKey::kFollow},
+                                                               {"play", InputKey::kPlay},
+                                                               {"back", InputKey::kStepBack},
+                                                               {"forward", InputKey::kStepForward},
+                                                               {"frame", InputKey::kFrameView}};
   bool found = false;
   for (const auto& [name, key] : kKeys) {
     if (l.w.size() == 3 && l.w[2].text == name) {

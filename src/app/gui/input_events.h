@@ -19,10 +19,10 @@ enum class InputKey { kFollow, kPlay, kStepBack, kStepForward, kFrameView };
 struct InputEvent {
   enum class Kind { kCursor, kButton, kScroll, kKey, kDrop };
   Kind kind = Kind::kCursor;
-  double x = 0.0, y = 0.0;  // kCursor: window coordinates (origin top left); kScroll: wheel offsets (y = up)
-  int button = 0;           // kButton: 0 left, 1 right, 2 middle
-  bool pressed = false;     // kButton
-  InputKey key = InputKey::kFollow;          // kKey (pressed)
+  double x = 0.0, y = 0.0;           // kCursor: window coordinates (origin top left); kScroll: wheel offsets (y = up)
+  int button = 0;                    // kButton: 0 left, 1 right, 2 middle
+  bool pressed = false;              // kButton
+  InputKey key = InputKey::kFollow;  // kKey (pressed)
   std::vector<std::filesystem::path> paths;  // kDrop
 
   static InputEvent cursor(double x, double y);
@@ -35,7 +35,7 @@ struct InputEvent {
 // Where the pointer is and which buttons drag the camera (a drag starts only when pressed over the 3D view).
 struct PointerState {
   double x = 0.0, y = 0.0;
-  bool known = false;       // a cursor position arrived
+  bool known = false;  // a cursor position arrived
   bool down[3] = {false, false, false};
   bool dragging[3] = {false, false, false};
 };

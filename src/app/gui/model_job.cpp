@@ -39,7 +39,8 @@ std::vector<RankCurve> measureCurves(MorphModel& model, const ProgressFn& progre
         curves[m].meanCm.push_back(0.0f);
       }
       ++done;
-      if (progress) progress(static_cast<double>(done) / static_cast<double>(std::max<size_t>(1, total)), "error curves");
+      if (progress)
+        progress(static_cast<double>(done) / static_cast<double>(std::max<size_t>(1, total)), "error curves");
     }
   }
   (void)model.setRanks(keep);

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "core/base/error.h"
+#include "core/base/progress.h"
 #include "core/dataset/manifest.h"
 #include "core/morph/morph_model.h"
-#include "core/base/progress.h"
 
 namespace mm::app {
 

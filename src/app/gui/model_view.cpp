@@ -161,9 +161,9 @@ void openManifest(AppState& state, const std::filesystem::path& path) {
   if (lowerExtension(path) == ".mmm") {  // a saved model: synthesis only (no aligned clips, no errors)
     state.manifestPath = path;
     state.info("loading model file " + path.string());
-    state.job.start(path.stem().string(), [path](const ProgressFn&, const CancelToken*) {
-      return MorphModel::load(path);
-    }, /*measure=*/false);
+    state.job.start(
+        path.stem().string(), [path](const ProgressFn&, const CancelToken*) { return MorphModel::load(path); },
+        /*measure=*/false);
     return;
   }
   auto manifest = readManifest(path, defaultDataRoot());

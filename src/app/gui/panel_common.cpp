@@ -8,8 +8,8 @@
 
 namespace mm::app {
 
-void plotCurve(const char* id, const std::vector<float>& xs, const std::vector<float>& ys, float markerX,
-               float height, const char* overlay) {
+void plotCurve(const char* id, const std::vector<float>& xs, const std::vector<float>& ys, float markerX, float height,
+               const char* overlay) {
   ImGui::PushID(id);
   const float width = ImGui::GetContentRegionAvail().x;
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -63,8 +63,7 @@ void uploadTexture(const Image& image, unsigned& texture) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image.width, image.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
-               image.pixels.data());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image.width, image.height, 0, GL_RGB, GL_UNSIGNED_BYTE, image.pixels.data());
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 

@@ -143,8 +143,8 @@ void drawDtwPanel(AppState& state) {
     return;
   }
   if (!d.computed || d.path.empty() || !d.a || !d.b) return;
-  ImGui::Text("cost %.3f   path %zu steps   %d x %d frames   %.0f ms", d.cost, d.path.size(),
-              d.a->motion.frameCount(), d.b->motion.frameCount(), d.seconds * 1000.0);
+  ImGui::Text("cost %.3f   path %zu steps   %d x %d frames   %.0f ms", d.cost, d.path.size(), d.a->motion.frameCount(),
+              d.b->motion.frameCount(), d.seconds * 1000.0);
   const size_t k = drawDtwMatrix(d);
   drawDtwScrubber(d, state.playback.speed);
   drawDtwFrameLabels(d, k);

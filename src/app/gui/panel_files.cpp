@@ -3,9 +3,9 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "app/shared/clip_files.h"
 #include "app/gui/model_view.h"
 #include "app/gui/panels.h"
+#include "app/shared/clip_files.h"
 
 namespace mm::app {
 
@@ -42,8 +42,9 @@ void drawFilesPanel(AppState& state) {
   if (ImGui::Button("build")) openManifest(state, e.manifestPath);
   ImGui::Spacing();
   ImGui::Separator();
-  ImGui::TextWrapped("Drop ASF/AMC/BVH files on the window to show them (an ASF dropped with its AMCs pairs "
-                     "with them), or a .toml manifest to build its model.");
+  ImGui::TextWrapped(
+      "Drop ASF/AMC/BVH files on the window to show them (an ASF dropped with its AMCs pairs "
+      "with them), or a .toml manifest to build its model.");
   int remove = -1;
   for (size_t i = 0; i < state.clips.size(); ++i) {
     LoadedClip& c = state.clips[i];

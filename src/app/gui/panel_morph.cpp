@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "app/shared/clip_files.h"
 #include "app/gui/model_view.h"
 #include "app/gui/panels.h"
 #include "app/gui/scene_view.h"
+#include "app/shared/clip_files.h"
 
 namespace mm::app {
 namespace {

@@ -26,7 +26,8 @@ void drawPlotsPanel(AppState& state) {
     }
     ImGui::EndCombo();
   }
-  if (state.plots.cell != v.selectedCell) makeComPlot(state.plots, model->manifest(), v.selectedCell, cellName(*model, v.selectedCell));
+  if (state.plots.cell != v.selectedCell)
+    makeComPlot(state.plots, model->manifest(), v.selectedCell, cellName(*model, v.selectedCell));
   PlotsView& p = state.plots;
   ImGui::Text("Centre-of-mass acceleration (m/s^2), flight phases shaded");
   if (!p.error.empty()) {

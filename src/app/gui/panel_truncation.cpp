@@ -19,8 +19,7 @@ void drawTruncationPanel(AppState& state) {
   const std::vector<std::string> names = model->modeNames();
   const std::vector<int> full = model->fullRanks();
   const double original = static_cast<double>(model->frameCount()) * model->skeleton().dofCount() * model->cellCount();
-  ImGui::Text("mean error  %.3f deg   %.2f cm  (max %.2f cm)", v.errors.meanDegrees, v.errors.meanCm,
-              v.errors.maxCm);
+  ImGui::Text("mean error  %.3f deg   %.2f cm  (max %.2f cm)", v.errors.meanDegrees, v.errors.meanCm, v.errors.maxCm);
   ImGui::Text("stored  %zu numbers  (%.1f %% of the %.0f data values)", v.storedNumbers,
               original > 0 ? 100.0 * static_cast<double>(v.storedNumbers) / original : 0.0, original);
   if (ImGui::SmallButton("full ranks")) {
@@ -33,8 +32,7 @@ void drawTruncationPanel(AppState& state) {
   for (size_t m = 0; m < names.size() && m < v.ranks.size(); ++m) {
     ImGui::PushID(static_cast<int>(m));
     const bool natural = static_cast<int>(m) >= model->firstNaturalMode();
-    ImGui::TextColored(natural ? ImVec4(0.98f, 0.84f, 0.18f, 1) : ImVec4(0.6f, 0.8f, 1.0f, 1), "%s",
-                       names[m].c_str());
+    ImGui::TextColored(natural ? ImVec4(0.98f, 0.84f, 0.18f, 1) : ImVec4(0.6f, 0.8f, 1.0f, 1), "%s", names[m].c_str());
     ImGui::SameLine(90.0f);
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 60.0f);
     int r = v.ranks[m];

@@ -23,8 +23,8 @@ void drawMessages(AppState& state);
 
 // Shared drawing helpers (panel_common.cpp).
 // A line chart of ys over xs filling the width, `height` pixels, with a vertical marker at `markerX` (NaN: none).
-void plotCurve(const char* id, const std::vector<float>& xs, const std::vector<float>& ys, float markerX,
-               float height, const char* overlay = nullptr);
+void plotCurve(const char* id, const std::vector<float>& xs, const std::vector<float>& ys, float markerX, float height,
+               const char* overlay = nullptr);
 // Uploads an RGB image into `texture` (created on first use).
 void uploadTexture(const Image& image, unsigned& texture);
 // A small filled square in a figure colour, on the current line.

@@ -82,7 +82,8 @@ void buildScene(AppState& state, float aspect) {
   const float gap = opt.sideBySide ? opt.spacing : 0.0f;
   DtwView& dtw = state.dtw;
 
-  if (state.activeTab == AppState::Tab::kDtw && dtw.computed && dtw.showInScene && !dtw.path.empty() && dtw.a && dtw.b) {
+  if (state.activeTab == AppState::Tab::kDtw && dtw.computed && dtw.showInScene && !dtw.path.empty() && dtw.a &&
+      dtw.b) {
     const size_t k = std::min(dtw.path.size() - 1, static_cast<size_t>(std::max(0.0, dtw.pathPosition)));
     addFigure(state, used, dtw.a->cell, dtw.a->skeleton, dtw.a->motion, dtw.path[k][0], render::kRed,
               glm::vec3(-0.5f * opt.spacing, 0, 0));

@@ -52,9 +52,7 @@ Eigen::VectorXd oneHot(int n, int index) {
   return w;
 }
 
-Eigen::VectorXd meanWeights(int n) {
-  return n > 0 ? Eigen::VectorXd::Constant(n, 1.0 / n) : Eigen::VectorXd();
-}
+Eigen::VectorXd meanWeights(int n) { return n > 0 ? Eigen::VectorXd::Constant(n, 1.0 / n) : Eigen::VectorXd(); }
 
 Eigen::VectorXd halfway(int n, int a, int b) {
   Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
@@ -102,7 +100,8 @@ Status applyWeightScript(const WeightScript& script, const std::vector<std::stri
     if (found < 0) {
       std::string known;
       for (const auto& l : labels) known += (known.empty() ? "" : ", ") + l;
-      return makeError("--set", 0, 0, "mode '" + script.mode + "' has no label '" + label + "' (labels: " + known + ")");
+      return makeError("--set", 0, 0,
+                       "mode '" + script.mode + "' has no label '" + label + "' (labels: " + known + ")");
     }
     out[found] = value;
   }

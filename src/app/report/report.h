@@ -19,26 +19,26 @@
 #include <vector>
 
 #include "core/base/error.h"
-#include "core/plot/image.h"
 #include "core/morph/morph_model.h"
+#include "core/plot/image.h"
 
 namespace mm::app {
 
 struct ReportSettings {
   std::filesystem::path outDir = "docs/results";
-  std::filesystem::path markdown;    // results.md; empty: beside outDir (outDir/../results.md)
-  std::filesystem::path dataRoot;    // the mocap folder
-  std::filesystem::path sourceDir;   // the checkout: assets/datasets, tests/data and the git revision
-  std::vector<std::string> only;     // section names; empty: all
-  bool quick = false;                // small data sets and images (tests, CI): seconds, not minutes
+  std::filesystem::path markdown;   // results.md; empty: beside outDir (outDir/../results.md)
+  std::filesystem::path dataRoot;   // the mocap folder
+  std::filesystem::path sourceDir;  // the checkout: assets/datasets, tests/data and the git revision
+  std::vector<std::string> only;    // section names; empty: all
+  bool quick = false;               // small data sets and images (tests, CI): seconds, not minutes
 };
 
 // What a section produced.
 struct SectionOutput {
-  std::string markdown;                 // body under the section's heading
-  std::vector<std::string> files;       // written into outDir (names relative to it)
-  std::vector<std::string> commands;    // each reproduces one figure or table on its own
-  std::vector<std::string> data;        // data files read (relative to the data root, or to the checkout)
+  std::string markdown;               // body under the section's heading
+  std::vector<std::string> files;     // written into outDir (names relative to it)
+  std::vector<std::string> commands;  // each reproduces one figure or table on its own
+  std::vector<std::string> data;      // data files read (relative to the data root, or to the checkout)
 };
 
 // What sections share: the settings, atomic writes into the output folder, relative links from results.md,

@@ -6,9 +6,9 @@
 #include <map>
 #include <sstream>
 
+#include "app/report/report_sections.h"
 #include "app/shared/blend_cells.h"
 #include "app/shared/blend_scene.h"
-#include "app/report/report_sections.h"
 #include "app/shared/weights_spec.h"
 #include "core/motion/kinematics.h"
 
@@ -16,7 +16,7 @@ namespace mm::app {
 namespace {
 
 struct BlendFigureSpec {
-  const char* file;      // PNG name
+  const char* file;  // PNG name
   const char* caption;
   const char* manifest;  // full run
   const char* weights;
@@ -33,20 +33,18 @@ constexpr BlendFigureSpec kFigures[] = {
      "Figure 7: halfway between the styles start-walk-stop (red) and walk-left (orange) of CMU subject 131, "
      "take 1 (quaternion model), seen from above; the synthesized walk (yellow) overlaid on both, each root's path "
      "drawn over the whole clip",
-     "assets/datasets/cmu-131-walks-quat.toml", "style=mj_start_walk_stop:0.5,mj_start_walk_left:0.5;repetition=1", 0.0f,
-     true, "0,50",
-     "style=grabHighR:0.5,depositFloorR:0.5;actor=bd"},
+     "assets/datasets/cmu-131-walks-quat.toml", "style=mj_start_walk_stop:0.5,mj_start_walk_left:0.5;repetition=1",
+     0.0f, true, "0,50", "style=grabHighR:0.5,depositFloorR:0.5;actor=bd"},
     {"fig8_blend_reach_styles.png",
      "Figure 8: halfway between grabbing high (red) and depositing on the floor (orange), actor bd, take 1 "
      "(quaternion model); the synthesized reach (yellow) in the middle",
-     "assets/datasets/hdm05-reach-quat.toml", "style=grabHighR:0.5,depositFloorR:0.5;actor=bd;repetition=1", 0.9f, false, "",
-     "style=grabHighR:0.5,depositFloorR:0.5;actor=bd"},
+     "assets/datasets/hdm05-reach-quat.toml", "style=grabHighR:0.5,depositFloorR:0.5;actor=bd;repetition=1", 0.9f,
+     false, "", "style=grabHighR:0.5,depositFloorR:0.5;actor=bd"},
     {"fig9_blend_actors_styles.png",
      "Figure 9: two modes at once, halfway between actors bd and bk and between the two styles: the four "
      "originals (first actor on the left, second on the right) and the synthesized motion (yellow) in the middle",
-     "assets/datasets/hdm05-reach-quat.toml",
-     "actor=bd:0.5,bk:0.5;style=grabHighR:0.5,depositFloorR:0.5;repetition=1", 0.8f, false, "",
-     "actor=bd:0.5,bk:0.5;style=grabHighR:0.5,depositFloorR:0.5"},
+     "assets/datasets/hdm05-reach-quat.toml", "actor=bd:0.5,bk:0.5;style=grabHighR:0.5,depositFloorR:0.5;repetition=1",
+     0.8f, false, "", "actor=bd:0.5,bk:0.5;style=grabHighR:0.5,depositFloorR:0.5"},
 };
 
 Result<std::vector<Eigen::VectorXd>> weightsOf(const MorphModel& m, const std::string& spec) {
@@ -118,20 +116,20 @@ Result<SectionOutput> runBlends(ReportContext& ctx) {
     if (Status s = parseCameraSpec(spec.camera, o.camera); !s) return s.error();
     const int frame = telling(m, blendedCells(m, *w));
     const FrameRange range{frame, frame, 1};
-    const BlendShotResult r =
-        renderBlendShots(m, *w, range, (ctx.settings().outDir / spec.file).string(), o, {});
+    const BlendShotResult r = renderBlendShots(m, *w, range, (ctx.settings().outDir / spec.file).string(), o, {});
     ctx.recordWrite(spec.file, !r.ok() && r.exitCode == 4, out);
     if (!r.ok()) return makeError(std::string(spec.file) + ": " + r.message);
     std::string caption = spec.caption;
     if (ctx.quick()) caption = "Quick run, on the tiny test set instead of the figure's data. " + caption;
-    md << "\n" << ctx.image(spec.file, caption) << "\n\n*" << caption << " (frame " << frame << " of "
-       << m.frameCount() << ", weights `" << weightsText << "`).*\n";
+    md << "\n"
+       << ctx.image(spec.file, caption) << "\n\n*" << caption << " (frame " << frame << " of " << m.frameCount()
+       << ", weights `" << weightsText << "`).*\n";
     out.commands.push_back(ctx.cli() + " render " + manifest + " --weights " + quoted(weightsText) + " --frame " +
                            std::to_string(frame) + " --size " + size + " --samples " + std::to_string(o.samples) +
                            " --with-originals --spacing " + fixedNumber(spec.spacing, 1) +
                            (spec.rootTrails ? " --root-trails" : "") +
-                           (*spec.camera ? std::string(" --camera ") + spec.camera : std::string()) + " -o " + ctx.outArg() +
-                           "/" + spec.file);
+                           (*spec.camera ? std::string(" --camera ") + spec.camera : std::string()) + " -o " +
+                           ctx.outArg() + "/" + spec.file);
     if (std::find(out.data.begin(), out.data.end(), manifest) == out.data.end()) out.data.push_back(manifest);
   }
 
@@ -143,8 +141,8 @@ Result<SectionOutput> runBlends(ReportContext& ctx) {
   const int hand = m.skeleton().findJoint("rhand");
   if (hand < 0) return makeError("the skeleton of " + manifest + " has no joint 'rhand'");
   const std::string rest = ctx.quick() ? ";actor=bd" : ";actor=bd;repetition=1";
-  md << "\n**Where the blended hand reaches** (right hand height over the whole synthesized clip, metres; "
-     << manifest << ", actor bd" << (ctx.quick() ? "" : ", take 1") << "):\n\n"
+  md << "\n**Where the blended hand reaches** (right hand height over the whole synthesized clip, metres; " << manifest
+     << ", actor bd" << (ctx.quick() ? "" : ", take 1") << "):\n\n"
      << "| weights (style) | lowest | highest |\n|---|---:|---:|\n";
   const std::pair<const char*, const char*> rows[] = {{"grabHighR 1", "style=grabHighR"},
                                                       {"depositFloorR 1", "style=depositFloorR"},

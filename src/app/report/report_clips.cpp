@@ -5,14 +5,14 @@
 #include <sstream>
 
 #include "app/report/report_sections.h"
-#include "core/io/clip_io.h"
 #include "core/align/dtw.h"
-#include "core/plot/dtw_image.h"
 #include "core/align/feature_distance.h"
-#include "core/plot/feature_plot.h"
-#include "core/physics/flight.h"
 #include "core/align/imdtw.h"
+#include "core/io/clip_io.h"
+#include "core/physics/flight.h"
 #include "core/physics/physics_features.h"
+#include "core/plot/dtw_image.h"
+#include "core/plot/feature_plot.h"
 
 namespace mm::app {
 namespace {
@@ -135,10 +135,11 @@ Result<SectionOutput> runDtw(ReportContext& ctx) {
        << " | " << r->path.size() << " | " << d.minima << " | " << d.dark << " |\n";
     images += ctx.image(png, std::string("DTW cost matrix, ") + features) + " ";
     out.commands.push_back(ctx.cli() + " dtw " + ctx.dataArg() + "/" + amcA + " " + ctx.dataArg() + "/" + amcB +
-                           " --features " + features + " --algorithm exact --image-size " +
-                           std::to_string(io.maxSize) + " --png " + ctx.outArg() + "/" + png);
+                           " --features " + features + " --algorithm exact --image-size " + std::to_string(io.maxSize) +
+                           " --png " + ctx.outArg() + "/" + png);
   }
-  md << "\n" << images << "\n\n"
+  md << "\n"
+     << images << "\n\n"
      << "With the centre of mass alone every step matches every other step (a checkerboard of diagonals one step "
         "apart: left and right steps cannot be told apart, as in the paper's left picture); with the feet only steps "
         "of the same foot match, so the dark diagonals are one stride apart (the paper's right picture, five dark "

@@ -7,8 +7,8 @@
 // CSV) and returns the Markdown with the command that reproduces it.
 #include <cstdio>
 
-#include "app/shared/compare_job.h"
 #include "app/report/report_sections.h"
+#include "app/shared/compare_job.h"
 #include "app/shared/terminal_progress.h"
 #include "core/studies/holdout_study.h"
 
@@ -34,10 +34,11 @@ Result<SectionOutput> runDecomposition(ReportContext& ctx) {
     settings.study.targetDegrees = {2.0};
   }
   const std::vector<std::string> manifests =
-      ctx.quick() ? std::vector<std::string>{"tests/data/app-tiny-reach.toml"}
-                  : std::vector<std::string>{"assets/datasets/hdm05-reach.toml", "assets/datasets/hdm05-reach-quat.toml",
-                                             "assets/datasets/hdm05-classes.toml", "assets/datasets/hdm05-kick.toml",
-                                             "assets/datasets/cmu-131-walks.toml"};
+      ctx.quick()
+          ? std::vector<std::string>{"tests/data/app-tiny-reach.toml"}
+          : std::vector<std::string>{"assets/datasets/hdm05-reach.toml", "assets/datasets/hdm05-reach-quat.toml",
+                                     "assets/datasets/hdm05-classes.toml", "assets/datasets/hdm05-kick.toml",
+                                     "assets/datasets/cmu-131-walks.toml"};
   CompareResults results;
   std::string command = ctx.cli() + " compare";
   for (const std::string& manifest : manifests) {
@@ -55,16 +56,19 @@ Result<SectionOutput> runDecomposition(ReportContext& ctx) {
   if (Status s = ctx.writeText("skating.md", skating, out); !s) return s.error();
   if (Status s = ctx.writeText("skating.csv", blendStudyCsv(results.blends), out); !s) return s.error();
   if (ctx.quick())
-    command += " --sizes " + joined(settings.study.sizeFractions) + " --targets " + joined(settings.study.targetDegrees);
+    command +=
+        " --sizes " + joined(settings.study.sizeFractions) + " --targets " + joined(settings.study.targetDegrees);
   command += " --md " + ctx.outArg() + "/decomposition.md --csv " + ctx.outArg() + "/decomposition.csv --skating-md " +
              ctx.outArg() + "/skating.md --skating-csv " + ctx.outArg() + "/skating.csv";
   out.commands.push_back(command);
-  out.markdown = "Truncated HOSVD, ST-HOSVD and HOOI at equal stored size (core + factors) and PCA beside them, "
-                 "the smallest model of each reaching a target error, Euler against quaternions on the same "
-                 "cells; then joint flips and foot skating of the originals and of blends (lossless and HOOI-"
-                 "truncated models). Tables as [Markdown](" + ctx.link("decomposition.md") + ") / [CSV](" +
-                 ctx.link("decomposition.csv") + "), synthesis as [Markdown](" + ctx.link("skating.md") + ") / [CSV](" +
-                 ctx.link("skating.csv") + ").\n\n" + md + "\n### Joint flips and foot skating of blends\n\n" + skating;
+  out.markdown =
+      "Truncated HOSVD, ST-HOSVD and HOOI at equal stored size (core + factors) and PCA beside them, "
+      "the smallest model of each reaching a target error, Euler against quaternions on the same "
+      "cells; then joint flips and foot skating of the originals and of blends (lossless and HOOI-"
+      "truncated models). Tables as [Markdown](" +
+      ctx.link("decomposition.md") + ") / [CSV](" + ctx.link("decomposition.csv") + "), synthesis as [Markdown](" +
+      ctx.link("skating.md") + ") / [CSV](" + ctx.link("skating.csv") + ").\n\n" + md +
+      "\n### Joint flips and foot skating of blends\n\n" + skating;
   return out;
 }
 
@@ -120,9 +124,10 @@ Result<SectionOutput> runSparse(ReportContext& ctx) {
                   m.completionBetterDegrees, m.cells);
     md += row;
   }
-  md += "\nOn this data completion is a safe way to fill a missing take, not a better predictor than averaging the "
-        "actor's other takes; with a whole actor+style pair hidden it is worse than the style's mean over the other "
-        "actors. The per-cell tables give every hidden cell.\n";
+  md +=
+      "\nOn this data completion is a safe way to fill a missing take, not a better predictor than averaging the "
+      "actor's other takes; with a whole actor+style pair hidden it is worse than the style's mean over the other "
+      "actors. The per-cell tables give every hidden cell.\n";
   out.markdown = md;
   return out;
 }

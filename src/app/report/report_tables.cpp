@@ -126,9 +126,9 @@ void tablesModelVsPca(std::ostringstream& md, const std::vector<SetTable>& table
       if (!p) continue;
       const ErrorRow* d = rowWithRank(t.section("dof", "frame-dof"), 1, k);
       const ErrorRow* b = bestAtSize(t, p->storedNumbers);
-      md << "| `" << t.dataSet << "` | " << k << " | " << e2(p) << " | " << p->storedNumbers << " | " << e2(d)
-         << " | " << e2(b) << " | " << (b ? dims(b->ranks) : "-") << " | "
-         << (b ? std::to_string(b->storedNumbers) : "-") << " |\n";
+      md << "| `" << t.dataSet << "` | " << k << " | " << e2(p) << " | " << p->storedNumbers << " | " << e2(d) << " | "
+         << e2(b) << " | " << (b ? dims(b->ranks) : "-") << " | " << (b ? std::to_string(b->storedNumbers) : "-")
+         << " |\n";
     }
   }
 }
@@ -143,15 +143,16 @@ void tablesPcaReading(std::ostringstream& md, const ErrorTable& main) {
         "- Counted per component, as in the paper's Figure 6 (the DOF mode truncated to k against k principal "
         "components), "
      << (p5 && d5 && p5->errors.meanDegrees <= d5->errors.meanDegrees + 0.005 ? "PCA is as good or better"
-                                                                                : "the model is better here")
+                                                                              : "the model is better here")
      << " (`" << main.dataSet << "`, k = 5: PCA " << e2(p5) << " against the model's " << e2(d5)
      << " degrees; the other sets in the table above). Truncating the DOF mode projects every frame onto a "
         "k-dimensional DOF subspace, which is what PCA does too, and PCA's subspace is the optimal one for that "
         "error (and it keeps a mean). The paper's opposite result cannot be reproduced with the definitions it "
         "gives.\n"
         "- Counted by what is stored, the model is far better: at the size of a 5-component PCA (which stores a "
-        "score for every frame of every clip) it reaches " << e2(b5) << " instead of " << e2(p5)
-     << " degrees on `" << main.dataSet << "`, because its frame mode "
+        "score for every frame of every clip) it reaches "
+     << e2(b5) << " instead of " << e2(p5) << " degrees on `" << main.dataSet
+     << "`, because its frame mode "
         "compresses time and its natural modes share structure across clips. In this sense the claim holds.\n";
 }
 
@@ -176,8 +177,9 @@ void tablesAgainstPaper(std::ostringstream& md, const ErrorTable& main) {
   const auto data = main.section("data", "data");
   if (!data.empty())
     md << "\n**Against the paper's numbers** (Table 2, grabbing: 58 of 4340 data-mode components lossless, 1 "
-          "component 8.6 degrees): a data mode as large as the number of cells (" << main.cells
-       << ") is lossless, as it must be, and 1 component gives " << e2(data.back()) << " degrees. Our style mode "
+          "component 8.6 degrees): a data mode as large as the number of cells ("
+       << main.cells << ") is lossless, as it must be, and 1 component gives " << e2(data.back())
+       << " degrees. Our style mode "
           "mixes a high grab and a deposit on the floor (HDM05 as we have it has no low or middle grab), which is "
           "harder to compress than the paper's three grab heights.\n";
 }
@@ -224,9 +226,8 @@ Result<SectionOutput> runReconstruction(ReportContext& ctx) {
 
 std::vector<std::string> reportDataSets(bool quick) {
   if (quick) return {"tests/data/app-tiny-reach.toml"};
-  return {"assets/datasets/hdm05-reach.toml", "assets/datasets/hdm05-classes.toml",
-          "assets/datasets/hdm05-kick.toml", "assets/datasets/cmu-131-walks.toml",
-          "assets/datasets/hdm05-reach-quat.toml"};
+  return {"assets/datasets/hdm05-reach.toml", "assets/datasets/hdm05-classes.toml", "assets/datasets/hdm05-kick.toml",
+          "assets/datasets/cmu-131-walks.toml", "assets/datasets/hdm05-reach-quat.toml"};
 }
 
 std::string dataSetName(const std::string& manifest) { return std::filesystem::path(manifest).stem().string(); }

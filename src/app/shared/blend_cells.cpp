@@ -41,8 +41,8 @@ std::string cellName(const MorphModel& model, int cell) {
 }
 
 glm::vec3 originalColour(int k) {
-  static constexpr glm::vec3 kColours[] = {render::kRed, render::kOrange, render::kBlue, render::kGreen,
-                                           {0.62f, 0.35f, 0.75f}, render::kGrey};
+  static constexpr glm::vec3 kColours[] = {render::kRed,   render::kOrange,       render::kBlue,
+                                           render::kGreen, {0.62f, 0.35f, 0.75f}, render::kGrey};
   return kColours[static_cast<size_t>(k) % (sizeof(kColours) / sizeof(kColours[0]))];
 }
 

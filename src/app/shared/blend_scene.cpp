@@ -80,7 +80,8 @@ BlendShotResult renderBlendShots(const MorphModel& model, const std::vector<Eige
     return r;
   };
   if (options.scene.withOriginals && !model.hasClips())
-    return failWith(kExitBadInput, "a model file keeps no original clips: give the manifest (.toml) for --with-originals");
+    return failWith(kExitBadInput,
+                    "a model file keeps no original clips: give the manifest (.toml) for --with-originals");
   if (Status s = checkFrameRange(range, model.frameCount()); !s) return failWith(kExitBadInput, s.error().what());
   Result<Motion> synthesized = model.synthesize(weights);
   if (!synthesized) return failWith(kExitBadInput, synthesized.error().what());

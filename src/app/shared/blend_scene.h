@@ -15,8 +15,8 @@
 
 #include "app/shared/render_args.h"
 #include "core/base/file_io.h"
-#include "core/motion/kinematics.h"
 #include "core/morph/morph_model.h"
+#include "core/motion/kinematics.h"
 #include "render/scene.h"
 
 namespace mm::app {

@@ -92,10 +92,10 @@ Motion walkerMotion(const Skeleton& s, const WalkParams& w, int frames) {
     for (int side = 0; side < 2; ++side) {
       const double sgn = side == 0 ? 1.0 : -1.0;  // the right side is half a cycle later
       const double ph = phi + (side == 0 ? 0.0 : std::numbers::pi);
-      const double hip = -w.hipSwing * std::sin(ph);                       // forward is negative rx
+      const double hip = -w.hipSwing * std::sin(ph);  // forward is negative rx
       const double knee = 0.08 + w.kneeLift * std::pow(std::max(0.0, std::cos(ph + 0.35)), 2.0);
       const double ankle = -0.15 * std::sin(ph + 0.8);
-      const double arm = w.armSwing * std::sin(ph);                        // opposite to the leg
+      const double arm = w.armSwing * std::sin(ph);  // opposite to the leg
       const double elbow = -(0.25 + 0.5 * w.armSwing * std::max(0.0, -std::sin(ph)));
       const char* l = side == 0 ? "l" : "r";
       setRot(s, row, (std::string(l) + "femur").c_str(), hip, 0.0, 0.0);
@@ -107,7 +107,7 @@ Motion walkerMotion(const Skeleton& s, const WalkParams& w, int frames) {
     setRot(s, row, "lowerback", w.lean, 0.0, 0.0);
     setRot(s, row, "thorax", 0.0, 0.12 * w.armSwing * std::sin(phi), 0.0);
     row[4] = 0.06 * w.hipSwing * std::sin(phi);  // root: tx ty tz rx ry rz; a little yaw with the hips
-    row[2] = stride * w.pace * t;  // forward along +Z
+    row[2] = stride * w.pace * t;                // forward along +Z
     computePose(s, row, pose);
     double lowest = 1e9;
     for (size_t j = 0; j < pose.tip.size(); ++j) lowest = std::min({lowest, pose.tip[j].y(), pose.origin[j].y()});
@@ -183,8 +183,10 @@ Result<Manifest> writeBuiltinDataset(const std::filesystem::path& dir) {
 }
 
 std::filesystem::path builtinDatasetDir() {
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "modemorph" / "builtin-walk";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "modemorph" / "builtin-walk";
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+    return std::filesystem::path(x) / "modemorph" / "builtin-walk";
+  if (const char* h = std::getenv("HOME"); h && *h)
+    return std::filesystem::path(h) / ".cache" / "modemorph" / "builtin-walk";
   return std::filesystem::temp_directory_path() / "modemorph-builtin-walk";
 }
 

@@ -17,13 +17,13 @@
 namespace mm::app {
 
 struct WalkParams {
-  double boneScale = 1.0;   // limb lengths
-  double pace = 1.0;        // cycles per second
-  double hipSwing = 0.45;   // radians, hip flexion amplitude
-  double kneeLift = 0.9;    // radians, knee flexion in swing
-  double armSwing = 0.35;   // radians, shoulder swing amplitude
-  double lean = 0.05;       // radians, trunk forward lean
-  double phase = 0.0;       // radians
+  double boneScale = 1.0;  // limb lengths
+  double pace = 1.0;       // cycles per second
+  double hipSwing = 0.45;  // radians, hip flexion amplitude
+  double kneeLift = 0.9;   // radians, knee flexion in swing
+  double armSwing = 0.35;  // radians, shoulder swing amplitude
+  double lean = 0.05;      // radians, trunk forward lean
+  double phase = 0.0;      // radians
 };
 
 inline constexpr double kBuiltinSourceFps = 60.0;

@@ -42,8 +42,9 @@ std::vector<int> cellLabels(const Manifest& manifest, long cell) {
 Result<Clip> loadCellClip(const Manifest& manifest, int cell) {
   if (cell < 0 || static_cast<size_t>(cell) >= manifest.cellCount()) return makeError("no such cell");
   const ManifestCell* found = manifestCellAt(manifest, cell);
-  if (!found) return makeError("cell " + manifest.describe(cellLabels(manifest, cell)) +
-                               " has no clip in the manifest (it is estimated by completion)");
+  if (!found)
+    return makeError("cell " + manifest.describe(cellLabels(manifest, cell)) +
+                     " has no clip in the manifest (it is estimated by completion)");
   const ManifestCell& c = *found;
   if (c.skeleton.empty()) return loadClipFile(manifest.resolve(c.motion), std::nullopt, manifest.sourceFps);
   return loadClipFile(manifest.resolve(c.skeleton), manifest.resolve(c.motion), manifest.sourceFps);

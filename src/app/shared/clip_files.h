@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/io/clip_io.h"
 #include "core/base/error.h"
 #include "core/dataset/manifest.h"
+#include "core/io/clip_io.h"
 
 namespace mm::app {
 

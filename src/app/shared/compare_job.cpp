@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "core/tensor/decomposition.h"
 #include "core/morph/morph_decomposition.h"
+#include "core/tensor/decomposition.h"
 
 namespace mm::app {
 
@@ -15,7 +15,8 @@ Status compareModel(MorphModel& model, const CompareSettings& settings, const Pr
   auto b = studyBlends(model, "lossless", settings.blend);
   if (!b) return b.error();
   // The same blends from a HOOI model at the blend-size budget.
-  const long long budget = static_cast<long long>(settings.blendSize * static_cast<double>(out.studies.back().rawNumbers));
+  const long long budget =
+      static_cast<long long>(settings.blendSize * static_cast<double>(out.studies.back().rawNumbers));
   const TensorDims r = ranksForBudget(model.decomposition(), budget);
   std::vector<int> ranks;
   std::string label = "hooi ";

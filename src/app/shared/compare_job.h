@@ -5,9 +5,9 @@
 
 #include <vector>
 
+#include "core/morph/morph_model.h"
 #include "core/studies/blend_study.h"
 #include "core/studies/decomposition_study.h"
-#include "core/morph/morph_model.h"
 
 namespace mm::app {
 

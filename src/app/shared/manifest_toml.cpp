@@ -65,7 +65,8 @@ struct Reader {
     for (size_t k = 0; k < m.modes.size(); ++k) {
       const auto& ls = m.modes[k].labels;
       const auto it = std::find(ls.begin(), ls.end(), (*names)[k]);
-      if (it == ls.end()) return at(n, key + ": '" + (*names)[k] + "' is not a label of mode '" + m.modes[k].name + "'");
+      if (it == ls.end())
+        return at(n, key + ": '" + (*names)[k] + "' is not a label of mode '" + m.modes[k].name + "'");
       at_[k] = static_cast<int>(it - ls.begin());
     }
     return at_;
@@ -80,7 +81,10 @@ Status parseEnum(const Reader& r, const toml::table& t, std::string_view key, st
   int i = 0;
   std::string list;
   for (const char* n : names) {
-    if (s == n) { out = i; return okStatus(); }
+    if (s == n) {
+      out = i;
+      return okStatus();
+    }
     list += (i ? ", " : "") + std::string("'") + n + "'";
     ++i;
   }
@@ -150,7 +154,8 @@ Result<toml::table> parseTomlText(std::string_view text, const std::string& file
   return doc;
 }
 
-#define MM_TRY(expr) if (Status s_ = (expr); !s_) return s_.error()
+#define MM_TRY(expr) \
+  if (Status s_ = (expr); !s_) return s_.error()
 
 // The top-level keys: name, description, data root, representation, arrangement and rates.
 Status parseManifestHeader(const Reader& r, const toml::table& doc, Manifest& m) {
@@ -158,8 +163,9 @@ Status parseManifestHeader(const Reader& r, const toml::table& doc, Manifest& m)
   MM_TRY(r.get(doc, "name", m.name, "a string"));
   MM_TRY(r.get(doc, "description", m.description, "a string"));
   MM_TRY(r.get(doc, "data_root", root, "a string"));
-  if (!root.empty()) m.dataRoot = std::filesystem::path(root).is_absolute() ? std::filesystem::path(root)
-                                  : std::filesystem::path(r.file).parent_path() / root;
+  if (!root.empty())
+    m.dataRoot = std::filesystem::path(root).is_absolute() ? std::filesystem::path(root)
+                                                           : std::filesystem::path(r.file).parent_path() / root;
   int rep = 0, arr = 1;
   MM_TRY(parseEnum(r, doc, "representation", {"euler", "quaternion"}, rep));
   MM_TRY(parseEnum(r, doc, "arrangement", {"data", "frame-dof"}, arr));

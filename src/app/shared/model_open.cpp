@@ -2,8 +2,8 @@
 
 #include "app/shared/manifest_toml.h"
 #include "app/shared/terminal_progress.h"
-#include "core/io/clip_io.h"
 #include "core/dataset/data_root.h"
+#include "core/io/clip_io.h"
 
 namespace mm::app {
 

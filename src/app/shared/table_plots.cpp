@@ -26,9 +26,13 @@ Status writeErrorPlots(const ErrorTable& t, const std::filesystem::path& dir, co
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   const std::string set = t.dataSet;
-  LinePlot f3{set + ": truncated data mode", "size of the data mode", "mean error (degrees)",
+  LinePlot f3{set + ": truncated data mode",
+              "size of the data mode",
+              "mean error (degrees)",
               {series(t, "data", "data", 0, "data mode", 0)}};
-  LinePlot f4{set + ": truncated frame and DOF modes", "size of the mode", "mean error (degrees)",
+  LinePlot f4{set + ": truncated frame and DOF modes",
+              "size of the mode",
+              "mean error (degrees)",
               {series(t, "dof", "frame-dof", 1, "DOF mode", 0), series(t, "frame", "frame-dof", 0, "frame mode", 1)}};
   LinePlot f5{set + ": truncated natural modes", "size of the mode", "mean error (degrees)", {}};
   int k = 0;
@@ -41,7 +45,9 @@ Status writeErrorPlots(const ErrorTable& t, const std::filesystem::path& dir, co
   for (size_t i = 0; i < natural.size(); ++i)
     f5.series.push_back(series(t, natural[i], "frame-dof", static_cast<int>(2 + i), natural[i], k++));
   PlotSeries pca = series(t, "pca", "", 0, "PCA", 1);
-  LinePlot f6{set + ": multi-linear model against PCA", "DOF mode size / principal components", "mean error (degrees)",
+  LinePlot f6{set + ": multi-linear model against PCA",
+              "DOF mode size / principal components",
+              "mean error (degrees)",
               {series(t, "dof", "frame-dof", 1, "multi-mode model", 0), pca}};
   const LinePlot* plots[] = {&f3, &f4, &f5, &f6};
   const std::vector<std::string> names = errorPlotNames(t);

@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "core/studies/error_table.h"
 #include "core/base/file_io.h"
+#include "core/studies/error_table.h"
 
 namespace mm::app {
 
-inline constexpr const char* kErrorPlotNames[] = {"fig3_data_mode.png", "fig4_frame_dof.png",
-                                                  "fig5_natural_modes.png", "fig6_pca.png"};
+inline constexpr const char* kErrorPlotNames[] = {"fig3_data_mode.png", "fig4_frame_dof.png", "fig5_natural_modes.png",
+                                                  "fig6_pca.png"};
 
 // File names (no folder) of the four plots, in figure order.
 std::vector<std::string> errorPlotNames(const ErrorTable& table);

@@ -14,7 +14,8 @@ inline ProgressFn terminalProgress(const char* what) {
     const int filled = static_cast<int>(f * width + 0.5);
     std::string bar(static_cast<size_t>(filled), '#');
     bar.append(static_cast<size_t>(width - filled), '.');
-    std::fprintf(stderr, "\r%s [%s] %3d%%  %-40.40s", what, bar.c_str(), static_cast<int>(f * 100 + 0.5), stage.c_str());
+    std::fprintf(stderr, "\r%s [%s] %3d%%  %-40.40s", what, bar.c_str(), static_cast<int>(f * 100 + 0.5),
+                 stage.c_str());
     if (f >= 1.0) std::fputc('\n', stderr);
     std::fflush(stderr);
   };

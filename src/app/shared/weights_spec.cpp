@@ -16,7 +16,8 @@ Result<Eigen::VectorXd> parseWeights(const std::string& spec, const std::string&
     }
     return s;
   };
-  if (spec.empty() || spec == "mean") return Eigen::VectorXd(Eigen::VectorXd::Constant(n, 1.0 / static_cast<double>(n)));
+  if (spec.empty() || spec == "mean")
+    return Eigen::VectorXd(Eigen::VectorXd::Constant(n, 1.0 / static_cast<double>(n)));
   Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
   size_t start = 0;
   while (start <= spec.size()) {
@@ -38,7 +39,8 @@ Result<Eigen::VectorXd> parseWeights(const std::string& spec, const std::string&
     Eigen::Index idx = -1;
     for (Eigen::Index i = 0; i < n; ++i)
       if (labels[static_cast<size_t>(i)] == label) idx = i;
-    if (idx < 0) return makeError("--" + mode + ": '" + label + "' is not a label of mode " + mode + " (labels: " + known() + ")");
+    if (idx < 0)
+      return makeError("--" + mode + ": '" + label + "' is not a label of mode " + mode + " (labels: " + known() + ")");
     w[idx] += value;
     if (end == spec.size()) break;
   }

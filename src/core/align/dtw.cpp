@@ -14,7 +14,8 @@ Status validateDtwInputs(const FeatureMatrix& a, const FeatureMatrix& b, const c
   if (a.cols() == 0 || a.cols() != b.cols())
     return makeError(name + ": feature dimensions must match and be non-zero, got " + std::to_string(a.cols()) +
                      " and " + std::to_string(b.cols()));
-  if (checkFinite && (!a.allFinite() || !b.allFinite())) return makeError(name + ": feature values must be finite (NaN or inf found)");
+  if (checkFinite && (!a.allFinite() || !b.allFinite()))
+    return makeError(name + ": feature values must be finite (NaN or inf found)");
   return okStatus();
 }
 

@@ -29,10 +29,10 @@ struct PathStep {
 using WarpPath = std::vector<PathStep>;
 
 struct DtwResult {
-  double cost = 0.0;                 // accumulated local cost along the optimal path
-  WarpPath path;                     // (0,0) .. (n-1,m-1); empty for the cost-only variants
-  std::int64_t cellsEvaluated = 0;   // local costs computed
-  std::size_t bytesAllocated = 0;    // peak bytes held by the DTW's own structures (not the inputs)
+  double cost = 0.0;                // accumulated local cost along the optimal path
+  WarpPath path;                    // (0,0) .. (n-1,m-1); empty for the cost-only variants
+  std::int64_t cellsEvaluated = 0;  // local costs computed
+  std::size_t bytesAllocated = 0;   // peak bytes held by the DTW's own structures (not the inputs)
 };
 
 // The largest full matrix exactDtw accepts (cells); larger inputs get an Error pointing to the cost-only

@@ -37,7 +37,6 @@ struct DtwFeatureOptions {
 
 // Extract -> combine -> window for two clips: the inputs of exactDtw / imdtw.
 Result<FeaturePair> dtwFeatures(const FeatureExtractor& extractor, const DtwFeatureOptions& options,
-                                const Skeleton& skeletonA, const Motion& a, const Skeleton& skeletonB,
-                                const Motion& b);
+                                const Skeleton& skeletonA, const Motion& a, const Skeleton& skeletonB, const Motion& b);
 
 }  // namespace mm

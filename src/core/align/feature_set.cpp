@@ -9,9 +9,9 @@
 namespace mm {
 
 const std::vector<std::string>& knownFeatureNames() {
-  static const std::vector<std::string> kNames = {"com_acc",   "com_vel",   "com_pos",   "feet_acc",
-                                                  "feet_vel",  "feet_pos",  "hands_acc", "hands_vel",
-                                                  "hands_pos", "angmom",    "rotations"};
+  static const std::vector<std::string> kNames = {"com_acc",   "com_vel",  "com_pos",   "feet_acc",
+                                                  "feet_vel",  "feet_pos", "hands_acc", "hands_vel",
+                                                  "hands_pos", "angmom",   "rotations"};
   return kNames;
 }
 

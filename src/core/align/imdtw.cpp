@@ -67,10 +67,8 @@ FeatureMatrix sumPairs(const FeatureMatrix& f) {
   const Eigen::Index n = (f.rows() + 1) / 2;
   FeatureMatrix out(n, f.cols());
   for (Eigen::Index k = 0; k < n; ++k) {
-    if (2 * k + 1 < f.rows())
-      out.row(k) = f.row(2 * k) + f.row(2 * k + 1);
-    else
-      out.row(k) = f.row(2 * k);
+    if (2 * k + 1 < f.rows()) out.row(k) = f.row(2 * k) + f.row(2 * k + 1);
+    else out.row(k) = f.row(2 * k);
   }
   return out;
 }
@@ -145,7 +143,8 @@ Result<DtwResult> tubeDtw(const FeatureMatrix& a, const FeatureMatrix& b, const 
     if (d != 2) --i;
     if (d != 1) --j;
     if (!tube.contains(i, j))  // cannot happen for a finite cost; guards against a malformed tube
-      return makeError("tube DTW: backtracking left the tube at (" + std::to_string(i) + ", " + std::to_string(j) + ")");
+      return makeError("tube DTW: backtracking left the tube at (" + std::to_string(i) + ", " + std::to_string(j) +
+                       ")");
     r.path.push_back({i, j});
   }
   std::reverse(r.path.begin(), r.path.end());
@@ -160,8 +159,8 @@ Result<ImdtwResult> imdtw(const FeatureMatrix& a, const FeatureMatrix& b, const 
     return makeError("IMDTW: radius and maxLevels must be >= 0 and coarsestFrames >= 1");
   const Eigen::Index shorter = std::min(a.rows(), b.rows());
   int levels = 0;
-  while (levels < options.maxLevels && (shorter + (Eigen::Index{1} << (levels + 1)) - 1) >> (levels + 1) >=
-                                           options.coarsestFrames)
+  while (levels < options.maxLevels &&
+         (shorter + (Eigen::Index{1} << (levels + 1)) - 1) >> (levels + 1) >= options.coarsestFrames)
     ++levels;
   // Pyramid of levels 1..L: window sums of 2^k frames of the inputs, renormalised. Each level's sums are
   // formed from the previous level's sums before those are normalised and moved into place (no copies).

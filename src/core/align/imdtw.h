@@ -43,19 +43,19 @@ FeatureMatrix sumPairs(const FeatureMatrix& f);
 Result<DtwResult> tubeDtw(const FeatureMatrix& a, const FeatureMatrix& b, const Tube& tube);
 
 struct ImdtwOptions {
-  int radius = 8;           // tube half-width added around the projected path, cells, >= 0
+  int radius = 8;  // tube half-width added around the projected path, cells, >= 0
   // Coarsen while the shorter sequence keeps at least this many windows. 256 keeps the coarsest level, which is
   // solved exactly, detailed enough for repetitive motion: a coarser start loses path accuracy that the tube does
   // not win back, for about the same cell count (docs/performance.md). Clips shorter than 512 frames are then
   // solved exactly.
   int coarsestFrames = 256;
-  int maxLevels = 30;       // upper bound on the number of coarsenings (0 = plain exact DTW)
+  int maxLevels = 30;  // upper bound on the number of coarsenings (0 = plain exact DTW)
 };
 
 struct ImdtwResult {
-  DtwResult dtw;        // cost, full-resolution path, cells evaluated over all levels, peak bytes
-  Tube tube;            // the finest level's tube (the cells evaluated at full resolution)
-  int levels = 0;       // coarsenings used (0 = exact DTW on the inputs)
+  DtwResult dtw;   // cost, full-resolution path, cells evaluated over all levels, peak bytes
+  Tube tube;       // the finest level's tube (the cells evaluated at full resolution)
+  int levels = 0;  // coarsenings used (0 = exact DTW on the inputs)
 };
 
 Result<ImdtwResult> imdtw(const FeatureMatrix& a, const FeatureMatrix& b, const ImdtwOptions& options = {});

@@ -3,10 +3,10 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "core/physics/center_of_mass.h"
-#include "core/physics/derivative.h"
 #include "core/align/feature_set.h"
 #include "core/motion/kinematics.h"
+#include "core/physics/center_of_mass.h"
+#include "core/physics/derivative.h"
 
 namespace mm {
 
@@ -64,8 +64,8 @@ Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, bo
   return limbFeature(skeleton, motion, poseTrack(skeleton, motion), hands, order);
 }
 
-Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, const std::vector<Pose>& poses, bool hands,
-                              int order) {
+Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, const std::vector<Pose>& poses,
+                              bool hands, int order) {
   const std::vector<std::string> left = hands ? std::vector<std::string>{"lhand", "LeftHand", "lwrist"}
                                               : std::vector<std::string>{"lfoot", "LeftFoot", "LeftAnkle"};
   const std::vector<std::string> right = hands ? std::vector<std::string>{"rhand", "RightHand", "rwrist"}
@@ -78,7 +78,8 @@ Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, co
   // The two joints, the root and the heading (as worldPositions and headingYaw give them) from the poses.
   const int frames = motion.frameCount();
   if (poses.size() != static_cast<std::size_t>(frames))
-    return makeError("limb feature: " + std::to_string(poses.size()) + " poses for " + std::to_string(frames) + " frames");
+    return makeError("limb feature: " + std::to_string(poses.size()) + " poses for " + std::to_string(frames) +
+                     " frames");
   RowMatrix world(frames, 6), root(frames, 3);
   std::vector<double> yaw(static_cast<std::size_t>(frames));
   double previous = 0.0;

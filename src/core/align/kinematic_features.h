@@ -39,8 +39,8 @@ RowMatrix toHeadingFrame(const RowMatrix& world, const std::vector<double>& yaw,
 // hands_* / feet_*: `order` 0 positions, 1 velocities, 2 accelerations; frames x 6 (left xyz, right xyz).
 Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, bool hands, int order);
 // The same from the clip's poses (kinematics.h poseTrack).
-Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, const std::vector<Pose>& poses, bool hands,
-                              int order);
+Result<RowMatrix> limbFeature(const Skeleton& skeleton, const Motion& motion, const std::vector<Pose>& poses,
+                              bool hands, int order);
 
 // rotations: rotation vector (axis * angle) of every non-root joint's local rotation, and of the root's rotation
 // with its heading removed; frames x 3 * (joints with rotation channels).

@@ -1,9 +1,9 @@
 // The physics features of the DTW feature set (com_pos, com_vel, com_acc, angmom), from physics_features.h.
 #include <Eigen/Core>
 
-#include "core/physics/center_of_mass.h"
 #include "core/align/feature_set.h"
 #include "core/align/kinematic_features.h"
+#include "core/physics/center_of_mass.h"
 #include "core/physics/physics_features.h"
 
 namespace mm {
@@ -22,10 +22,14 @@ Result<RowMatrix> physicsFeature(const Skeleton& skeleton, const Motion& motion,
   Result<PhysicsFeatures> f = computePhysicsFeatures(*body, skeleton, motion, poses, opt);
   if (!f) return f.error();
   switch (what) {
-    case PhysicsQuantity::kVelocity: return RowMatrix(f->localComVelocity);
-    case PhysicsQuantity::kAcceleration: return RowMatrix(f->localComAcceleration);
-    case PhysicsQuantity::kSegmentMomentum: return RowMatrix(f->segmentAngularMomentum);
-    case PhysicsQuantity::kPosition: break;
+    case PhysicsQuantity::kVelocity:
+      return RowMatrix(f->localComVelocity);
+    case PhysicsQuantity::kAcceleration:
+      return RowMatrix(f->localComAcceleration);
+    case PhysicsQuantity::kSegmentMomentum:
+      return RowMatrix(f->segmentAngularMomentum);
+    case PhysicsQuantity::kPosition:
+      break;
   }
   // CoM relative to the root's floor point, in the heading frame.
   Eigen::MatrixXd rel = f->com;

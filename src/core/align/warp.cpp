@@ -50,7 +50,8 @@ Result<Motion> sampleMotion(const Skeleton& skeleton, const Motion& motion, cons
   for (std::size_t r = 0; r < times.size(); ++r) {
     const double t = times[r];
     if (!(t >= 0.0 && t <= frames - 1))
-      return makeError("warp: time " + std::to_string(t) + " outside the clip's frames 0.." + std::to_string(frames - 1));
+      return makeError("warp: time " + std::to_string(t) + " outside the clip's frames 0.." +
+                       std::to_string(frames - 1));
     const int f0 = std::min(static_cast<int>(std::floor(t)), frames - 1);
     const int f1 = std::min(f0 + 1, frames - 1);
     const double u = t - f0;
@@ -69,8 +70,8 @@ Result<Motion> sampleMotion(const Skeleton& skeleton, const Motion& motion, cons
   return out;
 }
 
-Result<Motion> warpToReference(const Skeleton& skeleton, const Motion& other, const WarpPath& path,
-                               int referenceFrames, double referenceFps, Reference reference) {
+Result<Motion> warpToReference(const Skeleton& skeleton, const Motion& other, const WarpPath& path, int referenceFrames,
+                               double referenceFps, Reference reference) {
   const bool refFirst = reference == Reference::kFirst;
   Result<std::vector<double>> t = warpTimes(path, refFirst ? referenceFrames : other.frameCount(),
                                             refFirst ? other.frameCount() : referenceFrames, reference);

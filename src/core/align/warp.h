@@ -34,7 +34,7 @@ Result<Motion> sampleMotion(const Skeleton& skeleton, const Motion& motion, cons
 
 // warpTimes + sampleMotion: `other` on the reference's timeline. `reference` says which side of the path the
 // reference clip (referenceFrames frames at referenceFps) is on.
-Result<Motion> warpToReference(const Skeleton& skeleton, const Motion& other, const WarpPath& path,
-                               int referenceFrames, double referenceFps, Reference reference = Reference::kFirst);
+Result<Motion> warpToReference(const Skeleton& skeleton, const Motion& other, const WarpPath& path, int referenceFrames,
+                               double referenceFps, Reference reference = Reference::kFirst);
 
 }  // namespace mm

@@ -54,7 +54,8 @@ Status writeFileAtomic(const fs::path& path, std::string_view content, const Wri
   if (!options.force)
     for (const fs::path& in : options.inputs)
       if (sameFile(path, in))
-        return makeError(path.string(), 0, 0, "refusing to overwrite an input file; choose another output or pass --force");
+        return makeError(path.string(), 0, 0,
+                         "refusing to overwrite an input file; choose another output or pass --force");
   fs::path dir = path.parent_path();
   if (dir.empty()) dir = ".";
   std::string leaf = ".";  // built step by step: GCC 12 warns falsely (-Wrestrict) on "." + str + "..."
@@ -65,7 +66,8 @@ Status writeFileAtomic(const fs::path& path, std::string_view content, const Wri
   name.push_back('\0');
   const int fd = ::mkstemp(name.data());
   if (fd < 0)
-    return makeError(path.string(), 0, 0, std::string("cannot write into ") + dir.string() + ": " + std::strerror(errno));
+    return makeError(path.string(), 0, 0,
+                     std::string("cannot write into ") + dir.string() + ": " + std::strerror(errno));
   const char* p = content.data();
   size_t left = content.size();
   while (left > 0) {

@@ -2,11 +2,11 @@
 // so a failed write leaves any earlier file intact; an input is never overwritten unless allowed.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
-#include <cstdint>
 
 #include "core/base/error.h"
 
@@ -18,7 +18,7 @@ inline constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{1} << 30;
 Result<std::string> readFile(const std::filesystem::path& path);
 
 struct WriteOptions {
-  bool force = false;  // allow replacing an existing file that is one of `inputs`
+  bool force = false;                         // allow replacing an existing file that is one of `inputs`
   std::vector<std::filesystem::path> inputs;  // files this command read: never replaced unless `force`
 };
 

@@ -21,9 +21,7 @@ inline int workerCount(int requested, std::size_t items) {
 
 // Threads for a build that runs beside an interactive thread (the app's UI): one per hardware thread but one,
 // at least 1, so that the window keeps a core of its own.
-inline int backgroundWorkerCount() {
-  return static_cast<int>(std::max(2u, std::thread::hardware_concurrency()) - 1);
-}
+inline int backgroundWorkerCount() { return static_cast<int>(std::max(2u, std::thread::hardware_concurrency()) - 1); }
 
 // Calls f(i) once for every i in [0, n) on `threads` threads (the calling thread is one of them) and returns
 // when all calls are done. Items are handed out in increasing order. The first exception thrown stops the

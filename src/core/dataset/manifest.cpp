@@ -27,8 +27,9 @@ std::string Manifest::describe(const std::vector<int>& at) const {
   for (size_t k = 0; k < modes.size() && k < at.size(); ++k) {
     if (k) s += ", ";
     s += modes[k].name + "=";
-    s += (at[k] >= 0 && static_cast<size_t>(at[k]) < modes[k].labels.size()) ? modes[k].labels[static_cast<size_t>(at[k])]
-                                                                              : "?";
+    s += (at[k] >= 0 && static_cast<size_t>(at[k]) < modes[k].labels.size())
+             ? modes[k].labels[static_cast<size_t>(at[k])]
+             : "?";
   }
   return s;
 }
@@ -76,8 +77,8 @@ Status Manifest::validate() const {
   }
   const size_t n = cellCount();
   if (n > kMaxManifestCells)
-    return makeError(f, 0, 0, "the modes span " + std::to_string(n) + " cells; the limit is " +
-                                  std::to_string(kMaxManifestCells));
+    return makeError(
+        f, 0, 0, "the modes span " + std::to_string(n) + " cells; the limit is " + std::to_string(kMaxManifestCells));
   std::vector<int> filled(n, 0);
   for (const ManifestCell& c : cells) {
     const long i = linearIndex(c.at);
@@ -86,27 +87,31 @@ Status Manifest::validate() const {
       return makeError(f, c.line, 0, "cell (" + describe(c.at) + ") is filled twice");
     if (c.missing && !c.motion.empty())
       return makeError(f, c.line, 0, "cell (" + describe(c.at) + ") is marked missing but names a motion file");
-    if (!c.missing && c.motion.empty()) return makeError(f, c.line, 0, "cell (" + describe(c.at) + ") has no motion file");
+    if (!c.missing && c.motion.empty())
+      return makeError(f, c.line, 0, "cell (" + describe(c.at) + ") has no motion file");
   }
   if (linearIndex(reference) < 0) return makeError(f, 0, 0, "the reference cell does not name a label of every mode");
   const std::vector<bool> observed = observedCells();
   if (!observed[static_cast<size_t>(linearIndex(reference))])
-    return makeError(f, 0, 0, "the reference cell (" + describe(reference) + ") is missing: the reference needs a clip");
+    return makeError(f, 0, 0,
+                     "the reference cell (" + describe(reference) + ") is missing: the reference needs a clip");
   for (size_t k = 0; k < modes.size(); ++k) {
     std::vector<int> seen(modes[k].labels.size(), 0);
     for (size_t i = 0; i < n; ++i)
       if (observed[i]) seen[static_cast<size_t>(cellLabels(i)[k])] = 1;
     for (size_t l = 0; l < seen.size(); ++l)
       if (!seen[l])
-        return makeError(f, 0, 0, "label '" + modes[k].labels[l] + "' of mode '" + modes[k].name +
-                                      "' has no observed cell: every label needs at least one clip");
+        return makeError(f, 0, 0,
+                         "label '" + modes[k].labels[l] + "' of mode '" + modes[k].name +
+                             "' has no observed cell: every label needs at least one clip");
   }
   if (!completion.ranks.empty()) {
     const size_t want = completion.ranks.size();
     if (want != modes.size() && want != modes.size() + 2)
-      return makeError(f, 0, 0, "completion.ranks: expected " + std::to_string(modes.size()) +
-                                    " ranks (one per natural mode) or " + std::to_string(modes.size() + 2) +
-                                    " (frames, dofs, then the natural modes)");
+      return makeError(f, 0, 0,
+                       "completion.ranks: expected " + std::to_string(modes.size()) +
+                           " ranks (one per natural mode) or " + std::to_string(modes.size() + 2) +
+                           " (frames, dofs, then the natural modes)");
     for (int r : completion.ranks)
       if (r < 1) return makeError(f, 0, 0, "completion.ranks: every rank must be at least 1");
   }
@@ -117,7 +122,8 @@ Status Manifest::validate() const {
   if (!(fps > 0.0 && fps <= 1000.0)) return makeError(f, 0, 0, "fps must be in (0, 1000]");
   if (!(sourceFps > 0.0 && sourceFps <= 10000.0)) return makeError(f, 0, 0, "source_fps must be in (0, 10000]");
   if (!(bodyMass > 0.0 && bodyMass < 1000.0)) return makeError(f, 0, 0, "body_mass must be in (0, 1000) kg");
-  if (alignment.radius < 1 || alignment.radius > 10000) return makeError(f, 0, 0, "alignment.radius must be in 1..10000");
+  if (alignment.radius < 1 || alignment.radius > 10000)
+    return makeError(f, 0, 0, "alignment.radius must be in 1..10000");
   if (alignment.window < 1 || alignment.window > 1000) return makeError(f, 0, 0, "alignment.window must be in 1..1000");
   if (alignment.algorithm != "exact" && alignment.algorithm != "imdtw")
     return makeError(f, 0, 0, "alignment.algorithm must be 'exact' or 'imdtw'");
@@ -130,9 +136,12 @@ const char* toString(Representation r) { return r == Representation::kEuler ? "e
 const char* toString(Arrangement a) { return a == Arrangement::kData ? "data" : "frame-dof"; }
 const char* toString(AlignmentMethod m) {
   switch (m) {
-    case AlignmentMethod::kDtw: return "dtw";
-    case AlignmentMethod::kLinear: return "linear";
-    case AlignmentMethod::kNone: return "none";
+    case AlignmentMethod::kDtw:
+      return "dtw";
+    case AlignmentMethod::kLinear:
+      return "linear";
+    case AlignmentMethod::kNone:
+      return "none";
   }
   return "?";
 }

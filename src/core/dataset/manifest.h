@@ -22,11 +22,11 @@ struct NaturalMode {
 };
 
 struct ManifestCell {
-  std::vector<int> at;               // one label index per natural mode
-  std::filesystem::path motion;      // AMC or BVH, relative to the data root unless absolute
-  std::filesystem::path skeleton;    // ASF (empty for BVH)
-  int line = 0;                      // where the cell was declared (for messages)
-  bool missing = false;              // declared empty (`missing = true`): no clip, estimated by completion
+  std::vector<int> at;             // one label index per natural mode
+  std::filesystem::path motion;    // AMC or BVH, relative to the data root unless absolute
+  std::filesystem::path skeleton;  // ASF (empty for BVH)
+  int line = 0;                    // where the cell was declared (for messages)
+  bool missing = false;            // declared empty (`missing = true`): no clip, estimated by completion
 };
 
 // Low-rank completion of missing cells (core/tensor/tensor_completion.h, core/morph/morph_completion.h).
@@ -34,10 +34,10 @@ struct CompletionSettings {
   // Ranks of the completion's Tucker model: one per natural mode (the technical frame and DOF modes keep full
   // rank), or frames, dofs and then one per natural mode. Empty: defaultCompletionRanks().
   std::vector<int> ranks;
-  double tolerance = 1e-5;   // stop when the relative change of the imputed entries falls below this
-  int maxIterations = 500;   // ... or after this many fill-decompose-refill rounds
-  bool center = false;       // decompose the deviations from the mean visible cell (the mean is kept exactly;
-                             // the reported residual is then relative to the deviations)
+  double tolerance = 1e-5;  // stop when the relative change of the imputed entries falls below this
+  int maxIterations = 500;  // ... or after this many fill-decompose-refill rounds
+  bool center = false;      // decompose the deviations from the mean visible cell (the mean is kept exactly;
+                            // the reported residual is then relative to the deviations)
 };
 
 struct AlignmentOptions {
@@ -61,15 +61,15 @@ struct Manifest {
   std::filesystem::path dataRoot;  // relative cell paths resolve here
   std::vector<NaturalMode> modes;
   std::vector<ManifestCell> cells;
-  std::vector<int> reference;      // label index per mode of the reference cell
+  std::vector<int> reference;  // label index per mode of the reference cell
   Representation representation = Representation::kEuler;
   Arrangement arrangement = Arrangement::kFrameDof;
   double fps = 30.0;
-  double sourceFps = 120.0;        // AMC files carry no rate
+  double sourceFps = 120.0;  // AMC files carry no rate
   double bodyMass = 75.0;
   AlignmentOptions alignment;
   PreprocessSettings preprocess;
-  CompletionSettings completion;   // used only when some cells are missing
+  CompletionSettings completion;  // used only when some cells are missing
 
   // Number of cells the natural modes span (product of label counts).
   size_t cellCount() const;

@@ -65,9 +65,10 @@ Result<MocapIndex> parseIndex(std::string_view text, const std::string& fileName
     const auto f = splitTabs(line);
     if (lineNo == 1 && !f.empty() && f[0] == "file") continue;  // header
     if (f.size() < 8)
-      return makeError(fileName, lineNo, 1, "expected 9 tab-separated columns (file, database, subject, motion_class, "
-                                            "style, repetition, frames, fps, description), found " +
-                                                std::to_string(f.size()));
+      return makeError(fileName, lineNo, 1,
+                       "expected 9 tab-separated columns (file, database, subject, motion_class, "
+                       "style, repetition, frames, fps, description), found " +
+                           std::to_string(f.size()));
     IndexRow r;
     r.file = f[0];
     r.database = f[1];
@@ -107,8 +108,7 @@ Result<Manifest> manifestFromIndex(const MocapIndex& index, const ManifestReques
   if (subjects.empty())
     for (auto& [name, styles] : bySubject)
       if (std::all_of(styles.begin(), styles.end(), [](const auto& v) { return !v.empty(); })) subjects.push_back(name);
-  if (subjects.empty())
-    return makeError("no subject of " + req.database + " has clips of every style requested");
+  if (subjects.empty()) return makeError("no subject of " + req.database + " has clips of every style requested");
   int reps = req.repetitions;
   for (const std::string& subj : subjects) {
     auto it = bySubject.find(subj);
@@ -120,8 +120,9 @@ Result<Manifest> manifestFromIndex(const MocapIndex& index, const ManifestReques
         return makeError("subject " + subj + " has only " + std::to_string(have) + " takes of " + req.styles[s] +
                          ", fewer than the " + std::to_string(req.repetitions) + " repetitions asked for");
       if (req.repetitions == 0)
-        reps = reps == 0 ? static_cast<int>(have)
-                         : req.allowMissing ? std::max(reps, static_cast<int>(have)) : std::min(reps, static_cast<int>(have));
+        reps = reps == 0          ? static_cast<int>(have)
+               : req.allowMissing ? std::max(reps, static_cast<int>(have))
+                                  : std::min(reps, static_cast<int>(have));
     }
   }
   Manifest m;

@@ -71,8 +71,8 @@ class AmcParser {
       return false;
     }
     if (raw_.frames.size() >= static_cast<size_t>(maxFrames_)) {
-      error_ = s_.error("frame " + std::to_string(n) + " is one too many: the limit is " +
-                        std::to_string(maxFrames_) + " frames per clip (split the file into shorter clips)");
+      error_ = s_.error("frame " + std::to_string(n) + " is one too many: the limit is " + std::to_string(maxFrames_) +
+                        " frames per clip (split the file into shorter clips)");
       return false;
     }
     RawAmcFrame f;

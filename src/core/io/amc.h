@@ -21,8 +21,8 @@
 namespace mm {
 
 struct RawAmcLine {
-  int bone = 0;            // index into RawAmc::boneNames
-  int line = 0;            // 1-based line and column of the bone name
+  int bone = 0;  // index into RawAmc::boneNames
+  int line = 0;  // 1-based line and column of the bone name
   int column = 0;
   std::uint32_t first = 0;  // index of the first value in RawAmc::values
   std::uint32_t count = 0;

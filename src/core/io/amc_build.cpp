@@ -29,8 +29,8 @@ Status RawAmc::validate(const Skeleton& skeleton) const {
     jointOf[b] = skeleton.findJoint(boneNames[b]);
     if (jointOf[b] < 0)
       return makeError(file, boneNameLine[b], boneNameColumn[b],
-                       "unknown bone '" + printable(boneNames[b]) + "'; expected a bone of skeleton '" +
-                           skeleton.name + "' (check that the AMC and ASF belong together)");
+                       "unknown bone '" + printable(boneNames[b]) + "'; expected a bone of skeleton '" + skeleton.name +
+                           "' (check that the AMC and ASF belong together)");
   }
   std::vector<int> seenInFrame(static_cast<size_t>(skeleton.jointCount()), -1);
   std::vector<int> seenLine(static_cast<size_t>(skeleton.jointCount()), 0);

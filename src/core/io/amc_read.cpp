@@ -163,8 +163,7 @@ int OnePassAmc::predictedJoint(const char*& e) const {
   if (predicted < 0) return -1;
   const NameKey& k = keys_[static_cast<size_t>(predicted)];
   if (k.len > 0 && end_ - p_ >= 32) {  // 16 bytes of name and its end are readable
-    if (!startsWithKey(p_, k) || !endsToken(p_ + k.len, end_))
-      return -1;
+    if (!startsWithKey(p_, k) || !endsToken(p_ + k.len, end_)) return -1;
     e = p_ + k.len;
     return predicted;
   }
@@ -260,7 +259,6 @@ void OnePassAmc::usualLines() {
   return true;
 }
 
-
 // The values of a usual line that boundedLine did not take, one by one (shortDecimal, else boundedDecimal):
 // whether there were `count` of them, all taken.
 [[gnu::noinline]] bool OnePassAmc::valuesOneByOne(std::uint64_t values, std::uint64_t dots, size_t count,
@@ -268,7 +266,7 @@ void OnePassAmc::usualLines() {
   std::uint64_t starts = values & ~(values << 1), ends = values & ~(values >> 1);
   bool ok = true;
   for (size_t k = 0; k < count; ++k) {
-    if (starts == 0) return false;  // fewer tokens than values
+    if (starts == 0) return false;                                         // fewer tokens than values
     const int s = __builtin_ctzll(starts), e = __builtin_ctzll(ends) + 1;  // ends has as many bits as starts
     starts &= starts - 1;
     ends &= ends - 1;
@@ -280,14 +278,12 @@ void OnePassAmc::usualLines() {
   return ok && starts == 0;  // starts != 0: more tokens than values
 }
 
-
 // The row of the frame just read: each value that boundedLine took from its value word, times its
 // scale (many at a time: digitRow), then those the other paths took, times theirs.
 void OnePassAmc::finishRow() {
   const size_t n = static_cast<size_t>(dofs_);
 #if defined(MODEMORPH_AVX512_MASKS)
-  if (avx512_)
-    digitRowAvx512(words_.data(), scale_.data(), row_, n);
+  if (avx512_) digitRowAvx512(words_.data(), scale_.data(), row_, n);
   else
 #endif
     digitRow(words_.data(), scale_.data(), row_, n);

@@ -45,10 +45,12 @@ class AsfParser {
       if (e) return *e;
     }
     raw_.lastLine = std::max(1, s_.lineNumber());
-    if (!any) return s_.errorAt(1, 1, "empty file; expected an ASF skeleton (:version, :units, :root, :bonedata, :hierarchy)");
+    if (!any)
+      return s_.errorAt(1, 1, "empty file; expected an ASF skeleton (:version, :units, :root, :bonedata, :hierarchy)");
     if (inBone_)
-      return s_.errorAt(raw_.lastLine, 1, "file ends inside the bone block that begins on line " +
-                                              std::to_string(raw_.bones.back().line) + "; expected 'end'");
+      return s_.errorAt(raw_.lastLine, 1,
+                        "file ends inside the bone block that begins on line " +
+                            std::to_string(raw_.bones.back().line) + "; expected 'end'");
     if (raw_.hasHierarchy && !hierarchyEnded_)
       return s_.errorAt(raw_.lastLine, 1, "file ends inside :hierarchy; expected 'end'");
     return std::move(raw_);
@@ -108,13 +110,18 @@ class AsfParser {
 
   Err item(std::string_view tok) {
     switch (section_) {
-      case Section::kSkip: return std::nullopt;
+      case Section::kSkip:
+        return std::nullopt;
       case Section::kNone:
         return s_.error(quoted(tok) + " outside any section; expected a :keyword such as :units or :bonedata");
-      case Section::kUnits: return unitsItem(tok);
-      case Section::kRoot: return rootItem(tok);
-      case Section::kBones: return boneItem(tok);
-      case Section::kHierarchy: return hierarchyItem(tok);
+      case Section::kUnits:
+        return unitsItem(tok);
+      case Section::kRoot:
+        return rootItem(tok);
+      case Section::kBones:
+        return boneItem(tok);
+      case Section::kHierarchy:
+        return hierarchyItem(tok);
     }
     return std::nullopt;
   }
@@ -245,16 +252,16 @@ class AsfParser {
     }
     if (v.size() % 2 != 0) return s_.error("odd number of limit values for " + what + "; expected (min max) pairs");
     for (size_t i = 0; i + 1 < v.size(); i += 2) {
-      if (v[i] > v[i + 1]) return s_.error("limit (" + std::to_string(v[i]) + " " + std::to_string(v[i + 1]) +
-                                           ") of " + what + " has min > max");
+      if (v[i] > v[i + 1])
+        return s_.error("limit (" + std::to_string(v[i]) + " " + std::to_string(v[i + 1]) + ") of " + what +
+                        " has min > max");
       b.limits.emplace_back(v[i], v[i + 1]);
     }
     return std::nullopt;
   }
 
   Err hierarchyItem(std::string_view tok) {
-    if (hierarchyEnded_)
-      return s_.error(quoted(tok) + " after the hierarchy's 'end'; expected a new :section");
+    if (hierarchyEnded_) return s_.error(quoted(tok) + " after the hierarchy's 'end'; expected a new :section");
     if (!hierarchyBegun_) {
       if (!lowerEquals(tok, "begin")) return s_.error(quoted(tok) + " in :hierarchy; expected 'begin'");
       hierarchyBegun_ = true;

@@ -31,7 +31,7 @@ struct RawAsfBone {
   std::string axisOrder = "XYZ";
   std::vector<Channel> dofs;
   std::vector<std::pair<double, double>> limits;  // one per dof when given (file's units; may be +-inf)
-  int line = 0;        // line of `begin`
+  int line = 0;                                   // line of `begin`
   int nameLine = 0, nameColumn = 0;
   int limitsLine = 0;  // 0 when no limits
   bool hasName = false, hasDirection = false, hasLength = false;
@@ -49,8 +49,8 @@ struct RawAsf {
   std::string version;
   std::string name;
   double mass = 1.0;
-  double length = 1.0;   // length unit: lengths in the file are in (1/length) inches
-  bool degrees = true;   // angle unit
+  double length = 1.0;  // length unit: lengths in the file are in (1/length) inches
+  bool degrees = true;  // angle unit
   // :root
   std::vector<Channel> rootOrder;  // e.g. TX TY TZ RX RY RZ
   std::string rootAxis = "XYZ";    // order of the orientation rotations

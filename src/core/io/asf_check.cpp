@@ -43,25 +43,27 @@ Result<AsfTree> resolveHierarchy(const RawAsf& raw) {
   for (const RawAsfHierarchyEntry& e : raw.hierarchy) {
     const int p = find(e.parent);
     if (p == kUnknownBone)
-      return makeError(f, e.line, e.columns[0],
-                       "unknown bone '" + printable(e.parent) +
-                           "' in the hierarchy; expected root or a bone of :bonedata");
+      return makeError(
+          f, e.line, e.columns[0],
+          "unknown bone '" + printable(e.parent) + "' in the hierarchy; expected root or a bone of :bonedata");
     for (size_t k = 0; k < e.children.size(); ++k) {
       const int c = find(e.children[k]);
       const int col = e.columns[k + 1];
       if (c == kUnknownBone)
-        return makeError(f, e.line, col,
-                         "unknown bone '" + printable(e.children[k]) +
-                             "' in the hierarchy; expected a bone of :bonedata");
+        return makeError(
+            f, e.line, col,
+            "unknown bone '" + printable(e.children[k]) + "' in the hierarchy; expected a bone of :bonedata");
       if (c == kRootIndex)
-        return makeError(f, e.line, col, "cyclic hierarchy: root listed as the child of '" + printable(e.parent) +
-                                             "'; expected root only as a parent");
+        return makeError(f, e.line, col,
+                         "cyclic hierarchy: root listed as the child of '" + printable(e.parent) +
+                             "'; expected root only as a parent");
       if (c == p)
         return makeError(f, e.line, col, "cyclic hierarchy: bone '" + printable(e.parent) + "' is its own child");
       const size_t cu = static_cast<size_t>(c);
       if (tree.parent[cu] != kUnknownBone)
-        return makeError(f, e.line, col, "bone '" + printable(e.children[k]) + "' already has a parent (line " +
-                                             std::to_string(edgeLine[cu]) + "); expected one parent per bone");
+        return makeError(f, e.line, col,
+                         "bone '" + printable(e.children[k]) + "' already has a parent (line " +
+                             std::to_string(edgeLine[cu]) + "); expected one parent per bone");
       tree.parent[cu] = p;
       edgeLine[cu] = e.line;
       children[p == kRootIndex ? n : static_cast<size_t>(p)].push_back(c);
@@ -91,13 +93,14 @@ Result<AsfTree> resolveHierarchy(const RawAsf& raw) {
       cur = static_cast<size_t>(tree.parent[cur]);
       if (chain.size() < 200) chain += " <- " + raw.bones[cur].name;
       if (cur == b)
-        return makeError(f, edgeLine[b], 1, "cyclic hierarchy: " + printable(chain, 200) +
-                                                "; expected a tree with root at the top");
+        return makeError(f, edgeLine[b], 1,
+                         "cyclic hierarchy: " + printable(chain, 200) + "; expected a tree with root at the top");
     }
     const RawAsfBone& bone = raw.bones[b];
     return makeError(f, bone.nameLine ? bone.nameLine : bone.line, bone.nameColumn ? bone.nameColumn : 1,
-                     "bone '" + printable(bone.name) + "' is not reachable from root in the hierarchy; expected it as "
-                     "the child of root or of another bone");
+                     "bone '" + printable(bone.name) +
+                         "' is not reachable from root in the hierarchy; expected it as "
+                         "the child of root or of another bone");
   }
   return tree;
 }
@@ -113,8 +116,9 @@ Status RawAsf::validate() const {
       return makeError(file, line, col, "duplicate bone 'root': the root is defined by the :root section");
     auto [it, inserted] = seen.emplace(lower(b.name), line);
     if (!inserted)
-      return makeError(file, line, col, "duplicate bone '" + printable(b.name) + "' (first defined on line " +
-                                            std::to_string(it->second) + "); expected unique names");
+      return makeError(file, line, col,
+                       "duplicate bone '" + printable(b.name) + "' (first defined on line " +
+                           std::to_string(it->second) + "); expected unique names");
     if (!std::isfinite(b.length) || b.length < 0.0)
       return makeError(file, line, col, what + " has a negative length; expected length >= 0");
     if (b.length > 0.0 && b.direction.squaredNorm() == 0.0)

@@ -55,7 +55,8 @@ Status checkAsfShape(const Skeleton& s) {
   for (size_t i = 0; i < s.joints.size(); ++i) {
     const Joint& j = s.joints[i];
     if (j.name.empty() || j.name.find_first_of(" \t\r\n,()") != std::string::npos)
-      return makeError("cannot write an ASF: joint name '" + j.name + "' is empty or has blanks, commas or parentheses");
+      return makeError("cannot write an ASF: joint name '" + j.name +
+                       "' is empty or has blanks, commas or parentheses");
     if (i == 0) continue;
     if (!j.rest.isApprox(Eigen::Matrix3d::Identity()))
       return makeError("cannot write an ASF: joint '" + j.name + "' has a rest rotation (only the root may)");

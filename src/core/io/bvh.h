@@ -16,9 +16,9 @@
 #include <string>
 #include <string_view>
 
-#include "core/io/clip_io.h"
 #include "core/base/error.h"
 #include "core/base/file_io.h"
+#include "core/io/clip_io.h"
 #include "core/motion/motion.h"
 #include "core/motion/skeleton.h"
 

@@ -10,9 +10,9 @@ namespace mm {
 
 Eigen::Vector3d eulerAngles(const Eigen::Matrix3d& r, const std::array<int, 3>& axes) {
   const int i = axes[0], j = axes[1], k = axes[2];
-  const double s = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;  // +1 for the cyclic orders xyz, yzx, zxy
+  const double s = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;                // +1 for the cyclic orders xyz, yzx, zxy
   const double cb = std::sqrt(r(j, k) * r(j, k) + r(k, k) * r(k, k));  // |cos b|
-  const double b = std::atan2(s * r(i, k), cb);  // atan2, not asin: exact near +-90 degrees
+  const double b = std::atan2(s * r(i, k), cb);                        // atan2, not asin: exact near +-90 degrees
   double a = 0, c = 0;
   if (cb > 1e-12) {
     a = std::atan2(-s * r(j, k), r(k, k));
@@ -214,8 +214,7 @@ struct AsfSkeletonBuilder {
 
 // One ASF joint's values of a frame from its BVH joint's: translations in the ASF axes (the root's OFFSET folded
 // in), three rotations as Euler angles of the same matrix, one or two copied to their axis' slots.
-void putAsfJointValues(const Skeleton& bvh, int si, const Joint& j, const double* in, const double* prev,
-                       double* row) {
+void putAsfJointValues(const Skeleton& bvh, int si, const Joint& j, const double* in, const double* prev, double* row) {
   const Joint& src = bvh.joints[static_cast<size_t>(si)];
   if (hasTranslation(j)) {
     Eigen::Vector3d t = src.axis * channelTranslation(bvh, si, in);

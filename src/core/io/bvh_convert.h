@@ -20,8 +20,8 @@
 
 #include <array>
 
-#include "core/io/bvh.h"
 #include "core/base/error.h"
+#include "core/io/bvh.h"
 #include "core/motion/motion.h"
 #include "core/motion/skeleton.h"
 

@@ -109,9 +109,9 @@ bool parseNumber(std::string_view t, double& out) {
 // The HIERARCHY's joints and End Sites still open (innermost last), and each joint's End Site.
 struct BvhOpenJoints {
   struct Open {
-    int joint;     // index of the joint, or of the End Site's joint
+    int joint;  // index of the joint, or of the End Site's joint
     bool endSite;
-    int line;      // where it opened
+    int line;  // where it opened
     bool hasOffset = false;
   };
   std::vector<Open> stack;
@@ -221,11 +221,10 @@ Status Parser::hierarchyEntry(BvhOpenJoints& h) {
   Skeleton& sk = clip.skeleton;
   BvhOpenJoints::Open& top = h.stack.back();
   const std::string_view t = sc.next();
-  const std::string where = top.endSite ? "End Site of '" + sk.joints[top.joint].name + "'"
-                                        : "joint '" + sk.joints[top.joint].name + "'";
+  const std::string where =
+      top.endSite ? "End Site of '" + sk.joints[top.joint].name + "'" : "joint '" + sk.joints[top.joint].name + "'";
   if (t.empty())
-    return sc.errorHere("file ends inside " + where + " opened on line " + std::to_string(top.line) +
-                        ": expected '}'");
+    return sc.errorHere("file ends inside " + where + " opened on line " + std::to_string(top.line) + ": expected '}'");
   if (iequals(t, "MOTION") || iequals(t, "ROOT"))
     return sc.error("found " + quote(t) + " while " + where + " (opened on line " + std::to_string(top.line) +
                     ") is still open: expected '}'");
@@ -350,7 +349,7 @@ Status Parser::motion() {
   }
   if (!sc.atEnd())
     return sc.errorHere("unexpected data after the " + std::to_string(frames) + " frames declared on line " +
-                    std::to_string(framesLine) + ": expected the end of the file");
+                        std::to_string(framesLine) + ": expected the end of the file");
   if (dofs > 0) m.values = Eigen::Map<const RowMatrix>(values.data(), frames, dofs);
   const double fps = 1.0 / *period;
   const double rounded = std::round(fps);

@@ -11,13 +11,20 @@ namespace mm {
 
 std::string_view bvhChannelName(Channel c) {
   switch (c) {
-    case Channel::kTx: return "Xposition";
-    case Channel::kTy: return "Yposition";
-    case Channel::kTz: return "Zposition";
-    case Channel::kRx: return "Xrotation";
-    case Channel::kRy: return "Yrotation";
-    case Channel::kRz: return "Zrotation";
-    case Channel::kL: return "";
+    case Channel::kTx:
+      return "Xposition";
+    case Channel::kTy:
+      return "Yposition";
+    case Channel::kTz:
+      return "Zposition";
+    case Channel::kRx:
+      return "Xrotation";
+    case Channel::kRy:
+      return "Yrotation";
+    case Channel::kRz:
+      return "Zrotation";
+    case Channel::kL:
+      return "";
   }
   return "";
 }

@@ -16,8 +16,7 @@ Status exportClip(const std::filesystem::path& path, const Skeleton& skeleton, c
     if (!b) return makeError(path.string(), 0, 0, "cannot convert to BVH: " + b.error().message);
     return saveBvh(path, b->skeleton, b->motion, {}, options);
   }
-  if (ext != ".amc")
-    return makeError(path.string(), 0, 0, "unknown output type '" + ext + "': expected .amc or .bvh");
+  if (ext != ".amc") return makeError(path.string(), 0, 0, "unknown output type '" + ext + "': expected .amc or .bvh");
   const Skeleton* sk = &skeleton;
   const Motion* m = &motion;
   Clip converted;

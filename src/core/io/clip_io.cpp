@@ -72,8 +72,9 @@ Result<fs::path> pairedAsf(const fs::path& amcPath) {
   std::string list;
   for (size_t i = 0; i < tried.size() && i < 4; ++i) list += (i ? ", " : "") + tried[i].string();
   return makeError(amcPath.string(), 0, 0,
-                   "no paired ASF found (looked for " + list + ", ...); give the skeleton explicitly: "
-                   "modemorph info SKELETON.asf MOTION.amc");
+                   "no paired ASF found (looked for " + list +
+                       ", ...); give the skeleton explicitly: "
+                       "modemorph info SKELETON.asf MOTION.amc");
 }
 
 Result<Clip> loadAnyClip(const fs::path& first, const std::optional<fs::path>& second, double fps) {

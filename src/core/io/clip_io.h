@@ -14,7 +14,7 @@ namespace mm {
 
 struct Clip {
   Skeleton skeleton;
-  Motion motion;  // 0 frames when only a skeleton was loaded
+  Motion motion;                       // 0 frames when only a skeleton was loaded
   std::filesystem::path skeletonFile;  // where each part was read from ("" when built in memory)
   std::filesystem::path motionFile;
 };

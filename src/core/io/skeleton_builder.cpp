@@ -93,7 +93,8 @@ Result<Skeleton> buildSkeleton(const RawAsf& raw) {
     for (const RawAsfBone& bone : raw.bones)
       if (bone.name == j.name) b = &bone;
     std::string what = "bone '" + j.name + "' is ";
-    what += finite ? "longer than " + std::to_string(static_cast<long long>(kMaxBoneMetres)) + " m" : "not finite in metres";
+    what += finite ? "longer than " + std::to_string(static_cast<long long>(kMaxBoneMetres)) + " m"
+                   : "not finite in metres";
     what += " (length unit " + std::to_string(raw.length) + "); expected lengths and angles that fit a double ";
     what += "after unit conversion, and bones of at most " + std::to_string(static_cast<long long>(kMaxBoneMetres)) +
             " m (check the :units length and the bone lengths)";

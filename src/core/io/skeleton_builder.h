@@ -7,8 +7,8 @@
 // lengthToMetres = (1/length unit) * 0.0254 (CMU/HDM05: length 0.45 -> 0.056444); angles become radians.
 #pragma once
 
-#include "core/io/asf.h"
 #include "core/base/error.h"
+#include "core/io/asf.h"
 #include "core/motion/skeleton.h"
 
 namespace mm {

@@ -44,7 +44,8 @@ Result<DofCodec> DofCodec::make(const Skeleton& skeleton, Representation represe
   for (int col : c.quat_.channelColumns) {
     for (const Joint& j : skeleton.joints)
       for (size_t k = 0; k < j.channels.size(); ++k)
-        if (j.firstDof + static_cast<int>(k) == col) c.names_.push_back(j.name + "." + std::string(channelName(j.channels[k])));
+        if (j.firstDof + static_cast<int>(k) == col)
+          c.names_.push_back(j.name + "." + std::string(channelName(j.channels[k])));
   }
   for (int joint : c.quat_.rotationJoints)
     for (const char* q : {".q.w", ".q.x", ".q.y", ".q.z"})

@@ -4,16 +4,16 @@
 #include <mutex>
 #include <optional>
 
-#include "core/io/clip_io.h"
-#include "core/motion/euler_branch.h"
 #include "core/align/feature_distance.h"
 #include "core/align/imdtw.h"
+#include "core/align/warp.h"
+#include "core/base/parallel.h"
+#include "core/io/clip_io.h"
+#include "core/morph/detail/morph_model_data.h"
 #include "core/morph/morph_completion.h"
 #include "core/morph/morph_model.h"
-#include "core/morph/detail/morph_model_data.h"
-#include "core/base/parallel.h"
+#include "core/motion/euler_branch.h"
 #include "core/preprocess/preprocess.h"
-#include "core/align/warp.h"
 
 namespace mm {
 
@@ -66,8 +66,9 @@ Result<Motion> alignToReference(const Manifest& m, const ManifestCell& c, const 
   switch (m.alignment.method) {
     case AlignmentMethod::kNone:
       if (other != n)
-        return cellError(m, c, "has " + std::to_string(other) + " frames, the reference " + std::to_string(n) +
-                                   "; alignment 'none' needs clips of equal length (use 'linear' or 'dtw')");
+        return cellError(m, c,
+                         "has " + std::to_string(other) + " frames, the reference " + std::to_string(n) +
+                             "; alignment 'none' needs clips of equal length (use 'linear' or 'dtw')");
       return clip.motion;
     case AlignmentMethod::kLinear: {
       std::vector<double> times(static_cast<size_t>(n));
@@ -76,7 +77,8 @@ Result<Motion> alignToReference(const Manifest& m, const ManifestCell& c, const 
       if (!r) return cellError(m, c, r.error().what());
       return r;
     }
-    case AlignmentMethod::kDtw: break;
+    case AlignmentMethod::kDtw:
+      break;
   }
   auto blocks = extractor.extract(features.features, clip.skeleton, clip.motion);
   if (!blocks) return cellError(m, c, "features: " + blocks.error().what());
@@ -191,8 +193,9 @@ struct MorphBuildRun {
       if (firstObserved < 0) firstObserved = static_cast<int>(i);
       if (static_cast<int>(i) != firstObserved &&
           !sameChannelLayout(clips[static_cast<size_t>(firstObserved)].skeleton, clips[i].skeleton))
-        return cellError(manifest, *byIndex[i], "its skeleton has other joints or channels than the first cell's; "
-                                                "every clip of a data set needs the same channel layout");
+        return cellError(manifest, *byIndex[i],
+                         "its skeleton has other joints or channels than the first cell's; "
+                         "every clip of a data set needs the same channel layout");
     }
     return okStatus();
   }

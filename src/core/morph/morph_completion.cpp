@@ -24,7 +24,8 @@ Result<std::vector<int>> resolveCompletionRanks(const CompletionSettings& s, con
     r = s.ranks;
   } else {
     return makeError("completion ranks: expected " + std::to_string(natural) + " (one per natural mode) or " +
-                     std::to_string(dims.size()) + " (frames, dofs, natural modes), got " + std::to_string(s.ranks.size()));
+                     std::to_string(dims.size()) + " (frames, dofs, natural modes), got " +
+                     std::to_string(s.ranks.size()));
   }
   for (size_t k = 0; k < r.size(); ++k) {
     if (r[k] < 1) return makeError("completion ranks: every rank must be at least 1");
@@ -36,7 +37,9 @@ Result<std::vector<int>> resolveCompletionRanks(const CompletionSettings& s, con
 void fillMissingCells(Tensor& data, const Manifest& m, const std::vector<bool>& observed) {
   const Eigen::Index block = data.dim(0) * data.dim(1);
   const size_t cells = observed.size();
-  auto cellBlock = [&](size_t i) { return Eigen::Map<Eigen::VectorXd>(data.data() + static_cast<Eigen::Index>(i) * block, block); };
+  auto cellBlock = [&](size_t i) {
+    return Eigen::Map<Eigen::VectorXd>(data.data() + static_cast<Eigen::Index>(i) * block, block);
+  };
   const size_t actors = m.modes.empty() ? 1 : m.modes[0].labels.size();
   std::vector<Eigen::VectorXd> actorSum(actors, Eigen::VectorXd::Zero(block));
   std::vector<int> actorCount(actors, 0);

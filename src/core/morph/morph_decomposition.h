@@ -10,8 +10,8 @@
 
 #include <vector>
 
-#include "core/tensor/decomposition.h"
 #include "core/morph/morph_model.h"
+#include "core/tensor/decomposition.h"
 
 namespace mm {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/motion/kinematics.h"
 #include "core/morph/detail/morph_model_data.h"
+#include "core/motion/kinematics.h"
 
 namespace mm {
 
@@ -49,7 +49,8 @@ std::vector<int> MorphModel::fullRanks() const {
 Status MorphModel::setRanks(const std::vector<int>& ranks) {
   const std::vector<int> full = fullRanks();
   if (ranks.size() != full.size())
-    return makeError("expected " + std::to_string(full.size()) + " ranks, one per mode, got " + std::to_string(ranks.size()));
+    return makeError("expected " + std::to_string(full.size()) + " ranks, one per mode, got " +
+                     std::to_string(ranks.size()));
   TensorDims r;
   for (size_t k = 0; k < ranks.size(); ++k) r.push_back(std::clamp(ranks[k], 1, full[k]));
   if (r == d_->full.ranks()) {

@@ -16,9 +16,9 @@
 
 #include "core/base/error.h"
 #include "core/base/file_io.h"
+#include "core/base/progress.h"
 #include "core/dataset/manifest.h"
 #include "core/motion/motion.h"
-#include "core/base/progress.h"
 #include "core/motion/skeleton.h"
 #include "core/tensor/hosvd.h"
 #include "core/tensor/tensor.h"
@@ -46,7 +46,7 @@ struct ModelErrors {
 // How the missing cells of a sparse data set were estimated (core/morph/morph_completion.h); empty when none were.
 struct CompletionReport {
   int missingCells = 0;
-  std::vector<int> ranks;   // completion ranks, frame-dof arrangement: frames, dofs, natural modes
+  std::vector<int> ranks;  // completion ranks, frame-dof arrangement: frames, dofs, natural modes
   int iterations = 0;
   bool converged = false;
   double lastChange = 0.0;  // relative change of the imputed entries in the last round
@@ -65,7 +65,7 @@ class MorphModel {
   const Manifest& manifest() const;
   int frameCount() const;  // frames of every aligned clip (the reference's, at manifest fps)
   double fps() const;
-  int cellCount() const;   // cells with their aligned clips (0 for a model loaded from a file)
+  int cellCount() const;  // cells with their aligned clips (0 for a model loaded from a file)
   bool hasClips() const;
   const Skeleton& skeleton() const;              // the reference cell's skeleton, for synthesised clips
   const Skeleton& cellSkeleton(int cell) const;  // each cell's own skeleton
@@ -97,10 +97,10 @@ class MorphModel {
 
   // What the studies (studies/: error tables, decomposition and hold-out studies) measure the model with, from
   // outside. Models built from a manifest only (a loaded model has no tensor and no clips).
-  const Tensor& dataTensor() const;             // frames x dofs x natural modes (frame-dof, whatever the arrangement)
-  Tensor arrangedTensor(Arrangement a) const;   // the same values in arrangement a
-  int dofCount() const;                         // values per frame in the tensor (the DOF codec's width)
-  int referenceCell() const;                    // linear index of the manifest's reference cell
+  const Tensor& dataTensor() const;            // frames x dofs x natural modes (frame-dof, whatever the arrangement)
+  Tensor arrangedTensor(Arrangement a) const;  // the same values in arrangement a
+  int dofCount() const;                        // values per frame in the tensor (the DOF codec's width)
+  int referenceCell() const;                   // linear index of the manifest's reference cell
   const std::vector<int>& cellLabels(int cell) const;  // label index per natural mode of a cell
   // The decomposition the model was built with: lossless N-mode SVD, or the manifest's truncated decomposition.
   const TuckerModel& decomposition() const;

@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "core/io/asf.h"
-#include "core/tensor/tucker_file.h"
-#include "core/morph/morph_model.h"
-#include "core/morph/detail/morph_model_data.h"
 #include "core/io/skeleton_builder.h"
+#include "core/morph/detail/morph_model_data.h"
+#include "core/morph/morph_model.h"
+#include "core/tensor/tucker_file.h"
 
 namespace mm {
 
@@ -71,8 +71,8 @@ Status MorphModel::save(const std::filesystem::path& path, const WriteOptions& o
   }
   std::ostringstream meta;
   meta << kMagicLine << "\nname=" << d.manifest.name << "\nrepresentation=" << toString(d.manifest.representation)
-       << "\narrangement=" << toString(d.manifest.arrangement) << "\nfps=" << formatDoubles(Eigen::VectorXd::Constant(1, d.fps))
-       << "\nframes=" << d.frames << "\nreference=";
+       << "\narrangement=" << toString(d.manifest.arrangement)
+       << "\nfps=" << formatDoubles(Eigen::VectorXd::Constant(1, d.fps)) << "\nframes=" << d.frames << "\nreference=";
   for (size_t k = 0; k < d.manifest.reference.size(); ++k) meta << (k ? " " : "") << d.manifest.reference[k];
   if (!d.decomposition.empty()) meta << "\ndecomposition=" << d.decomposition;
   meta << "\nseed=" << formatDoubles(d.seed) << "\nestimated=";
@@ -92,7 +92,9 @@ Result<MorphModel> MorphModel::load(const std::filesystem::path& path) {
   if (!stored) return stored.error();
   const std::string file = path.string();
   const std::string& meta = stored->metadata;
-  auto bad = [&](int line, const std::string& what) { return makeError(file, 0, 0, "model metadata line " + std::to_string(line) + ": " + what); };
+  auto bad = [&](int line, const std::string& what) {
+    return makeError(file, 0, 0, "model metadata line " + std::to_string(line) + ": " + what);
+  };
   MorphModel model;
   MorphModelData& d = *model.d_;
   size_t pos = 0;
@@ -105,7 +107,8 @@ Result<MorphModel> MorphModel::load(const std::filesystem::path& path) {
     pos = nl == std::string::npos ? meta.size() : nl + 1;
     ++line;
     if (line == 1) {
-      if (l != kMagicLine && l != kMagicLineV1) return bad(line, "expected '" + std::string(kMagicLine) + "': not a modemorph morph model");
+      if (l != kMagicLine && l != kMagicLineV1)
+        return bad(line, "expected '" + std::string(kMagicLine) + "': not a modemorph morph model");
       continue;
     }
     const size_t eq = l.find('=');
@@ -113,16 +116,19 @@ Result<MorphModel> MorphModel::load(const std::filesystem::path& path) {
     const std::string key = l.substr(0, eq), value = l.substr(eq + 1);
     std::vector<double> nums;
     if (key == "name") d.manifest.name = value;
-    else if (key == "representation") d.manifest.representation = value == "quaternion" ? Representation::kQuaternion : Representation::kEuler;
+    else if (key == "representation")
+      d.manifest.representation = value == "quaternion" ? Representation::kQuaternion : Representation::kEuler;
     else if (key == "decomposition") d.decomposition = value;
-    else if (key == "arrangement") d.manifest.arrangement = value == "data" ? Arrangement::kData : Arrangement::kFrameDof;
+    else if (key == "arrangement")
+      d.manifest.arrangement = value == "data" ? Arrangement::kData : Arrangement::kFrameDof;
     else if (key == "estimated") {
       if (!parseDoubles(value, estimated)) return bad(line, "estimated: expected cell indices");
     } else if (key == "fps" || key == "frames" || key == "reference" || key == "seed") {
       if (!parseDoubles(value, nums)) return bad(line, key + ": expected numbers");
       if (key == "fps" && nums.size() == 1) d.fps = nums[0];
       else if (key == "frames" && nums.size() == 1) d.frames = static_cast<int>(nums[0]);
-      else if (key == "reference") for (double v : nums) d.manifest.reference.push_back(static_cast<int>(v));
+      else if (key == "reference")
+        for (double v : nums) d.manifest.reference.push_back(static_cast<int>(v));
       else if (key == "seed") d.seed = Eigen::Map<Eigen::VectorXd>(nums.data(), static_cast<Eigen::Index>(nums.size()));
       else return bad(line, key + ": expected one number");
     } else if (key == "asf-bytes") {
@@ -153,7 +159,8 @@ Result<MorphModel> MorphModel::load(const std::filesystem::path& path) {
   const Eigen::Index technical = t == 1 ? dims[0] : dims[0] * dims[1];
   if (d.frames <= 0 || technical != static_cast<Eigen::Index>(d.frames) * d.codec->width())
     return makeError(file, 0, 0, "the model's technical modes do not match its skeleton and frame count");
-  if (d.seed.size() != sk->dofCount()) return makeError(file, 0, 0, "the model's seed frame does not match its skeleton");
+  if (d.seed.size() != sk->dofCount())
+    return makeError(file, 0, 0, "the model's seed frame does not match its skeleton");
   d.estimated.assign(d.manifest.cellCount(), false);
   for (double v : estimated) {
     if (!(v >= 0.0 && v < static_cast<double>(d.estimated.size())) || v != std::floor(v))

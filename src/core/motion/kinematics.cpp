@@ -155,7 +155,8 @@ void computePose(const Skeleton& skeleton, const double* frame, Pose& pose) {
 std::vector<Pose> poseTrack(const Skeleton& skeleton, const Motion& motion) {
   const PosePlan plan(skeleton);
   std::vector<Pose> poses(static_cast<size_t>(motion.frameCount()));
-  for (int f = 0; f < motion.frameCount(); ++f) plan.compute(motion.values.row(f).data(), poses[static_cast<size_t>(f)]);
+  for (int f = 0; f < motion.frameCount(); ++f)
+    plan.compute(motion.values.row(f).data(), poses[static_cast<size_t>(f)]);
   return poses;
 }
 
@@ -216,11 +217,17 @@ double restHeight(const Skeleton& skeleton) {
   double lo = 0.0, hi = 0.0;
   bool first = true;
   auto take = [&](const Eigen::Vector3d& v) {
-    if (first) { lo = hi = v.y(); first = false; }
+    if (first) {
+      lo = hi = v.y();
+      first = false;
+    }
     lo = std::min(lo, v.y());
     hi = std::max(hi, v.y());
   };
-  for (size_t i = 0; i < p.origin.size(); ++i) { take(p.origin[i]); take(p.tip[i]); }
+  for (size_t i = 0; i < p.origin.size(); ++i) {
+    take(p.origin[i]);
+    take(p.tip[i]);
+  }
   return hi - lo;
 }
 

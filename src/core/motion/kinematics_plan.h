@@ -20,10 +20,10 @@ inline constexpr int kPlannedRotations = 6;  // more rotation channels on one jo
 
 struct JointPlan {
   Eigen::Matrix3d restAxis;
-  int rotations = 0;                                    // -1: more than kPlannedRotations
+  int rotations = 0;                                                    // -1: more than kPlannedRotations
   std::array<int, kPlannedRotations> rotationAxis{}, rotationColumn{};  // in the order they multiply (poseJoint)
-  std::array<int, 3> translationColumn{-1, -1, -1};    // per axis x, y, z (the last such channel), or -1
-  int lengthColumn = -1;                                // the first `l` channel, or -1
+  std::array<int, 3> translationColumn{-1, -1, -1};  // per axis x, y, z (the last such channel), or -1
+  int lengthColumn = -1;                             // the first `l` channel, or -1
 };
 
 inline JointPlan planJoint(const Skeleton& skeleton, const Joint& j) {

@@ -21,10 +21,10 @@
 namespace mm {
 
 struct QuatLayout {
-  std::vector<int> channelColumns;          // Motion column of each non-rotation value, ascending
-  std::vector<int> rotationJoints;          // joints with at least one rotation channel, ascending
-  std::vector<RotationLayout> rotations;    // one per rotationJoints entry
-  int motionWidth = 0;                      // skeleton.dofCount()
+  std::vector<int> channelColumns;        // Motion column of each non-rotation value, ascending
+  std::vector<int> rotationJoints;        // joints with at least one rotation channel, ascending
+  std::vector<RotationLayout> rotations;  // one per rotationJoints entry
+  int motionWidth = 0;                    // skeleton.dofCount()
 
   int channelCount() const { return static_cast<int>(channelColumns.size()); }
   int rotationCount() const { return static_cast<int>(rotationJoints.size()); }
@@ -43,7 +43,7 @@ Result<QuatLayout> quatLayout(const Skeleton& skeleton, const Motion& motion);
 
 struct QuatMotion {
   QuatLayout layout;
-  RowMatrix values;      // frames x layout.width()
+  RowMatrix values;  // frames x layout.width()
   double fps = 120.0;
   std::string name;
 

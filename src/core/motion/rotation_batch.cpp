@@ -45,7 +45,7 @@ void alignOverTime(QuatSeries& q) {
   double* y = q.c(2);
   double* z = q.c(3);
   double pw = w[0], px = x[0], py = y[0], pz = z[0];  // q[f - 1] as it came
-  bool flipped = false;                                // whether q[f - 1] was flipped
+  bool flipped = false;                               // whether q[f - 1] was flipped
   for (int f = 1; f < n; ++f) {
     const double cw = w[f], cx = x[f], cy = y[f], cz = z[f];
     const double d = (cx * px + cz * pz) + (cy * py + cw * pw);
@@ -76,8 +76,8 @@ void eulerRange(const RotationLayout& l, const double* values, std::ptrdiff_t st
 
 }  // namespace
 
-void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double* values, std::ptrdiff_t stride,
-                        int n, std::vector<QuatSeries>& series) {
+void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double* values, std::ptrdiff_t stride, int n,
+                        std::vector<QuatSeries>& series) {
   constexpr int kChunk = 64;  // frames: 64 rows of a 62-value clip are 31 KB, within the first-level cache
   series.resize(layouts.size());
   for (QuatSeries& q : series) q.resize(n);

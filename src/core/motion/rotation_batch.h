@@ -60,8 +60,8 @@ using VectorSeries = std::array<std::vector<double>, 3>;
 // series[r][f] = eulerToQuaternion(layouts[r], values + f * stride) for f in [0, n), each sign then flipped
 // where needed so that series[r][f] . series[r][f - 1] >= 0 (as toQuatMotion does). The frames are taken in
 // chunks, so that each row is read from memory once for all joints rather than once per joint.
-void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double* values, std::ptrdiff_t stride,
-                        int n, std::vector<QuatSeries>& series);
+void eulerToQuaternions(const std::vector<RotationLayout>& layouts, const double* values, std::ptrdiff_t stride, int n,
+                        std::vector<QuatSeries>& series);
 
 // One joint's q[f] = eulerToQuaternion(layout, values + f * stride) for f in [0, n), with the signs as they come
 // (not aligned over time): for the Lee-Shin filter, whose displacements take the shorter arc anyway.
@@ -85,16 +85,16 @@ void applyTapDisplacements(const QuatSeries& q, const std::vector<int>& frames, 
 // so that the choice sends them to the one-frame path.
 inline constexpr int kEulerBlock = 8;  // frames per block
 struct EulerScratch {
-  std::vector<int> three;               // layout index of each 3-dof joint, in lane order
-  std::vector<int> few;                 // layout index of each 1- or 2-dof joint
-  std::vector<int> fewLane;             // its first angle lane (then one per dof)
-  std::vector<int> laneJoint;           // layout index of each lane of `fix` (-1: padding)
+  std::vector<int> three;                  // layout index of each 3-dof joint, in lane order
+  std::vector<int> few;                    // layout index of each 1- or 2-dof joint
+  std::vector<int> fewLane;                // its first angle lane (then one per dof)
+  std::vector<int> laneJoint;              // layout index of each lane of `fix` (-1: padding)
   std::vector<std::pair<int, int>> pairs;  // (index in prev / out, column of a frame row) of every angle
-  int threeWidth = 0;                   // 3-dof lanes, a multiple of 4
-  int fewWidth = 0;                     // few-dof angle lanes, a multiple of 4 (3 threeWidth + fewWidth of 8)
-  ScratchDoubles quats;                 // 4 x layouts x kEulerBlock: a block's quaternions, frames in lanes
-  ScratchDoubles staging;               // columns() x kEulerBlock
-  ScratchDoubles block;                 // kEulerBlock x columns()
+  int threeWidth = 0;                      // 3-dof lanes, a multiple of 4
+  int fewWidth = 0;                        // few-dof angle lanes, a multiple of 4 (3 threeWidth + fewWidth of 8)
+  ScratchDoubles quats;                    // 4 x layouts x kEulerBlock: a block's quaternions, frames in lanes
+  ScratchDoubles staging;                  // columns() x kEulerBlock
+  ScratchDoubles block;                    // kEulerBlock x columns()
   ScratchDoubles state;  // prev, out, fix, then per 3-dof lane all bits set where its outer axis is its inner one
 
   int columns() const { return 3 * threeWidth + fewWidth; }

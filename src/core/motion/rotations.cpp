@@ -26,8 +26,8 @@ double wrapPi(double x) {
 }
 
 using detail::crossSign;
-using detail::Lanes;
 using detail::kGimbalLock;
+using detail::Lanes;
 
 void rotateBack(int axis, double c, double s, Eigen::Vector3d& v) { detail::rotateBack<double>(axis, c, s, v.data()); }
 
@@ -204,13 +204,17 @@ Eigen::Quaterniond eulerToQuaternion(const RotationLayout& l, const double* fram
   return q;
 }
 
-void quaternionToEuler(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous,
-                       double* frame) {
+void quaternionToEuler(const RotationLayout& l, const Eigen::Quaterniond& q, const double* previous, double* frame) {
   switch (l.count) {
-    case 3: threeDof(l, q, previous, frame); return;
+    case 3:
+      threeDof(l, q, previous, frame);
+      return;
     case 2:
-    case 1: fewDof(l, q, previous, frame); return;
-    default: return;
+    case 1:
+      fewDof(l, q, previous, frame);
+      return;
+    default:
+      return;
   }
 }
 
@@ -249,8 +253,6 @@ double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return 2.0 * logMap(a.conjugate() * b).norm();
 }
 
-double unwrapNear(double x, double reference) {
-  return x + kTwoPi * roundHalfAway((reference - x) * kInvTwoPi);
-}
+double unwrapNear(double x, double reference) { return x + kTwoPi * roundHalfAway((reference - x) * kInvTwoPi); }
 
 }  // namespace mm

@@ -38,9 +38,9 @@ namespace mm {
 
 // The rotation channels of one joint.
 struct RotationLayout {
-  int count = 0;                    // 0..3 rotation channels
-  std::array<int, 3> axis{};        // axis (0 x, 1 y, 2 z) of each rotation, outermost first
-  std::array<int, 3> column{};      // column of that rotation's value in a frame row, same order
+  int count = 0;                // 0..3 rotation channels
+  std::array<int, 3> axis{};    // axis (0 x, 1 y, 2 z) of each rotation, outermost first
+  std::array<int, 3> column{};  // column of that rotation's value in a frame row, same order
 };
 
 // Fails (naming the joint) when two successive rotations share an axis (e.g. "rx rx") or there are more than

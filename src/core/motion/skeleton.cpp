@@ -7,23 +7,37 @@ bool isTranslation(Channel c) { return c == Channel::kTx || c == Channel::kTy ||
 
 int channelAxis(Channel c) {
   switch (c) {
-    case Channel::kTx: case Channel::kRx: return 0;
-    case Channel::kTy: case Channel::kRy: return 1;
-    case Channel::kTz: case Channel::kRz: return 2;
-    case Channel::kL: return -1;
+    case Channel::kTx:
+    case Channel::kRx:
+      return 0;
+    case Channel::kTy:
+    case Channel::kRy:
+      return 1;
+    case Channel::kTz:
+    case Channel::kRz:
+      return 2;
+    case Channel::kL:
+      return -1;
   }
   return -1;
 }
 
 std::string_view channelName(Channel c) {
   switch (c) {
-    case Channel::kTx: return "tx";
-    case Channel::kTy: return "ty";
-    case Channel::kTz: return "tz";
-    case Channel::kRx: return "rx";
-    case Channel::kRy: return "ry";
-    case Channel::kRz: return "rz";
-    case Channel::kL: return "l";
+    case Channel::kTx:
+      return "tx";
+    case Channel::kTy:
+      return "ty";
+    case Channel::kTz:
+      return "tz";
+    case Channel::kRx:
+      return "rx";
+    case Channel::kRy:
+      return "ry";
+    case Channel::kRz:
+      return "rz";
+    case Channel::kL:
+      return "l";
   }
   return "?";
 }

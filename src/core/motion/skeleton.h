@@ -34,13 +34,13 @@ enum class EulerConvention { kFirstInnermost, kFirstOutermost };
 
 struct Joint {
   std::string name;
-  int parent = -1;                                         // -1 for the root only
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();        // origin relative to the parent origin, parent frame
-  Eigen::Vector3d tip = Eigen::Vector3d::Zero();           // segment end in the joint's own frame (0 = none)
-  Eigen::Matrix3d axis = Eigen::Matrix3d::Identity();      // ASF bone frame C
-  Eigen::Matrix3d rest = Eigen::Matrix3d::Identity();      // fixed rotation before C (ASF root orientation)
-  std::vector<Channel> channels;                           // in the order the values are stored
-  int firstDof = 0;                                        // index of the first value in a frame row
+  int parent = -1;                                     // -1 for the root only
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();    // origin relative to the parent origin, parent frame
+  Eigen::Vector3d tip = Eigen::Vector3d::Zero();       // segment end in the joint's own frame (0 = none)
+  Eigen::Matrix3d axis = Eigen::Matrix3d::Identity();  // ASF bone frame C
+  Eigen::Matrix3d rest = Eigen::Matrix3d::Identity();  // fixed rotation before C (ASF root orientation)
+  std::vector<Channel> channels;                       // in the order the values are stored
+  int firstDof = 0;                                    // index of the first value in a frame row
   // ASF limits per channel (radians, metres), when given.
   std::vector<std::pair<double, double>> limits;
 };

@@ -33,9 +33,17 @@ AngularMomentum angularMomentum(const BodyModel& body, const BodyTrajectories& t
   for (int s = 0; s < segs; ++s) {
     const BodySegment& seg = body.segments[static_cast<size_t>(s)];
     const Eigen::Matrix3d inertia = seg.axes * seg.inertia.asDiagonal() * seg.axes.transpose();
-    detail::SegmentColumns c{t.rotations.col(9 * s).data(), omega.col(3 * s).data(), t.segmentCenters.col(3 * s).data(),
-                             vel.col(3 * s).data(), com.data(), comVel.data(), out.segments.col(3 * s).data(),
-                             out.body.data(), {}, seg.mass, n};
+    detail::SegmentColumns c{t.rotations.col(9 * s).data(),
+                             omega.col(3 * s).data(),
+                             t.segmentCenters.col(3 * s).data(),
+                             vel.col(3 * s).data(),
+                             com.data(),
+                             comVel.data(),
+                             out.segments.col(3 * s).data(),
+                             out.body.data(),
+                             {},
+                             seg.mass,
+                             n};
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) c.inertia[3 * i + k] = inertia(i, k);
     detail::segmentMomentum(c);

@@ -31,7 +31,7 @@ AngularMomentum angularMomentum(const BodyModel& body, const BodyTrajectories& t
                                 const SavitzkyGolayOptions& filter = {});
 
 // The same with the body's centre of mass given (centerOfMass(body, trajectories), frames x 3).
-AngularMomentum angularMomentum(const BodyModel& body, const BodyTrajectories& trajectories,
-                                const Eigen::MatrixXd& com, const SavitzkyGolayOptions& filter);
+AngularMomentum angularMomentum(const BodyModel& body, const BodyTrajectories& trajectories, const Eigen::MatrixXd& com,
+                                const SavitzkyGolayOptions& filter);
 
 }  // namespace mm

@@ -132,8 +132,8 @@ Result<BodyModel> buildBodyModel(const Skeleton& skeleton, const BodyOptions& op
     model.segments.push_back(seg);
   }
   if (!missing.empty())
-    return makeError("skeleton '" + skeleton.name + "' lacks the ASF bones the body model needs (CMU/HDM05 names): " +
-                     missing);
+    return makeError("skeleton '" + skeleton.name +
+                     "' lacks the ASF bones the body model needs (CMU/HDM05 names): " + missing);
 
   const int sex = options.sex == Sex::kMale ? 0 : 1;
   double percentSum = 0.0;
@@ -142,8 +142,8 @@ Result<BodyModel> buildBodyModel(const Skeleton& skeleton, const BodyOptions& op
   std::vector<double> zeros(static_cast<size_t>(std::max(1, skeleton.dofCount())), 0.0);
   const Pose rest = computePose(skeleton, zeros.data());
   const Eigen::Matrix3d& rootRest = rest.rotation[0];
-  const Eigen::Vector3d left = rootRest * Eigen::Vector3d::UnitX();      // ASF: +X is the body's left
-  const Eigen::Vector3d forward = rootRest * Eigen::Vector3d::UnitZ();   // ASF: the body faces +Z
+  const Eigen::Vector3d left = rootRest * Eigen::Vector3d::UnitX();     // ASF: +X is the body's left
+  const Eigen::Vector3d forward = rootRest * Eigen::Vector3d::UnitZ();  // ASF: the body faces +Z
   for (size_t k = 0; k < model.segments.size(); ++k) {
     BodySegment& seg = model.segments[k];
     const DeLevaRow& row = *kSpecs[k].row;

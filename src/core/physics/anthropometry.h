@@ -37,15 +37,15 @@ struct PosePoint {
 };
 
 struct BodySegment {
-  std::string name;     // "head", "upper_trunk", "left_thigh", ...
-  PosePoint origin;     // de Leva's origin landmark
-  PosePoint end;        // de Leva's end landmark
+  std::string name;  // "head", "upper_trunk", "left_thigh", ...
+  PosePoint origin;  // de Leva's origin landmark
+  PosePoint end;     // de Leva's end landmark
   int rotationJoint = 0;
-  double mass = 0.0;          // kg
-  double comFraction = 0.0;   // CoM at origin + comFraction * (end - origin)
-  double restLength = 0.0;    // |end - origin| in the rest pose, metres
-  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();  // principal moments about the CoM: sagittal, transverse,
-                                                      // longitudinal axis, kg m^2
+  double mass = 0.0;                                   // kg
+  double comFraction = 0.0;                            // CoM at origin + comFraction * (end - origin)
+  double restLength = 0.0;                             // |end - origin| in the rest pose, metres
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();   // principal moments about the CoM: sagittal, transverse,
+                                                       // longitudinal axis, kg m^2
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // columns: those axes in the rotation joint's frame
 };
 

@@ -4,9 +4,9 @@
 #include <numbers>
 #include <vector>
 
-#include "core/physics/detail/body_batch.h"
 #include "core/motion/kinematics.h"
 #include "core/motion/rotations.h"
+#include "core/physics/detail/body_batch.h"
 
 namespace mm {
 

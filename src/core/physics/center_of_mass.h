@@ -8,9 +8,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/physics/anthropometry.h"
 #include "core/motion/motion.h"
 #include "core/motion/skeleton.h"
+#include "core/physics/anthropometry.h"
 
 namespace mm {
 

@@ -28,7 +28,8 @@ Eigen::MatrixXd savitzkyGolayWeights(int window, int order, int deriv, double dt
 
 // d-th derivative (0 = smoothing) of every column of `x` (rows = samples at `fps`). Signals shorter than the
 // window use a window (and a degree) as large as the signal allows; a signal of one sample has derivative 0.
-Eigen::MatrixXd savitzkyGolay(const Eigen::MatrixXd& x, double fps, int deriv, const SavitzkyGolayOptions& options = {});
+Eigen::MatrixXd savitzkyGolay(const Eigen::MatrixXd& x, double fps, int deriv,
+                              const SavitzkyGolayOptions& options = {});
 
 // Plain central second difference per column, one-sided copies at the two ends; fewer than 3 rows give zeros.
 Eigen::MatrixXd secondDifference(const Eigen::MatrixXd& x, double fps);

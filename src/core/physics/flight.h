@@ -16,10 +16,10 @@
 namespace mm {
 
 struct FlightOptions {
-  double enterThreshold = 2.0;   // m/s^2
-  double exitThreshold = 4.0;    // m/s^2, >= enterThreshold
-  double minSeconds = 0.05;      // shortest phase kept
-  double mergeGapSeconds = 0.05; // phases separated by a gap at most this long are joined (before minSeconds)
+  double enterThreshold = 2.0;    // m/s^2
+  double exitThreshold = 4.0;     // m/s^2, >= enterThreshold
+  double minSeconds = 0.05;       // shortest phase kept
+  double mergeGapSeconds = 0.05;  // phases separated by a gap at most this long are joined (before minSeconds)
   Eigen::Vector3d gravity{0.0, -9.81, 0.0};
 };
 

@@ -45,8 +45,10 @@ Result<FootSkating> measure(const Skeleton& skeleton, const Motion& motion, cons
   if (!(options.contactHeightMetres >= 0.0) || !(options.contactVerticalSpeed >= 0.0))
     return makeError("foot skating: the contact thresholds must be >= 0");
   if (motion.values.cols() != skeleton.dofCount())
-    return makeError("foot skating: the clip has " + std::to_string(motion.values.cols()) + " values per frame, the "
-                     "skeleton " + std::to_string(skeleton.dofCount()));
+    return makeError("foot skating: the clip has " + std::to_string(motion.values.cols()) +
+                     " values per frame, the "
+                     "skeleton " +
+                     std::to_string(skeleton.dofCount()));
   struct Point {
     const char* name;
     int joint;
@@ -64,8 +66,10 @@ Result<FootSkating> measure(const Skeleton& skeleton, const Motion& motion, cons
 
   const int n = motion.frameCount();
   if (given && (given->size() != points.size()))
-    return makeError("foot skating: contact frames given for " + std::to_string(given->size()) + " foot points, the "
-                     "skeleton has " + std::to_string(points.size()));
+    return makeError("foot skating: contact frames given for " + std::to_string(given->size()) +
+                     " foot points, the "
+                     "skeleton has " +
+                     std::to_string(points.size()));
   for (size_t p = 0; given && p < given->size(); ++p)
     if (static_cast<int>((*given)[p].size()) != n)
       return makeError("foot skating: contact frames given for " + std::to_string((*given)[p].size()) +
@@ -91,8 +95,9 @@ Result<FootSkating> measure(const Skeleton& skeleton, const Motion& motion, cons
       const int a = std::max(f - 1, 0), b = std::min(f + 1, n - 1);
       const double vy = (origins(b, c + 1) - origins(a, c + 1)) * motion.fps / (b - a);
       const double height = origins(f, c + 1) - r.floorMetres;
-      const bool contact = given ? (*given)[pi][static_cast<size_t>(f)] != 0
-                                 : height <= options.contactHeightMetres && std::abs(vy) <= options.contactVerticalSpeed;
+      const bool contact = given
+                               ? (*given)[pi][static_cast<size_t>(f)] != 0
+                               : height <= options.contactHeightMetres && std::abs(vy) <= options.contactVerticalSpeed;
       if (contact) ++r.contactFrames;
       if (contactsOut) (*contactsOut)[pi][static_cast<size_t>(f)] = contact ? 1 : 0;
       if (contact && previous) {

@@ -29,8 +29,8 @@
 
 namespace mm {
 
-inline constexpr double kContactHeightMetres = 0.02;          // 2 cm above the point's floor level
-inline constexpr double kContactVerticalSpeedMetres = 0.05;   // 5 cm/s up or down
+inline constexpr double kContactHeightMetres = 0.02;         // 2 cm above the point's floor level
+inline constexpr double kContactVerticalSpeedMetres = 0.05;  // 5 cm/s up or down
 
 struct FootSkatingOptions {
   double contactHeightMetres = kContactHeightMetres;
@@ -45,8 +45,8 @@ struct SlideStats {
 };
 
 struct FootPointSkating {
-  std::string point;  // "left ankle", "left ball", "right ankle", "right ball"
-  std::string joint;  // the skeleton's joint whose origin it is
+  std::string point;         // "left ankle", "left ball", "right ankle", "right ball"
+  std::string joint;         // the skeleton's joint whose origin it is
   double floorMetres = 0.0;  // the point's lowest y over the clip
   int contactFrames = 0;
   SlideStats slide;

@@ -16,7 +16,8 @@ JointJumps measureJointJumps(const Skeleton& skeleton, const Motion& motion, dou
   out.perJointMax.assign(static_cast<size_t>(joints), 0.0);
   if (motion.frameCount() < 2 || motion.values.cols() != skeleton.dofCount()) return out;
   std::vector<Eigen::Matrix3d> previous(static_cast<size_t>(joints));
-  for (int j = 0; j < joints; ++j) previous[static_cast<size_t>(j)] = localRotation(skeleton, j, motion.values.row(0).data());
+  for (int j = 0; j < joints; ++j)
+    previous[static_cast<size_t>(j)] = localRotation(skeleton, j, motion.values.row(0).data());
   for (int f = 1; f < motion.frameCount(); ++f) {
     bool flip = false;
     for (int j = 0; j < joints; ++j) {

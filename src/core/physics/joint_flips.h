@@ -20,9 +20,9 @@ inline constexpr double kFlipDegreesPerFrame = 45.0;  // at 30 Hz: 1350 degrees/
 
 struct JointJumps {
   int frames = 0;
-  int flipFrames = 0;               // frames over the threshold (and the allowed jump)
-  double maxJumpDegrees = 0.0;      // largest jump of any joint
-  std::string maxJoint;             // where it happened
+  int flipFrames = 0;           // frames over the threshold (and the allowed jump)
+  double maxJumpDegrees = 0.0;  // largest jump of any joint
+  std::string maxJoint;         // where it happened
   int maxFrame = -1;
   std::vector<double> perJointMax;  // largest jump of every joint, degrees
 };

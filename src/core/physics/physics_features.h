@@ -15,36 +15,36 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/physics/anthropometry.h"
-#include "core/physics/derivative.h"
 #include "core/base/error.h"
-#include "core/physics/flight.h"
 #include "core/motion/motion.h"
 #include "core/motion/skeleton.h"
+#include "core/physics/anthropometry.h"
+#include "core/physics/derivative.h"
+#include "core/physics/flight.h"
 
 namespace mm {
 
 struct PhysicsOptions {
-  BodyOptions body;              // body mass (75 kg) and sex (male)
-  SavitzkyGolayOptions filter;   // cubic over 0.1 s
+  BodyOptions body;             // body mass (75 kg) and sex (male)
+  SavitzkyGolayOptions filter;  // cubic over 0.1 s
   FlightOptions flight;
-  bool segmentMomenta = true;    // fill segmentAngularMomentum (frames x 48)
-  bool angularMomentum = true;   // false: leave angularMomentum, localAngularMomentum, segmentAngularMomentum empty
-                                 // (the CoM features alone cost far less)
+  bool segmentMomenta = true;   // fill segmentAngularMomentum (frames x 48)
+  bool angularMomentum = true;  // false: leave angularMomentum, localAngularMomentum, segmentAngularMomentum empty
+                                // (the CoM features alone cost far less)
 };
 
 struct PhysicsFeatures {
   double fps = 120.0;
-  Eigen::MatrixXd com;                   // frames x 3, world, m
-  Eigen::MatrixXd comVelocity;           // frames x 3, world, m/s
-  Eigen::MatrixXd comAcceleration;       // frames x 3, world, m/s^2
-  Eigen::VectorXd heading;               // root yaw, radians, unwrapped
-  Eigen::MatrixXd localComVelocity;      // frames x 3, heading frame
-  Eigen::MatrixXd localComAcceleration;  // frames x 3, heading frame
-  Eigen::MatrixXd angularMomentum;       // frames x 3, whole body about the CoM, world, kg m^2/s
-  Eigen::MatrixXd localAngularMomentum;  // frames x 3, heading frame
+  Eigen::MatrixXd com;                     // frames x 3, world, m
+  Eigen::MatrixXd comVelocity;             // frames x 3, world, m/s
+  Eigen::MatrixXd comAcceleration;         // frames x 3, world, m/s^2
+  Eigen::VectorXd heading;                 // root yaw, radians, unwrapped
+  Eigen::MatrixXd localComVelocity;        // frames x 3, heading frame
+  Eigen::MatrixXd localComAcceleration;    // frames x 3, heading frame
+  Eigen::MatrixXd angularMomentum;         // frames x 3, whole body about the CoM, world, kg m^2/s
+  Eigen::MatrixXd localAngularMomentum;    // frames x 3, heading frame
   Eigen::MatrixXd segmentAngularMomentum;  // frames x (3 * segments), heading frame (see BodyModel::segments)
-  std::vector<FrameInterval> flight;     // flight phases from comAcceleration
+  std::vector<FrameInterval> flight;       // flight phases from comAcceleration
 };
 
 // Errors: skeleton without the CMU/HDM05 bone names, bad mass, motion whose width is not the skeleton's dofs,

@@ -45,7 +45,8 @@ Image drawDtwImage(const FeatureMatrix& a, const FeatureMatrix& b, const Tube& t
   Image img(w, h, options.outside);
   if (!drawn.empty()) {
     const double lo = *std::min_element(drawn.begin(), drawn.end());
-    const std::size_t q = std::min(drawn.size() - 1, static_cast<std::size_t>(options.highQuantile * (drawn.size() - 1)));
+    const std::size_t q =
+        std::min(drawn.size() - 1, static_cast<std::size_t>(options.highQuantile * (drawn.size() - 1)));
     std::nth_element(drawn.begin(), drawn.begin() + static_cast<std::ptrdiff_t>(q), drawn.end());
     const double hi = std::max(drawn[q], lo + 1e-12);
     for (int y = 0; y < h; ++y)

@@ -10,16 +10,16 @@
 #include <vector>
 
 #include "core/align/dtw.h"
-#include "core/plot/image.h"
 #include "core/align/imdtw.h"
+#include "core/plot/image.h"
 
 namespace mm {
 
 struct DtwImageOptions {
-  int maxSize = 512;                 // longer image side, pixels
-  int maxCellPixels = 4;             // at most this many pixels per cell when upscaling small matrices
-  double highQuantile = 0.98;        // drawn value that becomes white
-  Rgb outside = {70, 90, 120};       // cells not evaluated (outside the tube)
+  int maxSize = 512;            // longer image side, pixels
+  int maxCellPixels = 4;        // at most this many pixels per cell when upscaling small matrices
+  double highQuantile = 0.98;   // drawn value that becomes white
+  Rgb outside = {70, 90, 120};  // cells not evaluated (outside the tube)
   Rgb path = {255, 0, 0};
 };
 

@@ -71,8 +71,8 @@ Image plotComAcceleration(const Eigen::MatrixXd& acc, double fps, const std::vec
 
   // Flight phases, shaded over the plot height (from the frame's start to the next frame).
   for (const FrameInterval& p : flight)
-    img.blendRect(px(p.first / fps), top, std::max(px((p.last + 1) / fps), px(p.first / fps) + 1), bottom + 1,
-                  kFlight, 0.45);
+    img.blendRect(px(p.first / fps), top, std::max(px((p.last + 1) / fps), px(p.first / fps) + 1), bottom + 1, kFlight,
+                  0.45);
 
   // Grid and tick labels.
   const std::vector<double> yt = niceTicks(lo, hi, 8);

@@ -15,8 +15,8 @@ namespace mm {
 struct PlotOptions {
   int width = 960;
   int height = 400;
-  std::string title;        // drawn at the top (e.g. the clip name)
-  double clampAbs = 60.0;   // the value axis spans at most [-clampAbs, clampAbs] m/s^2; larger values are clipped
+  std::string title;       // drawn at the top (e.g. the clip name)
+  double clampAbs = 60.0;  // the value axis spans at most [-clampAbs, clampAbs] m/s^2; larger values are clipped
 };
 
 // `acceleration`: frames x 3 (x, y, z) in m/s^2 at `fps`; `flight`: phases to shade.

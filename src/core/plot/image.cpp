@@ -30,16 +30,20 @@ Rgb Image::get(int x, int y) const {
 }
 
 void Image::fillRect(int x0, int y0, int x1, int y1, Rgb c) {
-  x0 = std::max(0, x0); y0 = std::max(0, y0);
-  x1 = std::min(width, x1); y1 = std::min(height, y1);
+  x0 = std::max(0, x0);
+  y0 = std::max(0, y0);
+  x1 = std::min(width, x1);
+  y1 = std::min(height, y1);
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) set(x, y, c);
 }
 
 void Image::blendRect(int x0, int y0, int x1, int y1, Rgb c, double alpha) {
   alpha = std::clamp(alpha, 0.0, 1.0);
-  x0 = std::max(0, x0); y0 = std::max(0, y0);
-  x1 = std::min(width, x1); y1 = std::min(height, y1);
+  x0 = std::max(0, x0);
+  y0 = std::max(0, y0);
+  x1 = std::min(width, x1);
+  y1 = std::min(height, y1);
   auto mix = [alpha](std::uint8_t a, std::uint8_t b) {
     return static_cast<std::uint8_t>(std::lround(a * (1.0 - alpha) + b * alpha));
   };
@@ -59,8 +63,14 @@ void Image::line(int x0, int y0, int x1, int y1, Rgb c, int thickness) {
     fillRect(x0 - r0, y0 - r0, x0 + r1 + 1, y0 + r1 + 1, c);
     if (x0 == x1 && y0 == y1) break;
     const int e2 = 2 * err;
-    if (e2 >= dy) { err += dy; x0 += sx; }
-    if (e2 <= dx) { err += dx; y0 += sy; }
+    if (e2 >= dy) {
+      err += dy;
+      x0 += sx;
+    }
+    if (e2 <= dx) {
+      err += dx;
+      y0 += sy;
+    }
   }
 }
 

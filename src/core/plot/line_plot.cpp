@@ -10,7 +10,8 @@
 namespace mm {
 
 Rgb seriesColour(int k) {
-  static const Rgb kColours[] = {{44, 100, 200}, {26, 152, 80}, {215, 48, 39}, {240, 140, 20}, {120, 60, 170}, {20, 160, 170}};
+  static const Rgb kColours[] = {{44, 100, 200}, {26, 152, 80},  {215, 48, 39},
+                                 {240, 140, 20}, {120, 60, 170}, {20, 160, 170}};
   return kColours[static_cast<size_t>(k) % (sizeof kColours / sizeof kColours[0])];
 }
 
@@ -32,15 +33,23 @@ Image drawLinePlot(const LinePlot& p) {
   for (const PlotSeries& s : p.series)
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      if (!any) { x0 = x1 = s.x[i]; y1 = s.y[i]; any = true; }
-      x0 = std::min(x0, s.x[i]); x1 = std::max(x1, s.x[i]); y1 = std::max(y1, s.y[i]);
+      if (!any) {
+        x0 = x1 = s.x[i];
+        y1 = s.y[i];
+        any = true;
+      }
+      x0 = std::min(x0, s.x[i]);
+      x1 = std::max(x1, s.x[i]);
+      y1 = std::max(y1, s.y[i]);
     }
   if (x1 <= x0) x1 = x0 + 1;
   y0 = 0.0;
   if (y1 <= y0) y1 = 1.0;
   y1 *= 1.08;
   auto px = [&](double x) { return left + static_cast<int>(std::lround((right - left) * (x - x0) / (x1 - x0))); };
-  auto py = [&](double y) { return bottom - static_cast<int>(std::lround((bottom - top) * (std::clamp(y, y0, y1) - y0) / (y1 - y0))); };
+  auto py = [&](double y) {
+    return bottom - static_cast<int>(std::lround((bottom - top) * (std::clamp(y, y0, y1) - y0) / (y1 - y0)));
+  };
   const auto yt = niceTicks(y0, y1, 6);
   const double ys = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
   for (double v : yt) {
@@ -66,7 +75,9 @@ Image drawLinePlot(const LinePlot& p) {
       const int x = px(s.x[i]), y = py(s.y[i]);
       if (have) img.line(lx, ly, x, y, s.colour, 2);
       img.fillRect(x - 2, y - 2, x + 3, y + 3, s.colour);
-      lx = x; ly = y; have = true;
+      lx = x;
+      ly = y;
+      have = true;
     }
   }
   drawText(img, left, 12, p.title, axis, 2);

@@ -2,20 +2,20 @@
 
 #include <cmath>
 
-#include "core/preprocess/resample.h"
 #include "core/motion/rotation_batch.h"
 #include "core/motion/rotations.h"
+#include "core/preprocess/resample.h"
 
 namespace mm {
 
 namespace {
 
 struct Scratch {
-  QuatSeries q, smoothed;  // input and output quaternions of one joint
-  VectorSeries omega;  // per frame displacement of one joint
-  std::vector<int> frames;  // 0, 1, ..., n - 1
+  QuatSeries q, smoothed;              // input and output quaternions of one joint
+  VectorSeries omega;                  // per frame displacement of one joint
+  std::vector<int> frames;             // 0, 1, ..., n - 1
   std::vector<std::vector<int>> taps;  // tapIndices of frames
-  std::vector<double> diff;  // per frame difference of one channel
+  std::vector<double> diff;            // per frame difference of one channel
 };
 
 void filterRotation(QuatMotion& clip, int r, const std::vector<double>& b, int k, Scratch& s) {
@@ -42,7 +42,8 @@ void filterChannel(QuatMotion& clip, int c, const std::vector<double>& b, int k,
   double x = clip.values(0, c);
   for (int f = 0; f < n; ++f) {
     double sum = 0.0;
-    for (int m = -k; m < k; ++m) sum += b[static_cast<size_t>(m + k)] * s.diff[static_cast<size_t>(detail::reflectDisplacement(f + m, count))];
+    for (int m = -k; m < k; ++m)
+      sum += b[static_cast<size_t>(m + k)] * s.diff[static_cast<size_t>(detail::reflectDisplacement(f + m, count))];
     const double next = f < count ? x + s.diff[static_cast<size_t>(f)] : x;
     clip.values(f, c) = x + sum;
     x = next;
@@ -74,8 +75,7 @@ Result<std::vector<double>> smoothingMask(const LeeShinOptions& o) {
       a.swap(next);
     }
   } else {
-    if (!(o.sigma > 0.0) || o.sigma > 100.0)
-      return makeError("Gaussian filter sigma must be in (0, 100] frames");
+    if (!(o.sigma > 0.0) || o.sigma > 100.0) return makeError("Gaussian filter sigma must be in (0, 100] frames");
     const int k = static_cast<int>(std::ceil(3.0 * o.sigma));
     double total = 0.0;
     for (int j = -k; j <= k; ++j) {

@@ -36,9 +36,9 @@ enum class MaskKind { kBinomial, kGaussian };
 
 struct LeeShinOptions {
   MaskKind mask = MaskKind::kBinomial;
-  int width = 5;         // binomial: odd number of taps, >= 1 (1 = no smoothing)
-  double sigma = 1.0;    // Gaussian: standard deviation in frames, > 0
-  int iterations = 1;    // >= 1
+  int width = 5;       // binomial: odd number of taps, >= 1 (1 = no smoothing)
+  double sigma = 1.0;  // Gaussian: standard deviation in frames, > 0
+  int iterations = 1;  // >= 1
 };
 
 // The mask a_{-K..K} (size 2K+1). Fails for an even or non-positive width, sigma <= 0, iterations < 1.

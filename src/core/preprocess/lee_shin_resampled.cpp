@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <string>
 
-#include "core/preprocess/lee_shin_filter.h"
-#include "core/preprocess/resample.h"
 #include "core/motion/rotation_batch.h"
 #include "core/motion/rotations.h"
+#include "core/preprocess/lee_shin_filter.h"
+#include "core/preprocess/resample.h"
 
 namespace mm {
 
@@ -40,8 +40,8 @@ LeeShinFramePlan planLeeShinFrames(int n, double fpsIn, double fps) {
 // Every joint's quaternions filtered at the planned frames into the rows of `filtered`; with `plan.copies`, each
 // joint is also aligned over time on the way.
 template <class Quats>
-void filterLeeShinRotations(const QuatLayout& layout, const LeeShinFramePlan& plan, const std::vector<double>& b,
-                            int k, int count, const Quats& quatsOf, QuatMotion& filtered) {
+void filterLeeShinRotations(const QuatLayout& layout, const LeeShinFramePlan& plan, const std::vector<double>& b, int k,
+                            int count, const Quats& quatsOf, QuatMotion& filtered) {
   const bool copies = plan.copies;
   const int rows = static_cast<int>(plan.frames.size());
   const std::vector<std::vector<int>> taps = detail::tapIndices(plan.frames, k, count);  // the same for every joint
@@ -68,8 +68,8 @@ void filterLeeShinRotations(const QuatLayout& layout, const LeeShinFramePlan& pl
 
 // Every non-rotation channel filtered at the planned frames into the rows of `filtered`.
 template <class Channel>
-void filterLeeShinChannels(const QuatLayout& layout, const LeeShinFramePlan& plan, const std::vector<double>& b,
-                           int k, int n, const Channel& channel, QuatMotion& filtered) {
+void filterLeeShinChannels(const QuatLayout& layout, const LeeShinFramePlan& plan, const std::vector<double>& b, int k,
+                           int n, const Channel& channel, QuatMotion& filtered) {
   const int count = n - 1;
   const std::vector<int>& rowOf = plan.rowOf;
   std::vector<double> diff(static_cast<size_t>(count));

@@ -7,12 +7,12 @@
 #pragma once
 
 #include "core/base/error.h"
-#include "core/preprocess/lee_shin_filter.h"
 #include "core/motion/motion.h"
-#include "core/preprocess/normalize.h"
 #include "core/motion/quat_motion.h"
-#include "core/preprocess/resample.h"
 #include "core/motion/skeleton.h"
+#include "core/preprocess/lee_shin_filter.h"
+#include "core/preprocess/normalize.h"
+#include "core/preprocess/resample.h"
 
 namespace mm {
 

@@ -12,7 +12,7 @@ namespace mm::detail {
 
 inline constexpr double kTwoPiAngle = 2.0 * 3.14159265358979323846;  // 2 pi
 inline constexpr double kInvTwoPiAngle = 1.0 / kTwoPiAngle;  // a product, not a division: it only picks the multiple
-inline constexpr double kTwoTo51 = 2251799813685248.0;      // roundHalfAwayKernel's range
+inline constexpr double kTwoTo51 = 2251799813685248.0;       // roundHalfAwayKernel's range
 
 inline namespace MODEMORPH_LANES_ISA {  // see lanes.h
 
@@ -37,12 +37,10 @@ MODEMORPH_LANES_TARGET inline void sinCosKernel(T x, T& s, T& c) {
   constexpr double kTwoOverPi = 0.63661977236758134308;
   constexpr double kPio2Head = 1.57079632673412561417e+00;
   constexpr double kPio2Tail = 6.07710050650619224932e-11;
-  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
-                   S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
-                   S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
-  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
-                   C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
-                   C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03, S3 = -1.98412698298579493134e-04,
+                   S4 = 2.75573137070700676789e-06, S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03, C3 = 2.48015872894767294178e-05,
+                   C4 = -2.75573143513906633035e-07, C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
   std::conditional_t<std::is_same_v<T, double>, long long, MaskOf<T>> quadrant{};
   const T k = roundNearest(x * kTwoOverPi, quadrant);
   const T r = (x - k * kPio2Head) - k * kPio2Tail;
@@ -54,10 +52,18 @@ MODEMORPH_LANES_TARGET inline void sinCosKernel(T x, T& s, T& c) {
   // Quadrant 0: (sr, cr); 1: (cr, -sr); 2: (-sr, -cr); 3: (-cr, sr).
   if constexpr (std::is_same_v<T, double>) {
     switch (quadrant) {
-      case 0: s = sr, c = cr; return;
-      case 1: s = cr, c = -sr; return;
-      case 2: s = -sr, c = -cr; return;
-      default: s = -cr, c = sr; return;
+      case 0:
+        s = sr, c = cr;
+        return;
+      case 1:
+        s = cr, c = -sr;
+        return;
+      case 2:
+        s = -sr, c = -cr;
+        return;
+      default:
+        s = -cr, c = sr;
+        return;
     }
   } else {  // the same with SSE2 integer operations only (no 64-bit compares): masks and sign bits from the bits
     const MaskOf<T> odd = MaskOf<T>{} - (quadrant & 1);
@@ -117,10 +123,15 @@ MODEMORPH_LANES_TARGET inline auto expSeriesApplies(const T v[3]) {
 template <class T>
 MODEMORPH_LANES_TARGET inline void expSeriesKernel(const T v[3], T q[4]) {
   const T t2 = (v[0] * v[0] + v[1] * v[1]) + v[2] * v[2];
-  q[0] = 1.0 - t2 * (1.0 / 2) * (1.0 - t2 * (1.0 / 12) * (1.0 - t2 * (1.0 / 30) * (1.0 - t2 * (1.0 / 56) *
-         (1.0 - t2 * (1.0 / 90) * (1.0 - t2 * (1.0 / 132))))));
-  const T sc = 1.0 - t2 * (1.0 / 6) * (1.0 - t2 * (1.0 / 20) * (1.0 - t2 * (1.0 / 42) * (1.0 - t2 * (1.0 / 72) *
-               (1.0 - t2 * (1.0 / 110) * (1.0 - t2 * (1.0 / 156))))));
+  q[0] = 1.0 - t2 * (1.0 / 2) *
+                   (1.0 - t2 * (1.0 / 12) *
+                              (1.0 - t2 * (1.0 / 30) *
+                                         (1.0 - t2 * (1.0 / 56) * (1.0 - t2 * (1.0 / 90) * (1.0 - t2 * (1.0 / 132))))));
+  const T sc =
+      1.0 - t2 * (1.0 / 6) *
+                (1.0 - t2 * (1.0 / 20) *
+                           (1.0 - t2 * (1.0 / 42) *
+                                      (1.0 - t2 * (1.0 / 72) * (1.0 - t2 * (1.0 / 110) * (1.0 - t2 * (1.0 / 156))))));
   q[1] = sc * v[0], q[2] = sc * v[1], q[3] = sc * v[2];
 }
 
@@ -153,9 +164,9 @@ MODEMORPH_LANES_TARGET inline T atan2Kernel(T y, T x) {
                                 6.12323399573676603587e-17};
   constexpr double kPi = 3.1415926535897931160E+00, kPiLo = 1.2246467991473531772E-16;
   const auto xNegative = x < 0.0;
-  const auto ySign = signBits(y);  // -0.0 included, so that atan2(-0, x) = -0 or -pi
+  const auto ySign = signBits(y);                                    // -0.0 included, so that atan2(-0, x) = -0 or -pi
   const T ax = flipSigns(x, signBits(x)), ay = flipSigns(y, ySign);  // |x| (also for -0.0), |y|
-  const T a = ay / ax;  // |y / x|, in [0, inf]
+  const T a = ay / ax;                                               // |y / x|, in [0, inf]
   // The interval of a: below 7/16 (a itself), 11/16, 19/16, 39/16, beyond; the reduced argument r = num / den.
   const auto i0 = a < 0.4375, i1 = a < 0.6875, i2 = a < 1.1875, i3 = a < 2.4375;
   const T num = select(i0, a, select(i1, 2.0 * a - 1.0, select(i2, a - 1.0, select(i3, a - 1.5, T{} - 1.0))));
@@ -164,8 +175,10 @@ MODEMORPH_LANES_TARGET inline T atan2Kernel(T y, T x) {
   const T z = r * r, w = z * z;
   const T s1 = z * (kAt[0] + w * (kAt[2] + w * (kAt[4] + w * (kAt[6] + w * (kAt[8] + w * kAt[10])))));
   const T s2 = w * (kAt[1] + w * (kAt[3] + w * (kAt[5] + w * (kAt[7] + w * kAt[9]))));
-  const T hi = select(i1, T{} + kAtanHi[0], select(i2, T{} + kAtanHi[1], select(i3, T{} + kAtanHi[2], T{} + kAtanHi[3])));
-  const T lo = select(i1, T{} + kAtanLo[0], select(i2, T{} + kAtanLo[1], select(i3, T{} + kAtanLo[2], T{} + kAtanLo[3])));
+  const T hi =
+      select(i1, T{} + kAtanHi[0], select(i2, T{} + kAtanHi[1], select(i3, T{} + kAtanHi[2], T{} + kAtanHi[3])));
+  const T lo =
+      select(i1, T{} + kAtanLo[0], select(i2, T{} + kAtanLo[1], select(i3, T{} + kAtanLo[2], T{} + kAtanLo[3])));
   const T at = select(i0, r - r * (s1 + s2), hi - ((r * (s1 + s2) - lo) - r));  // atan(|y / x|)
   // x < 0: pi - atan; then the sign of y (pi - (z - pi_lo) and (z - pi_lo) - pi are negatives of each other).
   return flipSigns(select(xNegative, kPi - (at - kPiLo), at), ySign);

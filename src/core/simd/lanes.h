@@ -61,8 +61,7 @@ MODEMORPH_LANES_TARGET inline double select(bool m, double a, double b) { return
 // Whether every lane of a comparison mask (each lane all ones or zero) holds: the halves of a wide mask are
 // combined by shuffles down to two lanes (not read one lane at a time).
 template <class M>
-  requires(!std::is_same_v<M, bool>)
-MODEMORPH_LANES_TARGET inline bool all(M m) {
+requires(!std::is_same_v<M, bool>) MODEMORPH_LANES_TARGET inline bool all(M m) {
   if constexpr (sizeof(M) == 64) {
     return all(__builtin_shufflevector(m, m, 0, 1, 2, 3) & __builtin_shufflevector(m, m, 4, 5, 6, 7));
   } else if constexpr (sizeof(M) == 32) {
@@ -130,7 +129,7 @@ MODEMORPH_LANES_TARGET inline V roundNearest(V x, MaskOf<V>& low2) {
   return t - kRoundMagic;
 }
 MODEMORPH_LANES_TARGET inline double roundNearest(double x, long long& low2) {
-  const double k = std::nearbyint(x);  // the same integer
+  const double k = std::nearbyint(x);                 // the same integer
   low2 = k == k ? static_cast<long long>(k) & 3 : 0;  // NaN (e.g. fewDofAngles' phi of atan2(0, 0)): no conversion
   return k;
 }

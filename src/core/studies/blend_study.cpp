@@ -72,7 +72,8 @@ struct SlidePool {
       speeds.resize(one.size());
       for (const FootPointSkating& p : fs->points) names.push_back(p.point);
     }
-    for (size_t p = 0; p < one.size() && p < speeds.size(); ++p) speeds[p].insert(speeds[p].end(), one[p].begin(), one[p].end());
+    for (size_t p = 0; p < one.size() && p < speeds.size(); ++p)
+      speeds[p].insert(speeds[p].end(), one[p].begin(), one[p].end());
     return okStatus();
   }
 
@@ -122,7 +123,8 @@ std::vector<BlendSpec> standardBlends(const MorphModel& model) {
     const auto& labels = m.modes[static_cast<size_t>(mode)].labels;
     const Eigen::Index size = static_cast<Eigen::Index>(labels.size());
     for (const auto& [a, b, label] : {std::tuple<double, double, std::string>{0.5, 0.5, "halfway "},
-                                      {1.5, -0.5, "extrapolated "}, {-0.5, 1.5, "extrapolated "}}) {
+                                      {1.5, -0.5, "extrapolated "},
+                                      {-0.5, 1.5, "extrapolated "}}) {
       std::vector<Eigen::VectorXd> w = reference;
       w[static_cast<size_t>(mode)] = Eigen::VectorXd::Zero(size);
       w[static_cast<size_t>(mode)][0] = a;
@@ -203,7 +205,8 @@ Status addBlendRows(BlendStudy& st, const MorphModel& model, const std::string& 
 
 Result<BlendStudy> studyBlends(const MorphModel& model, const std::string& modelLabel,
                                const BlendStudyOptions& options) {
-  if (!model.hasClips()) return makeError("the blend study needs the original clips: build the model from its manifest");
+  if (!model.hasClips())
+    return makeError("the blend study needs the original clips: build the model from its manifest");
   BlendStudy st;
   st.name = model.manifest().name;
   st.representation = toString(model.manifest().representation);
@@ -220,7 +223,8 @@ Result<BlendStudy> studyBlends(const MorphModel& model, const std::string& model
   SlidePool origPool;
   for (int c = 0; c < model.cellCount(); ++c) {
     const JointJumps j = measureJointJumps(model.cellSkeleton(c), model.alignedClip(c), options.flipDegrees);
-    for (size_t k = 0; k < allowed.size() && k < j.perJointMax.size(); ++k) allowed[k] = std::max(allowed[k], j.perJointMax[k]);
+    for (size_t k = 0; k < allowed.size() && k < j.perJointMax.size(); ++k)
+      allowed[k] = std::max(allowed[k], j.perJointMax[k]);
     orig.flipFrames += j.flipFrames;
     if (j.maxJumpDegrees > orig.maxJumpDegrees) {
       orig.maxJumpDegrees = j.maxJumpDegrees;
@@ -292,8 +296,8 @@ std::string blendStudyCsv(const std::vector<BlendStudy>& studies) {
   for (const BlendStudy& s : studies)
     for (const BlendRow& r : s.rows) {
       std::snprintf(buf, sizeof buf, ",%d,%d,%d,%.3f,", r.clips, r.frames, r.flipFrames, r.maxJumpDegrees);
-      o << s.name << ',' << s.representation << ',' << r.model << ",\"" << r.blend << "\",\"" << r.weights << '"'
-        << buf << r.maxJumpJoint;
+      o << s.name << ',' << s.representation << ',' << r.model << ",\"" << r.blend << "\",\"" << r.weights << '"' << buf
+        << r.maxJumpJoint;
       std::snprintf(buf, sizeof buf, ",%d,%d,%.3f,%.3f,%.3f,", r.contactFrames, r.slide.samples, r.slide.meanCmPerS,
                     r.slide.p95CmPerS, r.slide.maxCmPerS);
       o << buf << r.worstPointName;

@@ -1,5 +1,6 @@
-// Synthesis quality of one data set: joint flips (physics/joint_flips.h) and foot skating (physics/foot_skating.h) of the original
-// clips beside synthesised blends, from the model as built (lossless) and, optionally, from a truncated model.
+// Synthesis quality of one data set: joint flips (physics/joint_flips.h) and foot skating (physics/foot_skating.h) of
+// the original clips beside synthesised blends, from the model as built (lossless) and, optionally, from a truncated
+// model.
 //
 // Foot skating is measured twice. Own contacts: the detector (foot_skating.h) on the clip itself; but a blend whose
 // feet bob up and down by a few cm (blended angles do not keep a foot on the floor) has few such frames, and so few
@@ -22,9 +23,9 @@
 #include <string>
 #include <vector>
 
+#include "core/morph/morph_model.h"
 #include "core/physics/foot_skating.h"
 #include "core/physics/joint_flips.h"
-#include "core/morph/morph_model.h"
 
 namespace mm {
 
@@ -38,15 +39,15 @@ struct BlendRow {
   std::string weights;  // per mode, e.g. "actor=bd style=grabHighR:0.5,depositFloorR:0.5 repetition=1"
   std::string model;    // "lossless" or e.g. "hooi 10 x 20 x 5 x 2 x 4"
   int clips = 1;
-  int frames = 0;       // all clips together
+  int frames = 0;  // all clips together
   int flipFrames = 0;
   int contactFrames = 0;  // foot-point frames in contact, summed over points (and clips)
   double maxJumpDegrees = 0.0;
   std::string maxJumpJoint;
-  SlideStats slide;     // own contacts (the detector on this clip), pooled over every foot point (and clip)
+  SlideStats slide;                // own contacts (the detector on this clip), pooled over every foot point (and clip)
   int inheritedContactFrames = 0;  // contacts of the source clips (see below), summed over points
   SlideStats inheritedSlide;       // the slide at those frames
-  SlideStats worstPoint;  // the foot point with the largest mean slide
+  SlideStats worstPoint;           // the foot point with the largest mean slide
   std::string worstPointName;
 };
 
@@ -54,9 +55,9 @@ struct BlendStudy {
   std::string name, representation;
   double flipDegrees = kFlipDegreesPerFrame;
   FootSkatingOptions skating;
-  std::vector<double> allowedJump;  // per joint: its largest jump in the originals, degrees
+  std::vector<double> allowedJump;        // per joint: its largest jump in the originals, degrees
   std::vector<ContactMask> cellContacts;  // per cell: the detector's contact frames of its original
-  std::vector<BlendRow> rows;       // originals first, then the blends of every model
+  std::vector<BlendRow> rows;             // originals first, then the blends of every model
 };
 
 // The blend weights described above for a model's modes and reference cell: (name, weights text, vectors).

@@ -5,9 +5,9 @@
 #include <map>
 #include <optional>
 
+#include "core/studies/detail/table_text.h"
 #include "core/studies/error_table.h"
 #include "core/tensor/pca.h"
-#include "core/studies/detail/table_text.h"
 
 namespace mm {
 
@@ -85,7 +85,9 @@ struct DecompositionStudyRun {
   long long samples = 0;
   std::map<int, double> pcaCache;  // E of PCA by components
 
-  void report(double f, const std::string& s) const { if (progress) progress(f, s); }
+  void report(double f, const std::string& s) const {
+    if (progress) progress(f, s);
+  }
 
   void describeSet() {
     const Manifest& man = model.manifest();

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "core/tensor/decomposition.h"
 #include "core/morph/morph_model.h"
+#include "core/tensor/decomposition.h"
 
 namespace mm {
 
@@ -35,11 +35,11 @@ struct MethodErrors {
 
 struct SizeRow {
   double fraction = 0.0;
-  long long budget = 0;       // numbers allowed
-  std::vector<int> ranks;     // the same for all three methods
-  long long stored = 0;       // core + factors at those ranks
-  MethodErrors method[3];     // indexed by DecompositionMethod (hosvd, st-hosvd, hooi)
-  int pcaComponents = 0;      // 0: not even one component fits the budget
+  long long budget = 0;    // numbers allowed
+  std::vector<int> ranks;  // the same for all three methods
+  long long stored = 0;    // core + factors at those ranks
+  MethodErrors method[3];  // indexed by DecompositionMethod (hosvd, st-hosvd, hooi)
+  int pcaComponents = 0;   // 0: not even one component fits the budget
   long long pcaStored = 0;
   ModelErrors pca;
 };
@@ -48,8 +48,8 @@ struct TargetRow {
   double targetDegrees = 0.0;
   long long stored[3] = {-1, -1, -1};  // smallest model reaching the target per method; -1: none on the path
   std::vector<int> ranks[3];
-  double reached[3] = {0, 0, 0};       // its E
-  int pcaComponents = -1;              // -1: no k reaches it
+  double reached[3] = {0, 0, 0};  // its E
+  int pcaComponents = -1;         // -1: no k reaches it
   long long pcaStored = -1;
   double pcaReached = 0.0;
 };
@@ -60,7 +60,7 @@ struct DataSetStudy {
   std::string cellsKey;        // the cells' motion files: equal for the two representations of one set
   int frames = 0, channels = 0, tensorDofs = 0, cells = 0;
   std::vector<int> losslessRanks;
-  long long rawNumbers = 0;       // frames x channels x cells
+  long long rawNumbers = 0;  // frames x channels x cells
   long long losslessStored = 0;
   std::vector<SizeRow> sizes;
   std::vector<TargetRow> targets;

@@ -32,7 +32,8 @@ std::string decompositionStudyMarkdown(const std::vector<DataSetStudy>& studies)
        "path (from the lossless ranks, drop the component with the least squared singular value per stored number "
        "saved) that fit it, and all three methods (truncated plain HOSVD, ST-HOSVD at those ranks, HOOI refining the "
        "ST-HOSVD) use them, so they store exactly the same numbers (core + factors). PCA stores axes + scores + mean. "
-       "E is the paper's error (mean absolute rotation-DOF difference, degrees, each difference wrapped to +-180); cm are joint-position errors (mean / "
+       "E is the paper's error (mean absolute rotation-DOF difference, degrees, each difference wrapped to +-180); cm "
+       "are joint-position errors (mean / "
        "max) over every frame of every clip. Equal error: the smallest model on the rank path (bisection) and the "
        "fewest principal components reaching E <= target.\n";
   for (const DataSetStudy& s : studies) {
@@ -47,10 +48,8 @@ std::string decompositionStudyMarkdown(const std::vector<DataSetStudy>& studies)
       o << "| " << percent(r.fraction) << " = " << r.budget << " | " << dimsText(r.ranks) << " | " << r.stored << " | "
         << errorsText(r.method[0].errors) << " | " << errorsText(r.method[1].errors) << " | "
         << errorsText(r.method[2].errors) << " (" << r.method[2].hooiSweeps << ") | ";
-      if (r.pcaComponents > 0)
-        o << r.pcaComponents << " (" << r.pcaStored << ") | " << errorsText(r.pca) << " |\n";
-      else
-        o << "- | - |\n";
+      if (r.pcaComponents > 0) o << r.pcaComponents << " (" << r.pcaStored << ") | " << errorsText(r.pca) << " |\n";
+      else o << "- | - |\n";
     }
     o << "\n**Equal error**: stored numbers of the smallest model on the rank path, and of the smallest PCA, "
          "reaching E <= target\n\n"
@@ -63,8 +62,7 @@ std::string decompositionStudyMarkdown(const std::vector<DataSetStudy>& studies)
         o << r.pcaComponents << " | " << r.pcaStored << " | "
           << fixedText(static_cast<double>(r.pcaStored) / static_cast<double>(std::max<long long>(r.stored[2], 1)), 1)
           << " |\n";
-      else
-        o << "- | - | - |\n";
+      else o << "- | - | - |\n";
     }
   }
   // Euler against quaternion: every pair of studies of the same cells.
@@ -77,7 +75,8 @@ std::string decompositionStudyMarkdown(const std::vector<DataSetStudy>& studies)
         o << "\n### Euler against quaternion\n";
         header = true;
       }
-      o << "\n`" << e.name << "` against `" << q.name << "`, HOOI at equal stored size (E degrees / mean cm / max cm)\n\n"
+      o << "\n`" << e.name << "` against `" << q.name
+        << "`, HOOI at equal stored size (E degrees / mean cm / max cm)\n\n"
         << "| budget | Euler core | Euler | quaternion core | quaternion |\n|---:|---|---:|---|---:|\n";
       for (size_t i = 0; i < e.sizes.size(); ++i)
         o << "| " << e.sizes[i].budget << " | " << dimsText(e.sizes[i].ranks) << " | "
@@ -105,8 +104,8 @@ std::string decompositionStudyCsv(const std::vector<DataSetStudy>& studies) {
         const MethodErrors& e = r.method[m];
         o << head << "equal_size," << fixedText(r.fraction, 4) << ',' << r.budget << ',' << kMethodNames[m] << ','
           << dimsText(r.ranks, "x") << ',' << r.stored << ',' << fixedText(e.errors.meanDegrees, 4) << ','
-          << fixedText(e.errors.meanCm, 4) << ',' << fixedText(e.errors.maxCm, 4) << ',' << fixedText(e.relativeError, 6) << ','
-          << e.hooiSweeps << '\n';
+          << fixedText(e.errors.meanCm, 4) << ',' << fixedText(e.errors.maxCm, 4) << ','
+          << fixedText(e.relativeError, 6) << ',' << e.hooiSweeps << '\n';
       }
       if (r.pcaComponents > 0)
         o << head << "equal_size," << fixedText(r.fraction, 4) << ',' << r.budget << ",pca," << r.pcaComponents << ','
@@ -118,8 +117,8 @@ std::string decompositionStudyCsv(const std::vector<DataSetStudy>& studies) {
         o << head << "equal_error," << fixedText(r.targetDegrees, 2) << ",," << kMethodNames[m] << ','
           << dimsText(r.ranks[m], "x") << ',' << r.stored[m] << ',' << fixedText(r.reached[m], 4) << ",,,,\n";
       if (r.pcaComponents > 0)
-        o << head << "equal_error," << fixedText(r.targetDegrees, 2) << ",,pca," << r.pcaComponents << ',' << r.pcaStored
-          << ',' << fixedText(r.pcaReached, 4) << ",,,,\n";
+        o << head << "equal_error," << fixedText(r.targetDegrees, 2) << ",,pca," << r.pcaComponents << ','
+          << r.pcaStored << ',' << fixedText(r.pcaReached, 4) << ",,,,\n";
     }
   }
   return o.str();

@@ -5,8 +5,8 @@
 #include <set>
 #include <sstream>
 
-#include "core/tensor/pca.h"
 #include "core/studies/detail/table_text.h"
+#include "core/tensor/pca.h"
 
 namespace mm {
 
@@ -26,7 +26,8 @@ std::vector<int> rankSchedule(int full) {
   for (int r : {full, full - 3, full - 6, full - 9, (2 * full) / 3, full / 2, full / 3, full / 4, full / 6, full / 10,
                 40, 25, 20, 10, 5, 3, 2, 1})
     if (r >= 1 && r <= full) s.insert(r);
-  if (full <= 12) for (int r = 1; r <= full; ++r) s.insert(r);
+  if (full <= 12)
+    for (int r = 1; r <= full; ++r) s.insert(r);
   return {s.begin(), s.end()};
 }
 
@@ -65,7 +66,9 @@ struct ErrorTableRun {
   const ProgressFn& progress;
   ErrorTable t;
 
-  void report(double f, const std::string& s) const { if (progress) progress(f, s); }
+  void report(double f, const std::string& s) const {
+    if (progress) progress(f, s);
+  }
 
   void describeTable() {
     t.dataSet = model.manifest().name;
@@ -98,8 +101,8 @@ struct ErrorTableRun {
     if (!full) return full.error();
     const std::vector<int> fullRanks = toInts(full->ranks());
     const int technical = arr == Arrangement::kData ? 1 : 2;
-    std::vector<std::string> names = arr == Arrangement::kData ? std::vector<std::string>{"data"}
-                                                               : std::vector<std::string>{"frame", "dof"};
+    std::vector<std::string> names =
+        arr == Arrangement::kData ? std::vector<std::string>{"data"} : std::vector<std::string>{"frame", "dof"};
     for (const NaturalMode& nm : model.manifest().modes) names.push_back(nm.name);
     for (size_t mode = 0; mode < fullRanks.size(); ++mode) {
       // The data arrangement only adds its own technical mode; natural modes are tabulated once (frame-dof).
@@ -169,8 +172,7 @@ Result<ErrorTable> computeErrorTable(const MorphModel& model, const ProgressFn& 
   return std::move(run.t);
 }
 
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 const ErrorRow* bestAtSize(const ErrorTable& table, long long storedNumbers) {
   const ErrorRow* best = nullptr;
@@ -184,12 +186,15 @@ std::string errorTableMarkdown(const ErrorTable& t) {
   o << "Data set `" << t.dataSet << "`: " << t.cells << " clips, " << t.frames << " frames, " << t.dofs
     << " DOFs per frame.\n";
   if (t.method != "hosvd") o << "Every row's model computed by " << t.method << " at its ranks.\n";
-  const std::vector<std::pair<std::string, std::string>> sections = {{"data", "data"}, {"dof", "frame-dof"},
-                                                                     {"frame", "frame-dof"}};
+  const std::vector<std::pair<std::string, std::string>> sections = {
+      {"data", "data"}, {"dof", "frame-dof"}, {"frame", "frame-dof"}};
   std::vector<std::pair<std::string, std::string>> all = sections;
   std::set<std::string> seen = {"data", "dof", "frame", "pca", "frame+dof"};
   for (const ErrorRow& r : t.rows)
-    if (!seen.count(r.mode)) { seen.insert(r.mode); all.push_back({r.mode, r.arrangement}); }
+    if (!seen.count(r.mode)) {
+      seen.insert(r.mode);
+      all.push_back({r.mode, r.arrangement});
+    }
   for (const auto& [mode, arr] : all) {
     const auto rows = t.section(mode, arr);
     if (rows.empty()) continue;
@@ -202,8 +207,8 @@ std::string errorTableMarkdown(const ErrorTable& t) {
       const std::string wrapped = fixedText(r->errors.meanDegrees, 2);
       const std::string plain = fixedText(r->errors.meanDegreesUnwrapped, 2);
       o << "| " << dimsText(r->ranks) << " | " << wrapped << " | " << (plain == wrapped ? "=" : plain) << " | "
-        << fixedText(r->errors.meanCm, 2) << " | " << fixedText(r->errors.maxCm, 1) << " | " << r->coreEntries
-        << " | " << r->storedNumbers << " |\n";
+        << fixedText(r->errors.meanCm, 2) << " | " << fixedText(r->errors.maxCm, 1) << " | " << r->coreEntries << " | "
+        << r->storedNumbers << " |\n";
     }
   }
   const auto pca = t.section("pca");
@@ -214,7 +219,8 @@ std::string errorTableMarkdown(const ErrorTable& t) {
     for (const ErrorRow* p : pca) {
       const int k = p->ranks[0];
       const ErrorRow* m = nullptr;
-      for (const ErrorRow* r : dof) if (r->ranks[1] == k) m = r;
+      for (const ErrorRow* r : dof)
+        if (r->ranks[1] == k) m = r;
       o << "| " << k << " | " << (m ? fixedText(m->errors.meanDegrees, 2) : "-") << " | "
         << (m ? std::to_string(m->storedNumbers) : "-") << " | " << fixedText(p->errors.meanDegrees, 2) << " | "
         << p->storedNumbers << " |\n";

@@ -3,21 +3,22 @@
 //
 // One lossless model per arrangement is computed once and truncated per row (hosvd.h: for lossless models this
 // equals the truncated HOSVD at the smaller ranks). Errors: the paper's E (mean absolute rotation-DOF difference,
-// degrees, each difference wrapped to +-180 degrees; the plain mean beside it) and joint positions (mean and max, cm) over every frame of every cell.
+// degrees, each difference wrapped to +-180 degrees; the plain mean beside it) and joint positions (mean and max, cm)
+// over every frame of every cell.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "core/tensor/decomposition.h"
 #include "core/morph/morph_model.h"
+#include "core/tensor/decomposition.h"
 
 namespace mm {
 
 struct ErrorRow {
-  std::string mode;          // the truncated mode ("data", "frame", "dof", "actor", ...) or "pca"
-  std::string arrangement;   // "data" or "frame-dof"
-  std::vector<int> ranks;    // core dimensions
+  std::string mode;         // the truncated mode ("data", "frame", "dof", "actor", ...) or "pca"
+  std::string arrangement;  // "data" or "frame-dof"
+  std::vector<int> ranks;   // core dimensions
   ModelErrors errors;
   long long coreEntries = 0;
   long long storedNumbers = 0;  // core + all factor matrices (PCA: axes + scores + mean)

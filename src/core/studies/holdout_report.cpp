@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "core/studies/holdout_study.h"
 #include "core/studies/detail/table_text.h"
+#include "core/studies/holdout_study.h"
 
 namespace mm {
 
@@ -44,21 +44,25 @@ std::string holdoutMarkdown(const HoldoutReport& r) {
     << "Baseline: the mean of the same actor's visible takes of the same style (cells sharing every label but the "
     << "last mode), in the tensor's values, decoded like the completion. First guess: the completion's "
     << "initialisation (the mean of the same actor's visible cells, every style).\n\n"
-    << "| estimate | mean E (degrees) | median E (degrees) | mean joint error (cm) | max joint error (cm) | better than baseline (E / cm) |\n"
+    << "| estimate | mean E (degrees) | median E (degrees) | mean joint error (cm) | max joint error (cm) | better "
+       "than baseline (E / cm) |\n"
     << "|---|---:|---:|---:|---:|---:|\n"
-    << "| completion | " << fixedText(s.completed.meanDegrees, 2) << " | " << fixedText(s.medianCompletedDegrees, 2) << " | "
-    << fixedText(s.completed.meanCm, 2) << " | " << fixedText(s.completed.maxCm, 1) << " | " << s.completionBetterDegrees << " / "
-    << s.completionBetterCm << " of " << s.cells << " |\n"
-    << "| baseline (actor+style mean) | " << fixedText(s.baseline.meanDegrees, 2) << " | " << fixedText(s.medianBaselineDegrees, 2)
-    << " | " << fixedText(s.baseline.meanCm, 2) << " | " << fixedText(s.baseline.maxCm, 1) << " | - |\n"
-    << "| first guess (actor mean) | " << fixedText(s.firstGuess.meanDegrees, 2) << " | - | " << fixedText(s.firstGuess.meanCm, 2)
-    << " | " << fixedText(s.firstGuess.maxCm, 1) << " | - |\n\n"
-    << "| trial | hidden cell | completion E (deg) | completion (cm) | baseline E (deg) | baseline (cm) | baseline basis | first guess E (deg) |\n"
+    << "| completion | " << fixedText(s.completed.meanDegrees, 2) << " | " << fixedText(s.medianCompletedDegrees, 2)
+    << " | " << fixedText(s.completed.meanCm, 2) << " | " << fixedText(s.completed.maxCm, 1) << " | "
+    << s.completionBetterDegrees << " / " << s.completionBetterCm << " of " << s.cells << " |\n"
+    << "| baseline (actor+style mean) | " << fixedText(s.baseline.meanDegrees, 2) << " | "
+    << fixedText(s.medianBaselineDegrees, 2) << " | " << fixedText(s.baseline.meanCm, 2) << " | "
+    << fixedText(s.baseline.maxCm, 1) << " | - |\n"
+    << "| first guess (actor mean) | " << fixedText(s.firstGuess.meanDegrees, 2) << " | - | "
+    << fixedText(s.firstGuess.meanCm, 2) << " | " << fixedText(s.firstGuess.maxCm, 1) << " | - |\n\n"
+    << "| trial | hidden cell | completion E (deg) | completion (cm) | baseline E (deg) | baseline (cm) | baseline "
+       "basis | first guess E (deg) |\n"
     << "|---:|---|---:|---:|---:|---:|---|---:|\n";
   for (const HoldoutCell& h : r.hidden)
     o << "| " << h.trial + 1 << " | " << h.label << " | " << fixedText(h.completed.meanDegrees, 2) << " | "
-      << fixedText(h.completed.meanCm, 2) << " | " << fixedText(h.baseline.meanDegrees, 2) << " | " << fixedText(h.baseline.meanCm, 2)
-      << " | " << h.baselineBasis << " (" << h.baselineClips << ") | " << fixedText(h.firstGuess.meanDegrees, 2) << " |\n";
+      << fixedText(h.completed.meanCm, 2) << " | " << fixedText(h.baseline.meanDegrees, 2) << " | "
+      << fixedText(h.baseline.meanCm, 2) << " | " << h.baselineBasis << " (" << h.baselineClips << ") | "
+      << fixedText(h.firstGuess.meanDegrees, 2) << " |\n";
   return o.str();
 }
 
@@ -70,11 +74,12 @@ std::string holdoutCsv(const HoldoutReport& r) {
   for (const HoldoutCell& h : r.hidden) {
     const HoldoutTrial& t = r.trials[static_cast<size_t>(h.trial)];
     o << r.dataSet << ',' << h.trial + 1 << ',' << t.hidden << ',' << h.cell << ',' << csvField(h.label) << ','
-      << fixedText(h.completed.meanDegrees, 4) << ',' << fixedText(h.completed.meanCm, 4) << ',' << fixedText(h.completed.maxCm, 4)
-      << ',' << fixedText(h.baseline.meanDegrees, 4) << ',' << fixedText(h.baseline.meanCm, 4) << ','
-      << fixedText(h.baseline.maxCm, 4) << ',' << csvField(h.baselineBasis) << ',' << h.baselineClips << ','
-      << fixedText(h.firstGuess.meanDegrees, 4) << ',' << fixedText(h.firstGuess.meanCm, 4) << ',' << t.iterations << ','
-      << (t.converged ? 1 : 0) << ',' << fixedText(t.residual, 6) << ',' << ranksText(r.ranks, "x") << '\n';
+      << fixedText(h.completed.meanDegrees, 4) << ',' << fixedText(h.completed.meanCm, 4) << ','
+      << fixedText(h.completed.maxCm, 4) << ',' << fixedText(h.baseline.meanDegrees, 4) << ','
+      << fixedText(h.baseline.meanCm, 4) << ',' << fixedText(h.baseline.maxCm, 4) << ',' << csvField(h.baselineBasis)
+      << ',' << h.baselineClips << ',' << fixedText(h.firstGuess.meanDegrees, 4) << ','
+      << fixedText(h.firstGuess.meanCm, 4) << ',' << t.iterations << ',' << (t.converged ? 1 : 0) << ','
+      << fixedText(t.residual, 6) << ',' << ranksText(r.ranks, "x") << '\n';
   }
   return o.str();
 }

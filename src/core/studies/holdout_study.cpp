@@ -25,7 +25,8 @@ Result<std::vector<std::vector<int>>> drawTrials(const Manifest& m, const std::v
     for (size_t mode = 0; mode < m.modes.size(); ++mode)
       for (size_t l = 0; l < m.modes[mode].labels.size(); ++l) {
         bool seen = false;
-        for (size_t i = 0; i < left.size() && !seen; ++i) seen = left[i] && m.cellLabels(i)[mode] == static_cast<int>(l);
+        for (size_t i = 0; i < left.size() && !seen; ++i)
+          seen = left[i] && m.cellLabels(i)[mode] == static_cast<int>(l);
         if (!seen) return false;
       }
     return true;
@@ -45,7 +46,8 @@ Result<std::vector<std::vector<int>>> drawTrials(const Manifest& m, const std::v
     }
     design = "every take of one " + m.modes[0].name + (m.modes.size() >= 3 ? "+" + m.modes[1].name : std::string()) +
              " group at once, each group but the reference's in turn (" + std::to_string(trials.size()) + " trials)";
-    if (skipped) design += "; " + std::to_string(skipped) + " groups skipped: hiding them leaves a label without a clip";
+    if (skipped)
+      design += "; " + std::to_string(skipped) + " groups skipped: hiding them leaves a label without a clip";
     if (trials.empty()) return makeError("holdout: no group can be hidden");
     return trials;
   }
@@ -56,8 +58,9 @@ Result<std::vector<std::vector<int>>> drawTrials(const Manifest& m, const std::v
       if (covered({c})) trials.push_back({c});
       else ++skipped;
     }
-    design = o.maxCells > 0 ? "the first " + std::to_string(trials.size()) + " visible cells in linear order, one at a time"
-                            : "each visible cell but the reference in turn (" + std::to_string(trials.size()) + " trials)";
+    design = o.maxCells > 0
+                 ? "the first " + std::to_string(trials.size()) + " visible cells in linear order, one at a time"
+                 : "each visible cell but the reference in turn (" + std::to_string(trials.size()) + " trials)";
     if (skipped) design += "; " + std::to_string(skipped) + " cells skipped: hiding them leaves a label without a clip";
     if (trials.empty()) return makeError("holdout: no cell can be hidden (every cell is the only clip of a label)");
     return trials;
@@ -78,7 +81,9 @@ Result<std::vector<std::vector<int>>> drawTrials(const Manifest& m, const std::v
       pick.assign(c.begin(), c.begin() + k);
       ok = covered(pick);
     }
-    if (!ok) return makeError("holdout: no draw of " + std::to_string(k) + " hidden cells keeps a visible cell for every label");
+    if (!ok)
+      return makeError("holdout: no draw of " + std::to_string(k) +
+                       " hidden cells keeps a visible cell for every label");
     std::sort(pick.begin(), pick.end());
     trials.push_back(std::move(pick));
   }
@@ -136,7 +141,8 @@ double median(std::vector<double> v) {
 
 Result<HoldoutReport> runHoldoutStudy(const MorphModel& model, const HoldoutOptions& o, const ProgressFn& progress,
                                       const CancelToken* cancel) {
-  if (!model.hasClips()) return makeError("holdout: the study needs the aligned clips; build the model from its manifest");
+  if (!model.hasClips())
+    return makeError("holdout: the study needs the aligned clips; build the model from its manifest");
   const Manifest& m = model.manifest();
   const Tensor& data = model.dataTensor();
   const int frames = model.frameCount();
@@ -165,7 +171,9 @@ Result<HoldoutReport> runHoldoutStudy(const MorphModel& model, const HoldoutOpti
   std::vector<double> degC, degB;
   for (size_t t = 0; t < trials->size(); ++t) {
     if (cancel && (*cancel)()) return makeError("holdout study cancelled");
-    if (progress) progress(double(t) / double(trials->size()), "trial " + std::to_string(t + 1) + " of " + std::to_string(trials->size()));
+    if (progress)
+      progress(double(t) / double(trials->size()),
+               "trial " + std::to_string(t + 1) + " of " + std::to_string(trials->size()));
     const std::vector<int>& hidden = (*trials)[t];
     std::vector<bool> mask = visible;
     for (int h : hidden) mask[static_cast<size_t>(h)] = false;

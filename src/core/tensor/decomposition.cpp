@@ -6,9 +6,12 @@ namespace mm {
 
 const char* toString(DecompositionMethod m) {
   switch (m) {
-    case DecompositionMethod::kHosvd: return "hosvd";
-    case DecompositionMethod::kStHosvd: return "st-hosvd";
-    case DecompositionMethod::kHooi: return "hooi";
+    case DecompositionMethod::kHosvd:
+      return "hosvd";
+    case DecompositionMethod::kStHosvd:
+      return "st-hosvd";
+    case DecompositionMethod::kHooi:
+      return "hooi";
   }
   return "?";
 }

@@ -122,7 +122,8 @@ Status validate(const Tensor& x, const HosvdOptions& o) {
     std::sort(sorted.begin(), sorted.end());
     std::vector<int> expected(static_cast<size_t>(n));
     std::iota(expected.begin(), expected.end(), 0);
-    if (sorted != expected) return makeError("N-mode SVD: mode order is not a permutation of 0.." + std::to_string(n - 1));
+    if (sorted != expected)
+      return makeError("N-mode SVD: mode order is not a permutation of 0.." + std::to_string(n - 1));
   }
   return okStatus();
 }
@@ -169,8 +170,7 @@ Result<TuckerModel> computeHosvd(const Tensor& x, const HosvdOptions& options) {
     Eigen::VectorXd scratch;
     for (int m : order) {
       const Tensor& y = cur < 0 ? x : work[cur];
-      detail::ModeFactor f =
-          detail::leadingSubspace(y, m, ranks.empty() ? 0 : ranks[static_cast<size_t>(m)], budget);
+      detail::ModeFactor f = detail::leadingSubspace(y, m, ranks.empty() ? 0 : ranks[static_cast<size_t>(m)], budget);
       if (f.vectors.cols() == y.dim(m)) {
         if (cur < 0) work[cur = 0] = x;
         modeProductInPlace(work[cur], m, f.vectors, true, scratch);

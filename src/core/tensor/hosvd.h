@@ -87,8 +87,8 @@ namespace detail {
 // computeHosvd and hooi. Returns all I_n singular values (descending, zero-padded) and `rank` sign-fixed columns;
 // rank == 0 picks the rank from `discardBudget` (sum of discarded squared singular values allowed).
 struct ModeFactor {
-  Eigen::MatrixXd vectors;        // I_n x rank
-  Eigen::VectorXd singularValues; // I_n
+  Eigen::MatrixXd vectors;         // I_n x rank
+  Eigen::VectorXd singularValues;  // I_n
 };
 ModeFactor leadingSubspace(const Tensor& y, int mode, Eigen::Index rank, double discardBudget);
 void fixSigns(Eigen::MatrixXd& columns);

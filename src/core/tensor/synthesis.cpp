@@ -147,17 +147,18 @@ Result<Tensor> reconstructCell(const TuckerModel& model, const std::vector<Index
 namespace {
 // Offset of a cell's block (natural indices `cell`) and the block size; Error text on misfit.
 Result<std::pair<Index, Index>> cellBlock(const Tensor& x, int technicalModes, const std::vector<Index>& cell) {
-  if (technicalModes < 0 || technicalModes > x.order() ||
-      static_cast<int>(cell.size()) != x.order() - technicalModes)
-    return makeError("cell: " + std::to_string(cell.size()) + " natural indices with " + std::to_string(technicalModes) +
-                     " technical modes do not fit a tensor of " + std::to_string(x.order()) + " modes");
+  if (technicalModes < 0 || technicalModes > x.order() || static_cast<int>(cell.size()) != x.order() - technicalModes)
+    return makeError("cell: " + std::to_string(cell.size()) + " natural indices with " +
+                     std::to_string(technicalModes) + " technical modes do not fit a tensor of " +
+                     std::to_string(x.order()) + " modes");
   const Index block = dimsBefore(x.dims(), technicalModes);
   Index at = 0;
   for (size_t k = cell.size(); k-- > 0;) {
     const Index dim = x.dim(technicalModes + static_cast<int>(k));
     if (cell[k] < 0 || cell[k] >= dim)
       return makeError("cell: index " + std::to_string(cell[k]) + " for mode " +
-                       std::to_string(technicalModes + static_cast<int>(k)) + " is outside 0.." + std::to_string(dim - 1));
+                       std::to_string(technicalModes + static_cast<int>(k)) + " is outside 0.." +
+                       std::to_string(dim - 1));
     at = at * dim + cell[k];
   }
   return std::pair<Index, Index>{at * block, block};

@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "core/base/error.h"
-#include "core/tensor/hosvd.h"
 #include "core/motion/motion.h"
+#include "core/tensor/hosvd.h"
 #include "core/tensor/tensor.h"
 
 namespace mm {
@@ -52,10 +52,10 @@ class Synthesizer {
   TuckerModel model_;
   std::vector<bool> natural_;
   TensorDims outputDims_;
-  std::vector<int> contractOrder_;         // natural modes, last first
-  std::vector<Expansion> expansions_;      // technical modes, cheapest growth first
-  std::vector<Eigen::VectorXd> rows_;      // per natural mode: U_k^T w (length r_k)
-  Eigen::VectorXd bufferA_, bufferB_;      // ping-pong, sized for the largest intermediate
+  std::vector<int> contractOrder_;     // natural modes, last first
+  std::vector<Expansion> expansions_;  // technical modes, cheapest growth first
+  std::vector<Eigen::VectorXd> rows_;  // per natural mode: U_k^T w (length r_k)
+  Eigen::VectorXd bufferA_, bufferB_;  // ping-pong, sized for the largest intermediate
 };
 
 // One-shot synthesis (allocates a Synthesizer): natural modes are those with a non-empty weight vector.

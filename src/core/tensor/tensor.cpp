@@ -64,9 +64,11 @@ Result<Tensor> Tensor::make(TensorDims dims, Eigen::VectorXd values) {
                      std::to_string(dims.size()));
   Index p = 1;
   for (size_t k = 0; k < dims.size(); ++k) {
-    if (dims[k] < 1) return makeError("tensor mode " + std::to_string(k) + " has size " + std::to_string(dims[k]) +
-                                      "; every mode needs at least 1 entry");
-    if (p > std::numeric_limits<Index>::max() / dims[k]) return makeError("tensor dims " + dimsString(dims) + " overflow");
+    if (dims[k] < 1)
+      return makeError("tensor mode " + std::to_string(k) + " has size " + std::to_string(dims[k]) +
+                       "; every mode needs at least 1 entry");
+    if (p > std::numeric_limits<Index>::max() / dims[k])
+      return makeError("tensor dims " + dimsString(dims) + " overflow");
     p *= dims[k];
   }
   if (values.size() != p)

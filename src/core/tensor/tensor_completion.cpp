@@ -32,8 +32,8 @@ Result<CompletionResult> completeTensor(const Tensor& initial, const std::vector
                                         const CompletionOptions& options, const ProgressFn& progress) {
   const Eigen::Index n = initial.size();
   if (static_cast<Eigen::Index>(observed.size()) != n)
-    return makeError("completion: the observation mask has " + std::to_string(observed.size()) + " entries, the tensor " +
-                     std::to_string(n));
+    return makeError("completion: the observation mask has " + std::to_string(observed.size()) +
+                     " entries, the tensor " + std::to_string(n));
   if (options.ranks.size() != static_cast<size_t>(initial.order()))
     return makeError("completion: expected " + std::to_string(initial.order()) + " ranks, got " +
                      std::to_string(options.ranks.size()));

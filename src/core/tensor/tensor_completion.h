@@ -23,17 +23,17 @@
 namespace mm {
 
 struct CompletionOptions {
-  TensorDims ranks;          // one per mode, 1 <= r_n <= I_n
-  double tolerance = 1e-5;   // relative change of the imputed entries between rounds
+  TensorDims ranks;         // one per mode, 1 <= r_n <= I_n
+  double tolerance = 1e-5;  // relative change of the imputed entries between rounds
   int maxIterations = 500;
 };
 
 struct CompletionResult {
-  Tensor completed;            // observed entries unchanged, missing entries from the final reconstruction
-  int iterations = 0;          // rounds run
-  bool converged = false;      // the change fell below the tolerance before the iteration cap
-  double lastChange = 0.0;     // relative change of the imputed entries in the final round
-  double residual = 0.0;       // fit on observed entries: ||P_obs(X - T)|| / ||P_obs X|| of the final model
+  Tensor completed;         // observed entries unchanged, missing entries from the final reconstruction
+  int iterations = 0;       // rounds run
+  bool converged = false;   // the change fell below the tolerance before the iteration cap
+  double lastChange = 0.0;  // relative change of the imputed entries in the final round
+  double residual = 0.0;    // fit on observed entries: ||P_obs(X - T)|| / ||P_obs X|| of the final model
 };
 
 // `initial`: the tensor with its missing entries filled by a first guess. `observed[i]` (size == initial.size())

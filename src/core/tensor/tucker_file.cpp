@@ -53,8 +53,8 @@ class Reader {
   bool need(std::uint64_t n, const char* what) {
     if (failed()) return false;
     if (n > left()) {
-      fail(std::string("file ends early (truncated?) reading ") + what + ": needs " + std::to_string(n) +
-           " bytes, " + std::to_string(left()) + " left");
+      fail(std::string("file ends early (truncated?) reading ") + what + ": needs " + std::to_string(n) + " bytes, " +
+           std::to_string(left()) + " left");
       return false;
     }
     return true;
@@ -62,7 +62,8 @@ class Reader {
   std::uint64_t uint(int bytes, const char* what) {
     if (!need(static_cast<std::uint64_t>(bytes), what)) return 0;
     std::uint64_t v = 0;
-    for (int i = 0; i < bytes; ++i) v |= static_cast<std::uint64_t>(static_cast<unsigned char>(d_[pos_ + i])) << (8 * i);
+    for (int i = 0; i < bytes; ++i)
+      v |= static_cast<std::uint64_t>(static_cast<unsigned char>(d_[pos_ + i])) << (8 * i);
     pos_ += static_cast<std::size_t>(bytes);
     return v;
   }
@@ -90,7 +91,8 @@ class Reader {
 Status validateStored(const StoredModel& s) {
   const TuckerModel& m = s.model;
   const int n = m.order();
-  if (n < 1 || n > kMaxTensorOrder) return makeError("model file: a model needs 1 to 8 modes, got " + std::to_string(n));
+  if (n < 1 || n > kMaxTensorOrder)
+    return makeError("model file: a model needs 1 to 8 modes, got " + std::to_string(n));
   if (static_cast<int>(s.modes.size()) != n)
     return makeError("model file: " + std::to_string(s.modes.size()) + " mode descriptions for " + std::to_string(n) +
                      " modes");
@@ -103,7 +105,8 @@ Status validateStored(const StoredModel& s) {
     if (!mode.labels.empty() && static_cast<Index>(mode.labels.size()) != dim)
       return makeError("model file: mode " + std::to_string(k) + " (" + mode.name + ") has " +
                        std::to_string(mode.labels.size()) + " labels for " + std::to_string(dim) + " entries");
-    const Index sv = k < static_cast<int>(m.singularValues.size()) ? m.singularValues[static_cast<size_t>(k)].size() : 0;
+    const Index sv =
+        k < static_cast<int>(m.singularValues.size()) ? m.singularValues[static_cast<size_t>(k)].size() : 0;
     if (sv != 0 && sv != dim)
       return makeError("model file: mode " + std::to_string(k) + " has " + std::to_string(sv) +
                        " singular values for " + std::to_string(dim) + " entries");
@@ -147,7 +150,8 @@ Result<std::string> encodeModelFile(const StoredModel& stored) {
     p.str(mode.name);
     p.u64(mode.labels.size());
     for (const std::string& l : mode.labels) p.str(l);
-    const bool hasSv = k < static_cast<int>(m.singularValues.size()) && m.singularValues[static_cast<size_t>(k)].size() > 0;
+    const bool hasSv =
+        k < static_cast<int>(m.singularValues.size()) && m.singularValues[static_cast<size_t>(k)].size() > 0;
     p.u64(hasSv ? static_cast<std::uint64_t>(f.rows()) : 0);
     if (hasSv) p.doubles(m.singularValues[static_cast<size_t>(k)].data(), f.rows());
   }
@@ -176,8 +180,9 @@ Result<StoredModel> decodeModelFile(std::string_view bytes, const std::string& f
   const std::uint64_t payloadBytes = header.uint(8, "payload size");
   const std::uint64_t checksum = header.uint(8, "checksum");
   if (version == 0 || version > kModelFileVersion)
-    return fail("format version " + std::to_string(version) + (version > kModelFileVersion ? " is newer than" : " is not") +
-                " this build's version " + std::to_string(kModelFileVersion) + "; rebuild the model or update modemorph");
+    return fail("format version " + std::to_string(version) +
+                (version > kModelFileVersion ? " is newer than" : " is not") + " this build's version " +
+                std::to_string(kModelFileVersion) + "; rebuild the model or update modemorph");
   if (reserved != 0) return fail("reserved header field is " + std::to_string(reserved) + ", expected 0");
   const std::uint64_t have = bytes.size() - kModelFileHeaderBytes;
   if (payloadBytes != have)
@@ -200,18 +205,22 @@ Result<StoredModel> decodeModelFile(std::string_view bytes, const std::string& f
       r.fail("mode " + std::to_string(k) + " has size " + std::to_string(dim) + " and rank " + std::to_string(rank) +
              "; expected 1 <= rank <= size");
     // dim * rank doubles of the factor must fit in what is left (checked before anything is sized by it).
-    if (!r.failed() && (rank > r.left() / 8 || dim > r.left() / 8 / rank)) r.fail("mode " + std::to_string(k) + " is larger than the file");
+    if (!r.failed() && (rank > r.left() / 8 || dim > r.left() / 8 / rank))
+      r.fail("mode " + std::to_string(k) + " is larger than the file");
     const std::uint64_t kind = r.uint(1, "mode kind");
-    if (!r.failed() && kind > 1) r.fail("mode kind " + std::to_string(kind) + " is neither 0 (technical) nor 1 (natural)");
+    if (!r.failed() && kind > 1)
+      r.fail("mode kind " + std::to_string(kind) + " is neither 0 (technical) nor 1 (natural)");
     ModeInfo info;
     info.kind = static_cast<ModeKind>(kind);
     info.name = r.str("mode name");
     const std::uint64_t labels = r.uint(8, "label count");
     if (!r.failed() && labels != 0 && labels != dim)
-      r.fail("mode " + std::to_string(k) + " has " + std::to_string(labels) + " labels for size " + std::to_string(dim));
+      r.fail("mode " + std::to_string(k) + " has " + std::to_string(labels) + " labels for size " +
+             std::to_string(dim));
     for (std::uint64_t l = 0; l < labels && !r.failed(); ++l) info.labels.push_back(r.str("label"));
     const std::uint64_t sv = r.uint(8, "singular value count");
-    if (!r.failed() && sv != 0 && sv != dim) r.fail("mode " + std::to_string(k) + " has " + std::to_string(sv) + " singular values");
+    if (!r.failed() && sv != 0 && sv != dim)
+      r.fail("mode " + std::to_string(k) + " has " + std::to_string(sv) + " singular values");
     Eigen::VectorXd values;
     if (!r.failed() && r.need(sv * 8, "singular values")) {
       values.resize(static_cast<Index>(sv));
@@ -224,7 +233,8 @@ Result<StoredModel> decodeModelFile(std::string_view bytes, const std::string& f
   }
   if (r.failed()) return r.error();
   const std::uint64_t coreCount = safeProduct(ranks);
-  if (coreCount == 0 || coreCount > r.left() / 8) r.fail("core of " + std::to_string(coreCount) + " entries is larger than the file");
+  if (coreCount == 0 || coreCount > r.left() / 8)
+    r.fail("core of " + std::to_string(coreCount) + " entries is larger than the file");
   if (r.failed()) return r.error();
   TensorDims coreDims(ranks.begin(), ranks.end());
   m.core = Tensor(coreDims);

@@ -35,9 +35,9 @@ inline constexpr std::size_t kModelFileHeaderBytes = 32;
 enum class ModeKind : std::uint8_t { Technical = 0, Natural = 1 };
 
 struct ModeInfo {
-  std::string name;                  // e.g. "frame", "dof", "data", "actor", "style", "repetition"
+  std::string name;  // e.g. "frame", "dof", "data", "actor", "style", "repetition"
   ModeKind kind = ModeKind::Technical;
-  std::vector<std::string> labels;   // empty, or one per index of the mode (e.g. actor names, style names)
+  std::vector<std::string> labels;  // empty, or one per index of the mode (e.g. actor names, style names)
 };
 
 struct StoredModel {

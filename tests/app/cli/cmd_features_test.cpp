@@ -54,9 +54,9 @@ TEST(CmdFeatures, ExplicitSkeletonWorksToo) {
   MM_REQUIRE_DATA();
   const fs::path root = test::dataRoot() / "cmu";
   const fs::path csv = scratch("49.csv");
-  EXPECT_EQ(run({"features", (root / "asf" / "49.asf").string(), (root / "amc" / "49_18.amc").string(), "-o",
-                 csv.string()}),
-            kExitOk);
+  EXPECT_EQ(
+      run({"features", (root / "asf" / "49.asf").string(), (root / "amc" / "49_18.amc").string(), "-o", csv.string()}),
+      kExitOk);
 }
 
 TEST(CmdFeatures, BadInputsGiveTheirExitCodes) {

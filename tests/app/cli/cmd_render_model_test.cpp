@@ -42,8 +42,8 @@ TEST(RenderModelCommand, WritesTheBlendWithItsOriginals) {
   auto img = render::readPng(dir / "blend.png");
   ASSERT_TRUE(img.ok()) << img.error().what();
   EXPECT_EQ(img->width, 96);
-  ASSERT_EQ(run({tiny(), "--weights", "actor=bk", "--weights", "style=depositFloorR", "--frames", "0:20:10",
-                 "--size", "64x48", "--samples", "0", "-o", (dir / "range.png").string()}),
+  ASSERT_EQ(run({tiny(), "--weights", "actor=bk", "--weights", "style=depositFloorR", "--frames", "0:20:10", "--size",
+                 "64x48", "--samples", "0", "-o", (dir / "range.png").string()}),
             kExitOk);
   for (const char* name : {"range_0001.png", "range_0002.png", "range_0003.png"})
     EXPECT_TRUE(fs::exists(dir / name)) << name;
@@ -54,12 +54,12 @@ TEST(RenderModelCommand, BadWeightsAndOptionsHaveDistinctExitCodes) {
   MM_REQUIRE_DATA();
   const fs::path dir = tempDir();
   const std::string out = (dir / "x.png").string();
-  EXPECT_EQ(run({tiny(), "--weights", "style", "-o", out}), kExitUsage);                 // no mode=
-  EXPECT_EQ(run({tiny(), "--onion", "2", "-o", out}), kExitUsage);                       // for clips only
-  EXPECT_EQ(run({tiny(), "--weights", "style=walk", "-o", out}), kExitBadInput);         // unknown label
-  EXPECT_EQ(run({tiny(), "--weights", "mood=happy", "-o", out}), kExitBadInput);         // unknown mode
-  EXPECT_EQ(run({tiny(), "--frame", "1000", "-o", out}), kExitBadInput);                 // outside the clip
-  EXPECT_EQ(run({tiny(), "--size", "32x32", "-o", tiny()}), kExitWriteFailed);            // never over an input
+  EXPECT_EQ(run({tiny(), "--weights", "style", "-o", out}), kExitUsage);          // no mode=
+  EXPECT_EQ(run({tiny(), "--onion", "2", "-o", out}), kExitUsage);                // for clips only
+  EXPECT_EQ(run({tiny(), "--weights", "style=walk", "-o", out}), kExitBadInput);  // unknown label
+  EXPECT_EQ(run({tiny(), "--weights", "mood=happy", "-o", out}), kExitBadInput);  // unknown mode
+  EXPECT_EQ(run({tiny(), "--frame", "1000", "-o", out}), kExitBadInput);          // outside the clip
+  EXPECT_EQ(run({tiny(), "--size", "32x32", "-o", tiny()}), kExitWriteFailed);    // never over an input
   EXPECT_FALSE(fs::exists(out));
   fs::remove_all(dir);
 }

@@ -76,8 +76,8 @@ TEST(RenderCommand, MarksFlightOnAHopAndRejectsUnknownMarks) {
   const std::string hopAsf = (test::dataRoot() / "hdm05/asf/HDM_bd.asf").string();
   const std::string hopAmc =
       (test::dataRoot() / "hdm05/amc/hopBothLegs1hops/HDM_bd_hopBothLegs1hops_001_120.amc").string();
-  ASSERT_EQ(run({hopAsf, hopAmc, "--frames", "0:80:40", "-o", (dir / "hop.png").string(), "--size", "96x64",
-                 "--mark", "flight,contacts"}),
+  ASSERT_EQ(run({hopAsf, hopAmc, "--frames", "0:80:40", "-o", (dir / "hop.png").string(), "--size", "96x64", "--mark",
+                 "flight,contacts"}),
             kExitOk);
   EXPECT_TRUE(fs::exists(dir / "hop_0001.png"));
   EXPECT_EQ(run({hopAsf, hopAmc, "-o", (dir / "x.png").string(), "--mark", "jumps"}), kExitUsage);

@@ -64,9 +64,8 @@ TEST(BackgroundJob, StartWhileRunningCancelsInsteadOfBlocking) {
 
 TEST(BackgroundJob, AnExceptionBecomesAnError) {
   BackgroundJob<int> job;
-  ASSERT_TRUE(job.start("thrower", [](const ProgressFn&, const CancelToken&) -> Result<int> {
-    throw std::runtime_error("boom");
-  }));
+  ASSERT_TRUE(job.start(
+      "thrower", [](const ProgressFn&, const CancelToken&) -> Result<int> { throw std::runtime_error("boom"); }));
   job.wait();
   auto result = job.take();
   ASSERT_TRUE(result && !result->ok());

@@ -14,8 +14,8 @@
 #include "core/motion/kinematics.h"
 #include "render/image_compare.h"
 #include "render/png.h"
-#include "support/test_data.h"
 #include "support/headless_app.h"
+#include "support/test_data.h"
 #include "support/tolerances.h"
 
 namespace mm::app {
@@ -23,7 +23,6 @@ namespace {
 
 using test::builtinOptions;
 using test::headless;
-
 
 const DrawnFigure* synthesizedFigure(const AppState& s) {
   for (const DrawnFigure& d : s.drawn) {
@@ -130,8 +129,8 @@ TEST(GuiApp, EveryTabDrawsWithoutErrors) {
   auto session = headless(builtinOptions(960, 540));
   ASSERT_TRUE(session);
   AppState& s = session->state();
-  for (AppState::Tab t : {AppState::Tab::kTruncation, AppState::Tab::kDtw, AppState::Tab::kPlots,
-                          AppState::Tab::kFiles, AppState::Tab::kMorph}) {
+  for (AppState::Tab t : {AppState::Tab::kTruncation, AppState::Tab::kDtw, AppState::Tab::kPlots, AppState::Tab::kFiles,
+                          AppState::Tab::kMorph}) {
     s.requestedTab = t;
     for (int f = 0; f < 3; ++f) session->frame(1.0 / 30.0);
     EXPECT_EQ(s.activeTab, t);
@@ -155,7 +154,7 @@ TEST(GuiApp, DtwInspectorNeverBlocksTheFrame) {
   }));
   s.dtw.pending = true;
   s.dtwGeneration = s.modelGeneration;
-  s.dtw.requested = true;  // the user picks other clips while the (busy) computation runs
+  s.dtw.requested = true;      // the user picks other clips while the (busy) computation runs
   session->frame(1.0 / 30.0);  // returns: pollDtwJob cancels the busy job instead of waiting for it
   EXPECT_TRUE(s.dtw.requested);
   auto waitFor = [&](auto done) {

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/shared/builtin_dataset.h"
 #include "app/gui/gui_app.h"
 #include "app/gui/gui_input.h"
+#include "app/shared/builtin_dataset.h"
 #include "core/motion/kinematics.h"
 #include "support/headless_app.h"
 #include "support/test_data.h"
@@ -50,8 +50,10 @@ TEST(GuiInput, LeftDragOrbitsWheelZoomsRightDragPans) {
   ASSERT_GT(s.options.viewWidth, 100.0f);
   const render::Camera before = s.options.camera;
   // 50 px right and 20 px down with the left button, starting over the 3D view.
-  play(*session, "0 drag left " + at(s, 0.5, 0.5) + " " + std::to_string(s.options.viewLeft + 0.5 * s.options.viewWidth + 50) +
-                     " " + std::to_string(s.options.viewTop + 0.5 * s.options.viewHeight + 20), 4);
+  play(*session,
+       "0 drag left " + at(s, 0.5, 0.5) + " " + std::to_string(s.options.viewLeft + 0.5 * s.options.viewWidth + 50) +
+           " " + std::to_string(s.options.viewTop + 0.5 * s.options.viewHeight + 20),
+       4);
   const render::Camera orbited = s.options.camera;
   EXPECT_NEAR(wrapDegrees(orbited.yawDegrees - before.yawDegrees), -50.0 * kOrbitDegreesPerPixel, test::kCameraDegrees);
   EXPECT_NEAR(orbited.pitchDegrees - before.pitchDegrees, 20.0 * kOrbitDegreesPerPixel, test::kCameraDegrees);
@@ -62,8 +64,10 @@ TEST(GuiInput, LeftDragOrbitsWheelZoomsRightDragPans) {
   const render::Camera zoomed = s.options.camera;
   // A right drag of 40 px to the left: the target moves right by 40 px worth of metres, on the screen's right axis.
   const std::string from = at(s, 0.6, 0.5);
-  play(*session, "0 drag right " + from + " " + std::to_string(s.options.viewLeft + 0.6 * s.options.viewWidth - 40) + " " +
-                     std::to_string(s.options.viewTop + 0.5 * s.options.viewHeight), 4);
+  play(*session,
+       "0 drag right " + from + " " + std::to_string(s.options.viewLeft + 0.6 * s.options.viewWidth - 40) + " " +
+           std::to_string(s.options.viewTop + 0.5 * s.options.viewHeight),
+       4);
   const glm::vec3 moved = s.options.camera.target - zoomed.target;
   EXPECT_NEAR(glm::dot(moved, zoomed.right()), 40.0 * zoomed.distance * kPanPerPixel, test::kCameraMetres);
   EXPECT_NEAR(glm::dot(moved, zoomed.up()), 0.0, test::kCameraMetres);
@@ -107,7 +111,8 @@ TEST(GuiInput, DroppedClipIsLoadedAndDrawn) {
   auto manifest = writeBuiltinDataset(std::filesystem::temp_directory_path() / "modemorph_gui_input_drop");
   ASSERT_TRUE(manifest) << manifest.error().what();
   const ManifestCell& cell = manifest->cells.front();
-  play(*session, "0 drop " + manifest->resolve(cell.skeleton).string() + " " + manifest->resolve(cell.motion).string() + "\n", 2);
+  play(*session,
+       "0 drop " + manifest->resolve(cell.skeleton).string() + " " + manifest->resolve(cell.motion).string() + "\n", 2);
   ASSERT_EQ(s.clips.size(), 1u);
   const DrawnFigure* drawn = nullptr;
   for (const DrawnFigure& d : s.drawn) {
@@ -127,9 +132,11 @@ TEST(GuiInput, DroppedRealBvhAndAmcAreLoaded) {
   ASSERT_TRUE(session);
   AppState& s = session->state();
   const auto root = test::dataRoot();
-  play(*session, "0 drop " + (root / "cmu/bvh/16_15.bvh").string() + "\n2 drop " +
-                     (root / "hdm05/amc/grabHighR/HDM_bd_grabHighR_001_120.amc").string() + " " +
-                     (root / "hdm05/asf/HDM_bd.asf").string() + "\n", 4);
+  play(*session,
+       "0 drop " + (root / "cmu/bvh/16_15.bvh").string() + "\n2 drop " +
+           (root / "hdm05/amc/grabHighR/HDM_bd_grabHighR_001_120.amc").string() + " " +
+           (root / "hdm05/asf/HDM_bd.asf").string() + "\n",
+       4);
   ASSERT_EQ(s.clips.size(), 2u);
   int drawn = 0;
   for (const DrawnFigure& d : s.drawn) drawn += d.cell <= -2;
@@ -146,8 +153,10 @@ TEST(GuiInput, DroppedBadFilesShowErrorsAndTheAppGoesOn) {
   std::ofstream(dir / "notes.txt") << "hello\n";
   std::ofstream(dir / "broken.bvh") << "HIERARCHY\nROOT hips\n{\n  OFFSET 0 0\n";
   std::ofstream(dir / "broken.toml") << "name = 'x'\n[[mode]\n";
-  play(*session, "0 drop " + (dir / "notes.txt").string() + " " + (dir / "broken.bvh").string() + " " +
-                     (dir / "broken.toml").string() + " " + (dir / "missing.amc").string() + "\n", 3);
+  play(*session,
+       "0 drop " + (dir / "notes.txt").string() + " " + (dir / "broken.bvh").string() + " " +
+           (dir / "broken.toml").string() + " " + (dir / "missing.amc").string() + "\n",
+       3);
   EXPECT_TRUE(s.clips.empty());
   int errors = 0;
   std::string all;

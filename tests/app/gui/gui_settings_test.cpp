@@ -72,7 +72,8 @@ TEST(GuiSettings, PersistBetweenRuns) {
     (*s)->frame(1.0 / 30.0);
   }
   EXPECT_FALSE(std::filesystem::exists(ini));
-  if (old) setenv("XDG_CONFIG_HOME", saved.c_str(), 1); else unsetenv("XDG_CONFIG_HOME");
+  if (old) setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
+  else unsetenv("XDG_CONFIG_HOME");
 }
 
 }  // namespace

@@ -94,9 +94,10 @@ TEST(ModelJob, DestroyedWhileRunning) {
 
 TEST(ModelJob, ExceptionInTheBuilderIsAnError) {
   ModelJob job;
-  job.start("throws", [](const ProgressFn&, const CancelToken*) -> Result<MorphModel> {
-    throw std::runtime_error("out of something");
-  }, false);
+  job.start(
+      "throws",
+      [](const ProgressFn&, const CancelToken*) -> Result<MorphModel> { throw std::runtime_error("out of something"); },
+      false);
   job.wait();
   auto result = job.take();
   ASSERT_TRUE(result.has_value());

@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "core/io/clip_io.h"
-#include "core/motion/kinematics.h"
 #include "core/morph/morph_model.h"
+#include "core/motion/kinematics.h"
 
 namespace mm::app {
 namespace {

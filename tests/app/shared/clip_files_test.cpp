@@ -70,7 +70,7 @@ TEST(ClipFiles, LoadsCellsByLinearIndexWhateverTheManifestOrder) {
   Manifest m;
   m.dataRoot = dir;
   m.modes = {{"actor", {"a", "b", "c"}}, {"style", {"x"}}};
-  m.cells.push_back({{1, 0}, "long.amc", "long.asf", 1, false});   // linear index 1, listed first
+  m.cells.push_back({{1, 0}, "long.amc", "long.asf", 1, false});    // linear index 1, listed first
   m.cells.push_back({{0, 0}, "short.amc", "short.asf", 2, false});  // linear index 0; index 2 (actor c) left empty
   m.sourceFps = 30.0;
   auto first = loadCellClip(m, 0);

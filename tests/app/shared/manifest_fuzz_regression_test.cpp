@@ -24,7 +24,10 @@ TEST(ManifestFuzzRegression, EveryFileIsAnErrorOrAManifest) {
 }
 
 TEST(ManifestFuzzRegression, NonAsciiOutsideStringsIsRefusedByLineAndColumn) {
-  auto m = parseManifest("name = \"tiny\"\nrepre\xce\xaf" "entation = \"euler\"\n", "bad.toml", "/nonexistent");
+  auto m = parseManifest(
+      "name = \"tiny\"\nrepre\xce\xaf"
+      "entation = \"euler\"\n",
+      "bad.toml", "/nonexistent");
   ASSERT_FALSE(m);
   EXPECT_EQ(m.error().line, 2);
   EXPECT_EQ(m.error().column, 6);
@@ -33,8 +36,12 @@ TEST(ManifestFuzzRegression, NonAsciiOutsideStringsIsRefusedByLineAndColumn) {
 }
 
 TEST(ManifestFuzzRegression, NonAsciiInStringsAndCommentsIsFine) {
-  auto m = parseManifest("# S\xc3\xa9" "ance\nname = \"pr\xc3\xa9" "sentation\"\ndescription = \'\'\'\xce\xaf" "\n\'\'\'\n",
-                         "ok.toml", "/nonexistent");
+  auto m = parseManifest(
+      "# S\xc3\xa9"
+      "ance\nname = \"pr\xc3\xa9"
+      "sentation\"\ndescription = \'\'\'\xce\xaf"
+      "\n\'\'\'\n",
+      "ok.toml", "/nonexistent");
   if (!m) {
     EXPECT_EQ(m.error().what().find("non-ASCII"), std::string::npos) << m.error().what();
   }

@@ -18,8 +18,12 @@ std::string labels(int n) {
 std::string manifestWith(int actors, int styles) {
   return "name = \"big\"\nrepresentation = \"euler\"\narrangement = \"data\"\nfps = 30\n"
          "reference = [\"l0\", \"l0\", \"1\"]\n"
-         "[[mode]]\nname = \"actor\"\nlabels = " + labels(actors) + "\n"
-         "[[mode]]\nname = \"style\"\nlabels = " + labels(styles) + "\n"
+         "[[mode]]\nname = \"actor\"\nlabels = " +
+         labels(actors) +
+         "\n"
+         "[[mode]]\nname = \"style\"\nlabels = " +
+         labels(styles) +
+         "\n"
          "[[mode]]\nname = \"repetition\"\nlabels = [\"1\"]\n"
          "[[cell]]\nat = [\"l0\", \"l0\", \"1\"]\nmotion = \"a.amc\"\nskeleton = \"a.asf\"\n";
 }
@@ -35,7 +39,8 @@ TEST(ManifestLimits, TenThousandCellsAreRefusedWithTheLimit) {
 TEST(ManifestLimits, TenThousandLabelsInOneModeAreRefused) {
   auto m = parseManifest(manifestWith(10000, 1), "labels.toml", "/data");
   ASSERT_FALSE(m.ok());
-  EXPECT_NE(m.error().message.find("limit " + std::to_string(kMaxManifestCells)), std::string::npos) << m.error().what();
+  EXPECT_NE(m.error().message.find("limit " + std::to_string(kMaxManifestCells)), std::string::npos)
+      << m.error().what();
 }
 
 TEST(ManifestLimits, JustUnderTheLimitIsNotRefusedForItsSize) {

@@ -104,11 +104,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"label count", "at = [\"a\", \"s1\", \"1\"]\nmotion = \"x/a.amc\"",
                               "at = [\"a\", \"s1\"]\nmotion = \"x/a.amc\"", 23, "expected 3 labels"},
                       BadCase{"no motion", "motion = \"/abs/b.amc\"", "", 27, "expected motion"},
-                      BadCase{"radius", "method = \"linear\"", "method = \"dtw\"\nradius = 0", 0,
-                              "alignment.radius"}),
+                      BadCase{"radius", "method = \"linear\"", "method = \"dtw\"\nradius = 0", 0, "alignment.radius"}),
     [](const auto& info) {
       std::string n = info.param.name;
-      for (char& ch : n) if (ch == ' ') ch = '_';
+      for (char& ch : n)
+        if (ch == ' ') ch = '_';
       return n;
     });
 
@@ -126,9 +126,10 @@ TEST(ManifestToml, LabelWithoutAnyClipIsNamed) {
 TEST(ManifestToml, MissingCellsAndCompletionSettingsRoundTrip) {
   std::string text = kSmall;
   text.replace(text.find("labels = [\"1\"]"), std::string("labels = [\"1\"]").size(), "labels = [\"1\", \"2\"]");
-  text += "\n[[cell]]\nat = [\"a\", \"s1\", \"2\"]\nmissing = true\n"
-          "\n[[cell]]\nat = [\"b\", \"s1\", \"2\"]\nmotion = \"x/b2.amc\"\n"
-          "\n[completion]\nranks = [2, 1, 1]\ntolerance = 1e-6\nmax_iterations = 50\n";
+  text +=
+      "\n[[cell]]\nat = [\"a\", \"s1\", \"2\"]\nmissing = true\n"
+      "\n[[cell]]\nat = [\"b\", \"s1\", \"2\"]\nmotion = \"x/b2.amc\"\n"
+      "\n[completion]\nranks = [2, 1, 1]\ntolerance = 1e-6\nmax_iterations = 50\n";
   auto m = parseManifest(text, "sparse.toml", "/data");
   ASSERT_TRUE(m.ok()) << m.error().what();
   EXPECT_EQ(m->cellCount(), 4u);

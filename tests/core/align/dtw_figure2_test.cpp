@@ -9,21 +9,21 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/align/feature_distance.h"
 #include "core/io/clip_io.h"
 #include "core/plot/dtw_image.h"
-#include "core/align/feature_distance.h"
 #include "support/test_data.h"
 
 namespace mm {
 namespace {
 
 struct Diagonals {
-  std::vector<int> offsets;    // j - i of each step diagonal (local minimum of the profile below its median)
-  double spacing = 0.0;        // median distance between neighbouring step diagonals, frames
-  double sameFoot = 0.0;       // mean cost of the diagonals of the deepest one's parity (same foot)
-  double oppositeFoot = 0.0;   // mean cost of the others (opposite foot)
-  double median = 0.0;         // median diagonal cost (frames that do not match)
-  int dark = 0;                // step diagonals darker than 60 % of the median
+  std::vector<int> offsets;   // j - i of each step diagonal (local minimum of the profile below its median)
+  double spacing = 0.0;       // median distance between neighbouring step diagonals, frames
+  double sameFoot = 0.0;      // mean cost of the diagonals of the deepest one's parity (same foot)
+  double oppositeFoot = 0.0;  // mean cost of the others (opposite foot)
+  double median = 0.0;        // median diagonal cost (frames that do not match)
+  int dark = 0;               // step diagonals darker than 60 % of the median
   // 0: opposite-foot steps match as well as same-foot ones (steps cannot be told apart);
   // 1: opposite-foot steps look as unrelated as arbitrary frames.
   double discrimination() const { return (oppositeFoot - sameFoot) / (median - sameFoot); }
@@ -66,10 +66,10 @@ Diagonals darkDiagonals(const Clip& a, const Clip& b, const std::string& feature
   }
   d.sameFoot = same / std::max(1, ns);
   d.oppositeFoot = opposite / std::max(1, no);
-  std::printf("%s: %zu step diagonals, median spacing %.0f frames, %d darker than 60%% of the median %.3f; "
-              "same foot %.3f, opposite foot %.3f, discrimination %.2f; offsets (cost):",
-              features.c_str(), d.offsets.size(), d.spacing, d.dark, d.median, d.sameFoot, d.oppositeFoot,
-              d.discrimination());
+  std::printf(
+      "%s: %zu step diagonals, median spacing %.0f frames, %d darker than 60%% of the median %.3f; "
+      "same foot %.3f, opposite foot %.3f, discrimination %.2f; offsets (cost):",
+      features.c_str(), d.offsets.size(), d.spacing, d.dark, d.median, d.sameFoot, d.oppositeFoot, d.discrimination());
   for (std::size_t k = 0; k < cost.size(); ++k) std::printf(" %d(%.2f)", d.offsets[k], cost[k]);
   std::printf("\n");
   return d;

@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "core/io/clip_io.h"
 #include "core/align/dtw.h"
 #include "core/align/feature_distance.h"
 #include "core/align/imdtw.h"
+#include "core/io/clip_io.h"
 #include "core/preprocess/resample.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
@@ -73,10 +73,11 @@ void checkAgainstFirst(double fps) {
   std::vector<double> sorted = rel;
   std::sort(sorted.begin(), sorted.end());
   const auto within = std::count_if(rel.begin(), rel.end(), [](double r) { return r <= test::kImdtwRelativeCost; });
-  std::printf("grabHighR vs 001 at %g Hz, %zu pairs, IMDTW levels %d..%d: relative cost difference min %.3g%%, "
-              "median %.3g%%, max %.3g%%; within 1%%: %td of %zu\n",
-              fps, rel.size(), levelsMin, levelsMax, 100 * sorted.front(), 100 * sorted[sorted.size() / 2],
-              100 * sorted.back(), within, rel.size());
+  std::printf(
+      "grabHighR vs 001 at %g Hz, %zu pairs, IMDTW levels %d..%d: relative cost difference min %.3g%%, "
+      "median %.3g%%, max %.3g%%; within 1%%: %td of %zu\n",
+      fps, rel.size(), levelsMin, levelsMax, 100 * sorted.front(), 100 * sorted[sorted.size() / 2], 100 * sorted.back(),
+      within, rel.size());
   EXPECT_GE(static_cast<double>(within), 0.95 * static_cast<double>(rel.size()));
 }
 

@@ -23,7 +23,8 @@ std::vector<double> meanRowPerColumn(const WarpPath& path, int m) {
 
 TEST(ExactDtw, IdenticalSequencesGiveTheDiagonalAtZeroCost) {
   const test::SmoothSignal s(6);
-  const FeatureMatrix a = s.sample(300, [](int i) { return i; }, 4);
+  const FeatureMatrix a = s.sample(
+      300, [](int i) { return i; }, 4);
   Result<DtwResult> r = exactDtw(a, a);
   ASSERT_TRUE(r.ok()) << r.error().what();
   EXPECT_NEAR(r->cost, 0.0, test::kDtwZeroCost);
@@ -49,7 +50,10 @@ TEST(ExactDtw, RecoversALinearStretch) {
 TEST(ExactDtw, RecoversANonLinearWarp) {
   const test::SmoothSignal s(5, 3);
   const int n = 500, m = 450;
-  const auto warp = [&](int j) { const double u = j / (m - 1.0); return (n - 1.0) * (0.6 * u * u + 0.4 * u); };
+  const auto warp = [&](int j) {
+    const double u = j / (m - 1.0);
+    return (n - 1.0) * (0.6 * u * u + 0.4 * u);
+  };
   const FeatureMatrix a = s.sample(n, [](int i) { return i; });
   const FeatureMatrix b = s.sample(m, warp);
   Result<DtwResult> r = exactDtw(a, b);
@@ -75,7 +79,8 @@ TEST(ExactDtw, CostOnlyVariantsAgreeWithTheFullMatrix) {
   EXPECT_TRUE(lin->path.empty());
   EXPECT_LT(lin->bytesAllocated, full->bytesAllocated / 20);
   std::vector<double> rows;
-  const double f = dtwCostLinear(90, 130, [&](int i, int j) { return 1.0 - a.row(i).dot(b.row(j)); }, rows);
+  const double f = dtwCostLinear(
+      90, 130, [&](int i, int j) { return 1.0 - a.row(i).dot(b.row(j)); }, rows);
   EXPECT_NEAR(f, full->cost, 1e-9);
 }
 
@@ -86,7 +91,10 @@ TEST(ExactDtw, OptimalAgainstBruteForceOnTinyInputs) {
   double best = 1e300;
   const std::function<void(int, int, double)> walk = [&](int i, int j, double c) {
     c += 1.0 - a.row(i).dot(b.row(j));
-    if (i == 3 && j == 4) { best = std::min(best, c); return; }
+    if (i == 3 && j == 4) {
+      best = std::min(best, c);
+      return;
+    }
     if (i < 3) walk(i + 1, j, c);
     if (j < 4) walk(i, j + 1, c);
     if (i < 3 && j < 4) walk(i + 1, j + 1, c);
@@ -118,9 +126,9 @@ TEST(ExactDtw, EmptyOrOneFrameInputsAreErrors) {
 
 TEST(ExactDtw, PathValidityChecks) {
   EXPECT_TRUE(isValidPath({{0, 0}, {1, 1}, {1, 2}, {2, 2}}, 3, 3));
-  EXPECT_FALSE(isValidPath({{0, 0}, {2, 2}}, 3, 3));            // jump
+  EXPECT_FALSE(isValidPath({{0, 0}, {2, 2}}, 3, 3));                  // jump
   EXPECT_FALSE(isValidPath({{0, 0}, {1, 1}, {1, 0}, {2, 2}}, 3, 3));  // backwards
-  EXPECT_FALSE(isValidPath({{0, 1}, {1, 2}}, 2, 3));            // wrong start
+  EXPECT_FALSE(isValidPath({{0, 1}, {1, 2}}, 2, 3));                  // wrong start
   EXPECT_FALSE(isValidPath({}, 2, 2));
 }
 

@@ -48,7 +48,8 @@ TEST(Imdtw, WithinOnePercentOnRealisticWarpsAndFarFewerCells) {
     const double u = j / (m - 1.0);
     return (n - 1.0) * (u + 0.08 * std::sin(6.283185307 * 2 * u));
   };
-  const FeatureMatrix a = s.sample(n, [](int i) { return i; }, 8);
+  const FeatureMatrix a = s.sample(
+      n, [](int i) { return i; }, 8);
   FeatureMatrix b = s.sample(m, warp, 8);
   Result<DtwResult> exact = exactDtwCost(a, b);
   Result<ImdtwResult> r = imdtw(a, b);

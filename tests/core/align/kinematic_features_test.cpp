@@ -18,8 +18,10 @@ Skeleton limbs() {
   root.name = "root";
   root.channels = {Channel::kTx, Channel::kTy, Channel::kTz, Channel::kRx, Channel::kRy, Channel::kRz};
   s.joints.push_back(root);
-  const std::pair<const char*, Eigen::Vector3d> parts[] = {
-      {"lhand", {0.3, 0.4, 0.1}}, {"rhand", {-0.3, 0.4, 0.1}}, {"lfoot", {0.1, -0.9, 0.0}}, {"rfoot", {-0.1, -0.9, 0.05}}};
+  const std::pair<const char*, Eigen::Vector3d> parts[] = {{"lhand", {0.3, 0.4, 0.1}},
+                                                           {"rhand", {-0.3, 0.4, 0.1}},
+                                                           {"lfoot", {0.1, -0.9, 0.0}},
+                                                           {"rfoot", {-0.1, -0.9, 0.05}}};
   for (const auto& [name, offset] : parts) {
     Joint j;
     j.name = name;

@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "core/io/clip_io.h"
 #include "core/align/dtw.h"
 #include "core/align/feature_distance.h"
 #include "core/align/imdtw.h"
+#include "core/align/warp.h"
+#include "core/io/clip_io.h"
 #include "core/motion/kinematics.h"
 #include "core/preprocess/resample.h"
-#include "core/align/warp.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
 
@@ -19,7 +19,8 @@ namespace {
 
 Clip loadCmu(const std::string& trial) {
   const auto root = test::dataRoot() / "cmu";
-  Result<Clip> c = loadAsfAmc(root / "asf" / (trial.substr(0, trial.find('_')) + ".asf"), root / "amc" / (trial + ".amc"));
+  Result<Clip> c =
+      loadAsfAmc(root / "asf" / (trial.substr(0, trial.find('_')) + ".asf"), root / "amc" / (trial + ".amc"));
   EXPECT_TRUE(c.ok()) << c.error().what();
   return c.ok() ? std::move(c).value() : Clip{};
 }

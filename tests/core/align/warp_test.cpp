@@ -49,8 +49,8 @@ TEST(Warp, SlerpsThreeDofJointsAndLerpsTheRest) {
   const Eigen::Quaterniond q1(channelRotation(s, 0, m.values.row(1).data()));
   const Eigen::Matrix3d expect = q0.slerp(0.25, q1).toRotationMatrix();
   EXPECT_NEAR((channelRotation(s, 0, r->values.row(1).data()) - expect).norm(), 0.0, 1e-9);
-  EXPECT_NEAR((channelRotation(s, 0, r->values.row(2).data()) -
-               channelRotation(s, 0, m.values.row(1).data())).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((channelRotation(s, 0, r->values.row(2).data()) - channelRotation(s, 0, m.values.row(1).data())).norm(),
+              0.0, 1e-9);
 }
 
 TEST(Warp, TimesFollowThePathAndAreMonotone) {

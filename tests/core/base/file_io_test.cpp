@@ -26,7 +26,10 @@ TEST(FileIo, WriteThenReadBack) {
   EXPECT_EQ(*r, "hello\n");
   // No temporary files left behind.
   int count = 0;
-  for (auto& e : fs::directory_iterator(d)) { (void)e; ++count; }
+  for (auto& e : fs::directory_iterator(d)) {
+    (void)e;
+    ++count;
+  }
   EXPECT_EQ(count, 1);
   fs::remove_all(d);
 }

@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <string>
 
+#include "core/base/file_io.h"
 #include "core/io/amc.h"
 #include "core/io/asf.h"
 #include "core/io/clip_io.h"
-#include "core/base/file_io.h"
 #include "support/test_data.h"
 
 namespace mm {
@@ -49,7 +49,8 @@ std::string smallText() {
 }
 
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
   return s;
 }
 
@@ -169,7 +170,8 @@ TEST(AmcRead, FrameLimitIsRefusedWithTheLimit) {
 TEST(AmcRead, RealClipsMatchTwoStep) {
   MM_REQUIRE_DATA();
   const std::filesystem::path root = test::dataRoot();
-  for (const char* rel : {"cmu/amc/16_15.amc", "cmu/amc/05_01.amc", "hdm05/amc/grabHighR/HDM_bd_grabHighR_001_120.amc"}) {
+  for (const char* rel :
+       {"cmu/amc/16_15.amc", "cmu/amc/05_01.amc", "hdm05/amc/grabHighR/HDM_bd_grabHighR_001_120.amc"}) {
     const std::filesystem::path amc = root / rel;
     ASSERT_TRUE(std::filesystem::exists(amc)) << amc;
     Result<std::filesystem::path> asf = pairedAsf(amc);

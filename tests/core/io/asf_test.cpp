@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/motion/kinematics.h"
 #include "core/io/skeleton_builder.h"
+#include "core/motion/kinematics.h"
 #include "support/tolerances.h"
 
 namespace mm {

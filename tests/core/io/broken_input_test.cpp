@@ -57,8 +57,8 @@ const BrokenCase kCases[] = {
 
 Error loadBroken(const std::string& name) {
   const std::filesystem::path path = test::fixture("broken/" + name);
-  Result<Clip> c = lowerExtension(path) == ".asf" ? loadAnyClip(path, std::nullopt)
-                                                 : loadAsfAmc(test::fixture("small.asf"), path);
+  Result<Clip> c =
+      lowerExtension(path) == ".asf" ? loadAnyClip(path, std::nullopt) : loadAsfAmc(test::fixture("small.asf"), path);
   EXPECT_FALSE(c.ok()) << name << " loaded without error";
   return c.ok() ? Error{} : c.error();
 }
@@ -119,8 +119,7 @@ TEST(BrokenInput, HugeValueList) {
   for (; line.size() < kHugeLine; ++count) line += " 1.5";
   const Error e = amcError("1\n" + line + "\n");
   EXPECT_EQ(e.line, 2);
-  EXPECT_NE(e.message.find("bone 'root' has " + std::to_string(count) + " values; expected 6"),
-            std::string::npos)
+  EXPECT_NE(e.message.find("bone 'root' has " + std::to_string(count) + " values; expected 6"), std::string::npos)
       << e.what();
 }
 

@@ -18,21 +18,22 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 Skeleton asfLike() {
   Skeleton s;
   s.convention = EulerConvention::kFirstInnermost;
-  auto bone = [&](const char* name, int parent, Eigen::Vector3d tip, Eigen::Vector3d axisDeg, std::vector<Channel> dof) {
+  auto bone = [&](const char* name, int parent, Eigen::Vector3d tip, Eigen::Vector3d axisDeg,
+                  std::vector<Channel> dof) {
     Joint j;
     j.name = name;
     j.parent = parent;
     j.offset = parent < 0 ? Eigen::Vector3d::Zero() : s.joints[static_cast<size_t>(parent)].tip;
     j.tip = tip;
-    j.axis = axisRotation(2, axisDeg.z() * kDeg) * axisRotation(1, axisDeg.y() * kDeg) *
-             axisRotation(0, axisDeg.x() * kDeg);
+    j.axis =
+        axisRotation(2, axisDeg.z() * kDeg) * axisRotation(1, axisDeg.y() * kDeg) * axisRotation(0, axisDeg.x() * kDeg);
     j.channels = std::move(dof);
     s.joints.push_back(std::move(j));
   };
   using C = Channel;
   bone("root", -1, {0, 0, 0}, {0, 0, 0}, {C::kTx, C::kTy, C::kTz, C::kRx, C::kRy, C::kRz});
   s.joints[0].rest = axisRotation(1, 30 * kDeg);
-  bone("hip", 0, {0.1, -0.1, 0.02}, {0, 0, 0}, {});                       // no dofs
+  bone("hip", 0, {0.1, -0.1, 0.02}, {0, 0, 0}, {});  // no dofs
   bone("femur", 1, {0.1, -0.4, 0}, {0, 0, 20}, {C::kRx, C::kRy, C::kRz});
   bone("tibia", 2, {0.1, -0.4, 0}, {0, 0, 20}, {C::kRx});
   bone("foot", 3, {0.02, -0.05, 0.1}, {-90, 0, 20}, {C::kRx, C::kRz});

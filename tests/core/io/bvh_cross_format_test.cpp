@@ -14,8 +14,9 @@
 // Near the clip's end (frames 455-460) the same curve fitting leaves the feet and right hand 1.3-2.0 cm off.
 // Per-joint medians are at most 0.21 cm (the toes, at the ends of the longest chains).
 // So the tolerances (tests/support/tolerances.h) are the honest ones: mean 0.3 cm, 99th percentile 1.5 cm,
-// per-joint median 0.3 cm, root 0.01 cm; the "about 1 cm" holds for 99 % of the joint-frames, not for the frames MotionBuilder smoothed.
-// Reading the BVH's position channels as added to the root OFFSET would put everything 180.6 cm off (last test).
+// per-joint median 0.3 cm, root 0.01 cm; the "about 1 cm" holds for 99 % of the joint-frames, not for the
+// frames MotionBuilder smoothed. Reading the BVH's position channels as added to the root OFFSET would put everything
+// 180.6 cm off (last test).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -78,8 +79,8 @@ TEST_F(CrossFormat16_15, SameFramesNoTPoseAndAlignedInTime) {
     return sum / n;
   };
   const double m0 = meanAt(0), mMinus = meanAt(-1), mPlus = meanAt(1);
-  std::printf("[ figure ] 16_15 mean joint distance: shift 0 %.4f cm, -1 frame %.4f cm, +1 frame %.4f cm\n", m0,
-              mMinus, mPlus);
+  std::printf("[ figure ] 16_15 mean joint distance: shift 0 %.4f cm, -1 frame %.4f cm, +1 frame %.4f cm\n", m0, mMinus,
+              mPlus);
   EXPECT_LT(m0 * 3, mMinus);
   EXPECT_LT(m0 * 3, mPlus);
 }
@@ -111,8 +112,8 @@ TEST_F(CrossFormat16_15, JointPositionsAgree) {
               "max", "frame");
   for (const JointError& e : table)
     std::printf("%-10s %8.4f %8.4f %8.4f %6d\n", e.name.c_str(), e.meanCm, e.medianCm, e.maxCm, e.worstFrame);
-  std::printf("[ figure ] all %zu joint-frames: mean %.4f cm, 99th percentile %.4f cm, max %.4f cm\n", all.size(),
-              mean, p99, all.back());
+  std::printf("[ figure ] all %zu joint-frames: mean %.4f cm, 99th percentile %.4f cm, max %.4f cm\n", all.size(), mean,
+              p99, all.back());
 
   EXPECT_LT(table[0].maxCm, test::kCrossFormatRootCm) << "root";
   EXPECT_LT(mean, test::kCrossFormatMeanCm);

@@ -10,8 +10,8 @@
 #include "core/io/bvh.h"
 #include "core/io/bvh_convert.h"
 #include "core/io/clip_io.h"
-#include "core/motion/kinematics.h"
 #include "core/io/skeleton_builder.h"
+#include "core/motion/kinematics.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
 
@@ -96,11 +96,12 @@ TEST_P(AmcToBvh, WrittenBvhKeepsJointPositionsWithinATenthOfAMillimetre) {
 }
 
 // Walks, a hop, dance, a kick and lying on the floor (large rotations, near gimbal lock) from CMU and HDM05.
-INSTANTIATE_TEST_SUITE_P(Clips, AmcToBvh,
-                         ::testing::Values("cmu/amc/16_15.amc", "cmu/amc/05_02.amc", "cmu/amc/131_03.amc",
-                                           "cmu/amc/35_17.amc", "hdm05/amc/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc",
-                                           "hdm05/amc/lieDownFloor/HDM_tr_lieDownFloor_019_120.amc",
-                                           "hdm05/amc/rotateArmsBothBackward1Reps/HDM_mm_rotateArmsBothBackward1Reps_011_120.amc"));
+INSTANTIATE_TEST_SUITE_P(
+    Clips, AmcToBvh,
+    ::testing::Values("cmu/amc/16_15.amc", "cmu/amc/05_02.amc", "cmu/amc/131_03.amc", "cmu/amc/35_17.amc",
+                      "hdm05/amc/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc",
+                      "hdm05/amc/lieDownFloor/HDM_tr_lieDownFloor_019_120.amc",
+                      "hdm05/amc/rotateArmsBothBackward1Reps/HDM_mm_rotateArmsBothBackward1Reps_011_120.amc"));
 
 TEST(BvhToAmc, Cmu16_15BvhThroughAsfAmcTextKeepsPositions) {
   MM_REQUIRE_DATA();

@@ -57,8 +57,8 @@ TEST(Bvh, ReadsHierarchyChannelsAndUnits) {
   EXPECT_EQ(s.joints[1].channels, (std::vector<Channel>{Channel::kRy, Channel::kRx, Channel::kRz}));
   EXPECT_EQ(s.dofCount(), 10);
   expectNear(s.joints[1].offset, {0.1, 0, 0}, test::kExact);
-  expectNear(s.joints[1].tip, {0, -0.05, 0}, test::kExact);   // the single child's offset
-  expectNear(s.joints[2].tip, {0, -0.02, 0}, test::kExact);   // the End Site
+  expectNear(s.joints[1].tip, {0, -0.05, 0}, test::kExact);  // the single child's offset
+  expectNear(s.joints[2].tip, {0, -0.02, 0}, test::kExact);  // the End Site
   EXPECT_EQ(clip->motion.frameCount(), 2);
   EXPECT_DOUBLE_EQ(clip->motion.fps, 120.0);  // 0.00833333 s snaps to 120 Hz
   EXPECT_NEAR(clip->motion.values(1, 3), 90 * kDeg, test::kExact);
@@ -75,9 +75,9 @@ TEST(Bvh, AbsolutePositionsAndKnownPose) {
   // Frame 2: root moved to x = 11 cm and turned 90 degrees about Z; the hand's Z rotation of 90 turns the tip.
   p = computePose(s, clip->motion.values.row(1).data());
   expectNear(p.origin[0], {0.11, 0.02, 0.03}, test::kExact);
-  expectNear(p.origin[1], {0.11, 0.12, 0.03}, test::kExact);   // +X arm turned to +Y
-  expectNear(p.origin[2], {0.16, 0.12, 0.03}, test::kExact);   // -Y child turned to +X
-  expectNear(p.tip[2], {0.16, 0.14, 0.03}, test::kExact);      // Rz(180) total: -Y tip points to +Y
+  expectNear(p.origin[1], {0.11, 0.12, 0.03}, test::kExact);  // +X arm turned to +Y
+  expectNear(p.origin[2], {0.16, 0.12, 0.03}, test::kExact);  // -Y child turned to +X
+  expectNear(p.tip[2], {0.16, 0.14, 0.03}, test::kExact);     // Rz(180) total: -Y tip points to +Y
 }
 
 TEST(Bvh, PositionsAddedToOffsetWhenAsked) {
@@ -179,7 +179,8 @@ TEST(BvhReal, Cmu16_15RoundTripsThroughTheWriter) {
         maxDeg = std::max(maxDeg, (a->motion.values.col(jt.firstDof + static_cast<int>(k)) -
                                    b->motion.values.col(jt.firstDof + static_cast<int>(k)))
                                           .cwiseAbs()
-                                          .maxCoeff() / kDeg);
+                                          .maxCoeff() /
+                                      kDeg);
   }
   EXPECT_LE(maxDeg, 0.5e-6 + 1e-12);
   const Eigen::MatrixXd pa = allPoints(a->skeleton, a->motion), pb = allPoints(b->skeleton, b->motion);

@@ -117,16 +117,37 @@ void checkBoundedLine(const std::vector<std::string>& tokens, const std::vector<
 TEST(DecimalLines, BoundedLineEdgeCasesEqualFromChars) {
   int taken = 0;
   const std::vector<std::string> one = {" "}, two = {" ", " "}, three = {" ", " ", " "};
-  for (const char* t : {"0", "-0", "-0.0", "1.", ".5", "-.5", "5", "12345678", "-12345678", "1234.5678",
-                        "0.0000001", ".00000001", "-36.306", "59.1761", "00000000", "-9999999.9", "99999999"}) {
+  for (const char* t : {"0", "-0", "-0.0", "1.", ".5", "-.5", "5", "12345678", "-12345678", "1234.5678", "0.0000001",
+                        ".00000001", "-36.306", "59.1761", "00000000", "-9999999.9", "99999999"}) {
     checkBoundedLine({t}, one, "", 1, taken, "a");
     checkBoundedLine({"1", t}, two, "\r", 2, taken);
     checkBoundedLine({t, "-2.5", t}, three, " \t", 3, taken);
   }
   EXPECT_EQ(taken, 51);
-  for (const char* t : {"-", ".", "-.", "+1", "123456789", "1.23456789", "-0.00478198", "1e5", "3.97569e-015",
-                        "1.2.3", "1..2", "--1", "1-2", "-1-", "1,5", "0x10", "nan", "inf", "1\xb0" "2", "12:5", "9/8",
-                        "5\v", "1(2"}) {
+  for (const char* t : {"-",
+                        ".",
+                        "-.",
+                        "+1",
+                        "123456789",
+                        "1.23456789",
+                        "-0.00478198",
+                        "1e5",
+                        "3.97569e-015",
+                        "1.2.3",
+                        "1..2",
+                        "--1",
+                        "1-2",
+                        "-1-",
+                        "1,5",
+                        "0x10",
+                        "nan",
+                        "inf",
+                        "1\xb0"
+                        "2",
+                        "12:5",
+                        "9/8",
+                        "5\v",
+                        "1(2"}) {
     checkBoundedLine({t}, one, "", 1, taken);
     checkBoundedLine({"1", t}, two, "", 2, taken);
     checkBoundedLine({t, "1", "2"}, three, "", 3, taken);
@@ -194,13 +215,39 @@ bool exponentLineSameAsFromChars(const std::vector<std::string>& tokens, const s
 }
 
 TEST(DecimalLines, ExponentLinesEqualFromChars) {
-  for (const char* t : {"-1.16413e-014", "2.38542e-014", "7.62852E-016", "1.5e-3", "-0.0e-5", "12345678e-14",
-                        "1.2345678e-9", "5e0", "5e+0", "1.5e1", "0.000001e-016", "3", "-2.5", "9.9e-13", ".5e-2",
-                        "5.e-2", "-0", "1e-022", "-12345678.e-14"})
+  for (const char* t :
+       {"-1.16413e-014", "2.38542e-014", "7.62852E-016", "1.5e-3", "-0.0e-5", "12345678e-14", "1.2345678e-9", "5e0",
+        "5e+0", "1.5e1", "0.000001e-016", "3", "-2.5", "9.9e-13", ".5e-2", "5.e-2", "-0", "1e-022", "-12345678.e-14"})
     EXPECT_TRUE(exponentLineSameAsFromChars({"1", t, t}, "\r", 3)) << t;
-  for (const char* t : {"1e5", "1.5e2", "1e-23", "1e", "1e-", "1e+", "1e-0001", "1.2.3e-5", "--1e-5", "1-e5",
-                        "+1e-5", "123456789e-20", "1e-5x", "e-5", ".e-5", "-e-5", "1e-5e-5", "1E-5.0", "nan", "1e--5",
-                        "1e+-5", "1e5-", "-", ".", "1.2.3", "1\xb0" "2", "1e-1.5", "1,5e-3"})
+  for (const char* t : {"1e5",
+                        "1.5e2",
+                        "1e-23",
+                        "1e",
+                        "1e-",
+                        "1e+",
+                        "1e-0001",
+                        "1.2.3e-5",
+                        "--1e-5",
+                        "1-e5",
+                        "+1e-5",
+                        "123456789e-20",
+                        "1e-5x",
+                        "e-5",
+                        ".e-5",
+                        "-e-5",
+                        "1e-5e-5",
+                        "1E-5.0",
+                        "nan",
+                        "1e--5",
+                        "1e+-5",
+                        "1e5-",
+                        "-",
+                        ".",
+                        "1.2.3",
+                        "1\xb0"
+                        "2",
+                        "1e-1.5",
+                        "1,5e-3"})
     EXPECT_FALSE(exponentLineSameAsFromChars({"1", t}, "", 2)) << t;
   EXPECT_FALSE(exponentLineSameAsFromChars({"1e-5", "2e-5"}, "", 1));
   EXPECT_FALSE(exponentLineSameAsFromChars({"1e-5"}, "", 2));

@@ -13,8 +13,8 @@
 #include <random>
 #include <string>
 
-#include "core/io/clip_io.h"
 #include "core/base/file_io.h"
+#include "core/io/clip_io.h"
 #include "support/test_data.h"
 
 namespace mm {
@@ -55,19 +55,37 @@ bool boundedSameAsFromChars(std::string_view token) {
   padded += '\n';
   padded.resize(padded.size() + 80, '\0');
   double got = 0.0;
-  if (!detail::boundedDecimal(padded.data(), static_cast<int>(token.size()), dotsOf(padded.data()), got))
-    return false;
+  if (!detail::boundedDecimal(padded.data(), static_cast<int>(token.size()), dotsOf(padded.data()), got)) return false;
   expectFromChars(token, got);
   return true;
 }
 
 TEST(FastDecimal, BoundedEdgeCasesEqualFromChars) {
-  for (const char* t : {"0", "-0", "-0.0", "1.", ".5", "-.5", "5", "12345678", "-12345678", "1234.5678",
-                        "0.0000001", ".00000001", "-36.306", "59.1761", "248.435", "-0.0490239", "00000000"})
+  for (const char* t : {"0", "-0", "-0.0", "1.", ".5", "-.5", "5", "12345678", "-12345678", "1234.5678", "0.0000001",
+                        ".00000001", "-36.306", "59.1761", "248.435", "-0.0490239", "00000000"})
     EXPECT_TRUE(boundedSameAsFromChars(t)) << t;
   // Not taken: more than 8 digits, exponents, signs other than a leading '-', two dots, no digit, other bytes.
-  for (const char* t : {"-", ".", "-.", "+1", "123456789", "1.23456789", "-0.00478198", "1e5", "3.97569e-015",
-                        "1.2.3", "1..2", "--1", "1-2", "1,5", "0x10", "nan", "inf", "1\xb0" "2", "12:5", "9/8"})
+  for (const char* t : {"-",
+                        ".",
+                        "-.",
+                        "+1",
+                        "123456789",
+                        "1.23456789",
+                        "-0.00478198",
+                        "1e5",
+                        "3.97569e-015",
+                        "1.2.3",
+                        "1..2",
+                        "--1",
+                        "1-2",
+                        "1,5",
+                        "0x10",
+                        "nan",
+                        "inf",
+                        "1\xb0"
+                        "2",
+                        "12:5",
+                        "9/8"})
     EXPECT_FALSE(boundedSameAsFromChars(t)) << t;
 }
 
@@ -95,12 +113,12 @@ TEST(FastDecimal, RandomBoundedDecimalsEqualFromChars) {
 }
 
 TEST(FastDecimal, EdgeCasesEqualFromChars) {
-  for (const char* t : {"0", "-0", "-0.0", "1.", ".5", "-.5", "1e22", "1e-22", "7.62852e-016", "-1.27222e-014",
-                        "1E+3", "9999999.9999999", "1234567.7654321", "0.0000001", "-36.306", "59.1761"})
+  for (const char* t : {"0", "-0", "-0.0", "1.", ".5", "-.5", "1e22", "1e-22", "7.62852e-016", "-1.27222e-014", "1E+3",
+                        "9999999.9999999", "1234567.7654321", "0.0000001", "-36.306", "59.1761"})
     EXPECT_TRUE(sameAsFromChars(t)) << t;
   // Not taken: the general path decides.
-  for (const char* t : {"", "-", ".", "+1", "12345678.5", "1.12345678", "1e23", "1e-23", "1e1000", "nan", "inf",
-                        "1.5x", "0x10", "--1", "1e", "1e+"}) {
+  for (const char* t : {"", "-", ".", "+1", "12345678.5", "1.12345678", "1e23", "1e-23", "1e1000", "nan", "inf", "1.5x",
+                        "0x10", "--1", "1e", "1e+"}) {
     std::string padded = std::string(t) + " ";
     padded.resize(padded.size() + 40, '\0');
     double v = 0.0;

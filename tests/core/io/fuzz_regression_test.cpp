@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "core/base/file_io.h"
 #include "core/io/amc.h"
 #include "core/io/asf.h"
-#include "core/base/file_io.h"
 #include "core/io/skeleton_builder.h"
 #include "fuzz/amc_fuzz_skeleton.h"
 
@@ -22,7 +22,6 @@ std::vector<std::filesystem::path> regressions(const std::string& target) {
   for (const auto& e : std::filesystem::directory_iterator(dir)) out.push_back(e.path());
   return out;
 }
-
 
 TEST(FuzzRegression, AmcInputsReadBackOrAreRefused) {
   auto raw = parseAsf(kAmcFuzzAsf, "fuzz.asf");

@@ -5,11 +5,11 @@
 
 #include <string>
 
+#include "core/base/file_io.h"
 #include "core/io/amc.h"
 #include "core/io/asf.h"
 #include "core/io/bvh.h"
 #include "core/io/clip_io.h"
-#include "core/base/file_io.h"
 #include "core/tensor/tucker_file.h"
 #include "support/tensor_testing.h"
 #include "support/test_data.h"
@@ -22,8 +22,9 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 TEST(Limits, AmcFrameNumberJumpingToABillionIsRefused) {
   Result<Skeleton> s = loadAsf(test::fixture("small.asf"));
   ASSERT_TRUE(s.ok());
-  const std::string text = ":DEGREES\n1\nroot 0 0 0 0 0 0\nlfemur 0 0 0\nltibia 0\nlowerback 0 0 0\n"
-                           "1000000000\nroot 0 0 0 0 0 0\nlfemur 0 0 0\nltibia 0\nlowerback 0 0 0\n";
+  const std::string text =
+      ":DEGREES\n1\nroot 0 0 0 0 0 0\nlfemur 0 0 0\nltibia 0\nlowerback 0 0 0\n"
+      "1000000000\nroot 0 0 0 0 0 0\nlfemur 0 0 0\nltibia 0\nlowerback 0 0 0\n";
   Result<Motion> m = readAmc(text, "jump.amc", *s);
   ASSERT_FALSE(m.ok());
   EXPECT_EQ(m.error().line, 7);
@@ -60,7 +61,8 @@ StoredModel tinyModel() {
   o.ranks = {2, 2, 1};
   StoredModel s;
   s.model = *computeHosvd(test::randomTensor({3, 2, 2}, 7), o);
-  s.modes = {{"frame", ModeKind::Technical, {}}, {"dof", ModeKind::Technical, {}}, {"actor", ModeKind::Natural, {"a", "b"}}};
+  s.modes = {
+      {"frame", ModeKind::Technical, {}}, {"dof", ModeKind::Technical, {}}, {"actor", ModeKind::Natural, {"a", "b"}}};
   return s;
 }
 

@@ -11,8 +11,8 @@
 
 #include "core/io/amc.h"
 #include "core/io/asf.h"
-#include "core/io/skeleton_builder.h"
 #include "core/io/clip_io.h"
+#include "core/io/skeleton_builder.h"
 #include "core/motion/kinematics.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
@@ -160,8 +160,10 @@ TEST_F(RealClips, WalkingFeetReachTheFloor) {
     EXPECT_LT(std::abs(l - r), 2 * tol) << c.file;
   }
   EXPECT_GT(walks, 50);
-  std::printf("[ figures  ] %d locomotion clips: lowest foot point per foot over a clip in %.1f .. %.1f cm, "
-              "left-right difference at most %.1f cm\n", walks, lo * 100, hi * 100, worstLeftRight * 100);
+  std::printf(
+      "[ figures  ] %d locomotion clips: lowest foot point per foot over a clip in %.1f .. %.1f cm, "
+      "left-right difference at most %.1f cm\n",
+      walks, lo * 100, hi * 100, worstLeftRight * 100);
 }
 
 // read -> write -> read gives the same values: 1e-6 degrees for angles, 1e-9 m for translations.

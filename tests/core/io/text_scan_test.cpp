@@ -47,9 +47,24 @@ TEST(TextScan, Latin1BytesBelongToTokens) {
 // The fast decimal path must give exactly the double from_chars gives.
 TEST(TextScan, FastNumbersEqualFromChars) {
   std::mt19937_64 rng(7);
-  const char* fixed[] = {"0", "-0", "1.", ".5", "-0.56844", "7.62852e-016", "1e22", "1e23", "123456789012345678",
-                         "9007199254740993", "0.1", "3.14159265358979323846", "1E-5", "+2.5", "-1.27222e-014",
-                         "0.000000000000000000000001", "1e-400", "4.9e-324"};
+  const char* fixed[] = {"0",
+                         "-0",
+                         "1.",
+                         ".5",
+                         "-0.56844",
+                         "7.62852e-016",
+                         "1e22",
+                         "1e23",
+                         "123456789012345678",
+                         "9007199254740993",
+                         "0.1",
+                         "3.14159265358979323846",
+                         "1E-5",
+                         "+2.5",
+                         "-1.27222e-014",
+                         "0.000000000000000000000001",
+                         "1e-400",
+                         "4.9e-324"};
   auto check = [](const std::string& text) {
     double expected = 0.0;
     const char* first = text.data() + (text[0] == '+' ? 1 : 0);
@@ -81,8 +96,8 @@ TEST(TextScan, FastNumbersEqualFromChars) {
 }
 
 TEST(TextScan, RefusesNonFiniteAndGarbage) {
-  for (const char* bad : {"nan", "NaN", "inf", "-inf", "infinity", "1e309", "-1e400x", "1.2.3", "0x10", "--1", "+-1",
-                          "1e", "e5", "."}) {
+  for (const char* bad :
+       {"nan", "NaN", "inf", "-inf", "infinity", "1e309", "-1e400x", "1.2.3", "0x10", "--1", "+-1", "1e", "e5", "."}) {
     std::string text = "v ";
     text += bad;
     TextScanner s(text, "n.amc");

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "core/io/amc.h"
 #include "core/base/file_io.h"
+#include "core/io/amc.h"
 #include "core/morph/morph_model.h"
 #include "support/small_manifest.h"
 #include "support/test_data.h"

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/motion/kinematics.h"
 #include "core/morph/detail/morph_model_data.h"
+#include "core/motion/kinematics.h"
 #include "support/small_manifest.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
@@ -147,7 +147,8 @@ TEST_F(MorphModelTest, SavedModelSynthesisesTheSame) {
   EXPECT_EQ(back->fullRanks(), model->fullRanks());
   EXPECT_EQ(back->modeNames(), model->modeNames());
   EXPECT_EQ(back->manifest().modes[0].labels, model->manifest().modes[0].labels);
-  const std::vector<Eigen::VectorXd> w = {Eigen::Vector2d(0.3, 0.7), Eigen::VectorXd::Ones(1), Eigen::Vector2d(0.5, 0.5)};
+  const std::vector<Eigen::VectorXd> w = {Eigen::Vector2d(0.3, 0.7), Eigen::VectorXd::Ones(1),
+                                          Eigen::Vector2d(0.5, 0.5)};
   auto a = model->synthesize(w);
   auto b = back->synthesize(w);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -187,16 +188,18 @@ TEST_F(MorphModelTest, HalfwayBlendReachesBetweenTheStyles) {
   const int hand = model->skeleton().findJoint("rhand");
   ASSERT_GE(hand, 0);
   auto extremes = [&](double high) {
-    auto clip = model->synthesize({Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(high, 1.0 - high), Eigen::VectorXd::Ones(1)});
+    auto clip =
+        model->synthesize({Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(high, 1.0 - high), Eigen::VectorXd::Ones(1)});
     EXPECT_TRUE(clip.ok());
     const Eigen::MatrixXd tips = jointTips(model->skeleton(), *clip);
     const Eigen::VectorXd y = tips.col(3 * hand + 1);
     return std::pair<double, double>(y.minCoeff(), y.maxCoeff());
   };
   const auto grab = extremes(1.0), deposit = extremes(0.0), half = extremes(0.5);
-  std::printf("[ figures ] right hand height (m), min / max over the clip: grabHighR %.3f / %.3f, "
-              "depositFloorR %.3f / %.3f, halfway %.3f / %.3f\n",
-              grab.first, grab.second, deposit.first, deposit.second, half.first, half.second);
+  std::printf(
+      "[ figures ] right hand height (m), min / max over the clip: grabHighR %.3f / %.3f, "
+      "depositFloorR %.3f / %.3f, halfway %.3f / %.3f\n",
+      grab.first, grab.second, deposit.first, deposit.second, half.first, half.second);
   EXPECT_GT(grab.second, deposit.second + 0.2);  // the high grab reaches well above the deposit's start
   EXPECT_LT(deposit.first, grab.first - 0.5);    // the deposit goes down to the floor
   EXPECT_GT(half.second, deposit.second);

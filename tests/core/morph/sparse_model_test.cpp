@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/studies/holdout_study.h"
-#include "core/tensor/tucker_file.h"
+#include "core/morph/detail/morph_model_data.h"
 #include "core/morph/morph_completion.h"
 #include "core/morph/morph_model.h"
-#include "core/morph/detail/morph_model_data.h"
+#include "core/studies/holdout_study.h"
+#include "core/tensor/tucker_file.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
 
@@ -28,7 +28,8 @@ Manifest rotateArms3(const std::vector<std::string>& actors) {
     const int takes = actors[a] == "dg" ? 2 : 3;
     for (int r = 0; r < takes; ++r) {
       char file[128];
-      std::snprintf(file, sizeof file, "hdm05/amc/rotateArmsBothBackward1Reps/HDM_%s_rotateArmsBothBackward1Reps_%03d_120.amc",
+      std::snprintf(file, sizeof file,
+                    "hdm05/amc/rotateArmsBothBackward1Reps/HDM_%s_rotateArmsBothBackward1Reps_%03d_120.amc",
                     actors[a].c_str(), first(actors[a]) + r);
       ManifestCell c;
       c.at = {static_cast<int>(a), 0, r};
@@ -68,14 +69,16 @@ TEST(SparseManifest, EmptyCellsValidateButLabelsNeedAnObservedCell) {
   auto s = noDg.validate();
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().what().find("sets/sparse.toml"), std::string::npos);
-  EXPECT_NE(s.error().message.find("label 'dg' of mode 'actor' has no observed cell"), std::string::npos) << s.error().message;
+  EXPECT_NE(s.error().message.find("label 'dg' of mode 'actor' has no observed cell"), std::string::npos)
+      << s.error().message;
   // The reference must be observed.
   Manifest noRef = m;
   noRef.reference = {2, 0, 2};
   s = noRef.validate();
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().message.find("reference cell (actor=dg, style=rotateArms, repetition=3) is missing"),
-            std::string::npos) << s.error().message;
+            std::string::npos)
+      << s.error().message;
   // Completion ranks: one per natural mode, or frames, dofs and the natural modes.
   m.completion.ranks = {2, 1};
   EXPECT_FALSE(m.validate().ok());
@@ -107,7 +110,8 @@ TEST_F(SparseModelTest, ManifestWithAnEmptyCellBuildsAndMarksItEstimated) {
   EXPECT_EQ(c.ranks, (std::vector<int>{model->frameCount(), 62, 3, 1, 1}));
   EXPECT_GE(c.iterations, 1);
   EXPECT_TRUE(c.converged);
-  std::printf("[ figures ] rotateArms 3x1x3 with (dg, 3) empty: %d iterations, residual %.4f\n", c.iterations, c.residual);
+  std::printf("[ figures ] rotateArms 3x1x3 with (dg, 3) empty: %d iterations, residual %.4f\n", c.iterations,
+              c.residual);
   EXPECT_GT(c.residual, 0.0);  // rank 1 in the repetitions cannot fit 8 real takes exactly
   EXPECT_LT(c.residual, 0.5);
   bool sawCompletion = false;
@@ -123,7 +127,8 @@ TEST_F(SparseModelTest, ManifestWithAnEmptyCellBuildsAndMarksItEstimated) {
 TEST_F(SparseModelTest, ModelFileKeepsTheEstimatedFlagsAndOldFilesLoad) {
   auto model = buildMorphModel(rotateArms3({"bd", "bk", "dg"}));
   ASSERT_TRUE(model.ok()) << model.error().what();
-  const auto path = std::filesystem::temp_directory_path() / ("modemorph-sparse-" + std::to_string(::getpid()) + ".mmm");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("modemorph-sparse-" + std::to_string(::getpid()) + ".mmm");
   ASSERT_TRUE(model->save(path).ok());
   auto back = MorphModel::load(path);
   ASSERT_TRUE(back.ok()) << back.error().what();
@@ -144,7 +149,8 @@ TEST_F(SparseModelTest, ModelFileKeepsTheEstimatedFlagsAndOldFilesLoad) {
   ASSERT_TRUE(v1.ok()) << v1.error().what();
   EXPECT_EQ(v1->estimatedCellCount(), 0);
   EXPECT_EQ(v1->fullRanks(), model->fullRanks());
-  const std::vector<Eigen::VectorXd> w = {Eigen::Vector3d(0.2, 0.3, 0.5), Eigen::VectorXd::Ones(1), Eigen::Vector3d(1, 0, 0)};
+  const std::vector<Eigen::VectorXd> w = {Eigen::Vector3d(0.2, 0.3, 0.5), Eigen::VectorXd::Ones(1),
+                                          Eigen::Vector3d(1, 0, 0)};
   auto a = v1->synthesize(w);
   auto b = model->synthesize(w);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -162,12 +168,13 @@ TEST_F(SparseModelTest, HiddenCellsAgainstTheAveragingBaseline) {
   ASSERT_TRUE(r.ok()) << r.error().what();
   ASSERT_EQ(r->hidden.size(), 8u);
   const HoldoutSummary& s = r->summary;
-  std::printf("[ figures ] rotateArms 3x1x3 holdout: completion E %.3f deg / %.3f cm, baseline %.3f deg / %.3f cm, "
-              "first guess %.3f deg, completion better in %d / %d of 8\n",
-              s.completed.meanDegrees, s.completed.meanCm, s.baseline.meanDegrees, s.baseline.meanCm,
-              s.firstGuess.meanDegrees, s.completionBetterDegrees, s.completionBetterCm);
+  std::printf(
+      "[ figures ] rotateArms 3x1x3 holdout: completion E %.3f deg / %.3f cm, baseline %.3f deg / %.3f cm, "
+      "first guess %.3f deg, completion better in %d / %d of 8\n",
+      s.completed.meanDegrees, s.completed.meanCm, s.baseline.meanDegrees, s.baseline.meanCm, s.firstGuess.meanDegrees,
+      s.completionBetterDegrees, s.completionBetterCm);
   for (const HoldoutCell& h : r->hidden) {
-    EXPECT_EQ(h.baselineClips, 2) << h.label;  // the same actor's two other takes
+    EXPECT_EQ(h.baselineClips, 2) << h.label;            // the same actor's two other takes
     EXPECT_GT(h.completed.meanDegrees, 0.0) << h.label;  // a hidden cell is never known exactly
   }
   EXPECT_LE(s.completed.meanDegrees, s.baseline.meanDegrees * test::kHoldoutBaselineSlack);

@@ -7,9 +7,9 @@
 #include "core/io/clip_io.h"
 #include "core/motion/quat_motion.h"
 #include "core/motion/rotations.h"
+#include "support/synthetic_clip.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
-#include "support/synthetic_clip.h"
 
 namespace mm {
 namespace {
@@ -38,8 +38,8 @@ TEST(EulerBranch, UndoesWrapsAndTheOtherSolution) {
   Motion scrambled = m;
   for (int f = 0; f < scrambled.frameCount(); f += 3) {
     double* row = scrambled.values.row(f).data();
-    row[4] -= 4 * kPi;                 // root ry
-    row[9] += 2 * kPi;                 // ltibia rx (1 dof)
+    row[4] -= 4 * kPi;                         // root ry
+    row[9] += 2 * kPi;                         // ltibia rx (1 dof)
     if (f % 2 == 0) otherSolution(s, 1, row);  // lfemur (x y z in ASF order)
     if (f % 5 == 0) otherSolution(s, 0, row);  // root
   }
@@ -64,7 +64,8 @@ TEST(EulerBranch, RealClipMatchesTheQuaternionRoundTrip) {
   MM_REQUIRE_DATA();
   const auto root = test::dataRoot() / "hdm05";
   const Clip a = loadAsfAmc(root / "asf/HDM_bd.asf", root / "amc/grabHighR/HDM_bd_grabHighR_001_120.amc").value();
-  const Clip b = loadAsfAmc(root / "asf/HDM_tr.asf", root / "amc/depositFloorR/HDM_tr_depositFloorR_027_120.amc").value();
+  const Clip b =
+      loadAsfAmc(root / "asf/HDM_tr.asf", root / "amc/depositFloorR/HDM_tr_depositFloorR_027_120.amc").value();
   Motion r = a.motion;
   ASSERT_TRUE(rebranchMotion(a.skeleton, r, b.motion.values.row(0).data()).ok());
   EXPECT_LT(roundTripDifference(a.skeleton, a.motion, r, b.motion.values.row(0).data()), test::kRebranchRadians);

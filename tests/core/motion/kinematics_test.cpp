@@ -51,9 +51,9 @@ TEST(Kinematics, RestPoseIsTheOffsets) {
 TEST(Kinematics, KnownAnglesGiveKnownPositions) {
   const Skeleton s = twoBone();
   std::vector<double> f(static_cast<size_t>(s.dofCount()), 0.0);
-  f[0] = 1.0;               // root tx
-  f[6] = 90 * kDeg;         // upper rz: -Y turns to +X
-  f[7 + 1] = 90 * kDeg;     // lower ry: +X turns to -Z (in the upper's frame)
+  f[0] = 1.0;            // root tx
+  f[6] = 90 * kDeg;      // upper rz: -Y turns to +X
+  f[7 + 1] = 90 * kDeg;  // lower ry: +X turns to -Z (in the upper's frame)
   const Pose p = computePose(s, f.data());
   expectNear(p.origin[2], {2, 0, 0}, test::kExact);
   // lower's world rotation = Rz(90) * Ry(90): x -> (Ry) -z -> (Rz) -z.
@@ -117,8 +117,8 @@ TEST(Kinematics, PoseIsTheChainOfLocalRotations) {
     s.joints[1].axis = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
     s.joints[1].rest = Eigen::AngleAxisd(-0.3, Eigen::Vector3d(0, 1, 1).normalized()).toRotationMatrix();
     s.joints[1].channels = {Channel::kRz, Channel::kL};
-    s.joints[2].channels = {Channel::kRx, Channel::kRy, Channel::kRz, Channel::kRx, Channel::kRy, Channel::kRz,
-                            Channel::kRx, Channel::kTy};
+    s.joints[2].channels = {Channel::kRx, Channel::kRy, Channel::kRz, Channel::kRx,
+                            Channel::kRy, Channel::kRz, Channel::kRx, Channel::kTy};
     s.assignDofIndices();
     Motion m;
     m.values = RowMatrix::Zero(4, s.dofCount());

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "support/tolerances.h"
 #include "support/synthetic_clip.h"
+#include "support/tolerances.h"
 
 namespace mm {
 namespace {

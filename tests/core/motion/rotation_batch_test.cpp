@@ -12,18 +12,18 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <random>
 #include <numbers>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/io/clip_io.h"
-#include "core/preprocess/preprocess.h"
-#include "core/motion/quat_motion.h"
-#include "core/motion/rotation_batch.h"
 #include "core/motion/detail/rotation_blocks.h"
 #include "core/motion/detail/rotation_kernels.h"
+#include "core/motion/quat_motion.h"
+#include "core/motion/rotation_batch.h"
+#include "core/preprocess/preprocess.h"
 #include "support/lane_clip.h"
 #include "support/real_clip.h"
 #include "support/test_data.h"
@@ -66,10 +66,12 @@ TEST(RotationBatch, EulerToQuaternionsEqualsOneFrameAtATime) {
         Eigen::Quaterniond previous;
         for (int f = 0; f < n; ++f) {
           Eigen::Quaterniond e = eulerToQuaternion(l, c.motion.values.row(f).data());
-          for (int k = 0; k < 4; ++k) EXPECT_EQ(asIs.at(f).coeffs()[k], e.coeffs()[k]) << rel << " joint " << r << " frame " << f;
+          for (int k = 0; k < 4; ++k)
+            EXPECT_EQ(asIs.at(f).coeffs()[k], e.coeffs()[k]) << rel << " joint " << r << " frame " << f;
           if (f > 0 && e.dot(previous) < 0.0) e.coeffs() = -e.coeffs();
           previous = e;
-          for (int k = 0; k < 4; ++k) EXPECT_EQ(q.at(f).coeffs()[k], e.coeffs()[k]) << rel << " joint " << r << " frame " << f;
+          for (int k = 0; k < 4; ++k)
+            EXPECT_EQ(q.at(f).coeffs()[k], e.coeffs()[k]) << rel << " joint " << r << " frame " << f;
         }
       }
     }
@@ -92,7 +94,8 @@ TEST(RotationBatch, DisplacementsAndTheirApplicationEqualEigen) {
       for (int f = 0; f + 1 < n; ++f) {
         const Eigen::Vector3d e = logMap(s.at(f).conjugate() * s.at(f + 1));
         for (int k = 0; k < 3; ++k)
-          expectSame(e[k], omega[static_cast<size_t>(k)][static_cast<size_t>(f)], std::string(rel) + " log " + std::to_string(f));
+          expectSame(e[k], omega[static_cast<size_t>(k)][static_cast<size_t>(f)],
+                     std::string(rel) + " log " + std::to_string(f));
       }
       // Steps large and small (series and library branches), at frames in any order, as sums of two taps.
       std::vector<int> frames;
@@ -130,7 +133,8 @@ TEST(RotationBatch, Atan2KernelIsWithinAnUlpOfTheLibrary) {
   std::uniform_int_distribution<int> exponent(-40, 40);
   int worst = 0;
   const auto ulps = [](double a, double b) {
-    const auto ia = static_cast<long long>(std::bit_cast<std::uint64_t>(a)), ib = static_cast<long long>(std::bit_cast<std::uint64_t>(b));
+    const auto ia = static_cast<long long>(std::bit_cast<std::uint64_t>(a)),
+               ib = static_cast<long long>(std::bit_cast<std::uint64_t>(b));
     return std::signbit(a) != std::signbit(b) ? (a == b ? 0LL : 1LL << 62) : std::llabs(ia - ib);
   };
   for (int i = 0; i < 400000; ++i) {
@@ -432,7 +436,8 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
       ASSERT_EQ(wide.euler(l, c.motion.values.data(), c.motion.values.cols(), n, outB), n) << name;
       ASSERT_EQ(a.values, b.values) << name << " euler, joint " << r;
       VectorSeries oa, ob;
-      for (size_t i = 0; i < 3; ++i) oa[i].assign(static_cast<size_t>(n), 0.0), ob[i].assign(static_cast<size_t>(n), 0.0);
+      for (size_t i = 0; i < 3; ++i)
+        oa[i].assign(static_cast<size_t>(n), 0.0), ob[i].assign(static_cast<size_t>(n), 0.0);
       const int count = n - 8;
       EXPECT_EQ(sse2.displacements(a, oa, count, 0), count);
       EXPECT_EQ(wide.displacements(a, ob, count, 0), count) << name;
@@ -444,7 +449,8 @@ TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
       for (int i = 0; i < count; ++i) {
         frames.push_back((i * 5) % n);
         for (size_t t = 0; t < taps.size(); ++t) taps[t].push_back((i * static_cast<int>(t + 2)) % count);
-        for (size_t k = 0; k < 3; ++k) v[k].push_back((i % 3 == 0 ? 4.0 : 0.1) * std::cos(0.3 * i + static_cast<double>(k)));
+        for (size_t k = 0; k < 3; ++k)
+          v[k].push_back((i % 3 == 0 ? 4.0 : 0.1) * std::cos(0.3 * i + static_cast<double>(k)));
       }
       QuatSeries pa, pb;
       pa.resize(count);

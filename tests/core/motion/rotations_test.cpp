@@ -217,11 +217,13 @@ TEST(Rotations, LogExpSlerp) {
   EXPECT_LT((logMap(expMap(v)) - v).norm(), test::kExact);
   const Eigen::Quaterniond a(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()));
   const Eigen::Quaterniond b(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitY()));
-  EXPECT_NEAR(rotationAngle(slerpShortest(a, b, 0.25), Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()))), 0.0,
-              1e-12);
+  EXPECT_NEAR(
+      rotationAngle(slerpShortest(a, b, 0.25), Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()))),
+      0.0, 1e-12);
   // The shorter arc is taken even when b is given on the other hemisphere.
   EXPECT_NEAR(rotationAngle(slerpShortest(a, Eigen::Quaterniond(-b.coeffs()), 0.5),
-                            Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY()))), 0.0, 1e-12);
+                            Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitY()))),
+              0.0, 1e-12);
   EXPECT_EQ(slerpShortest(a, b, 0.0).coeffs(), a.coeffs());
 }
 

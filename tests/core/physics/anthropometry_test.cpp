@@ -27,7 +27,7 @@ TEST(Anthropometry, MaleTableValues) {
   const Result<BodyModel> b = buildBodyModel(test::asfLikeSkeleton(), {100.0, Sex::kMale});
   ASSERT_TRUE(b);
   // The male column sums to 100 %, so masses are the table's percentages of 100 kg.
-  EXPECT_NEAR(b->segments[0].mass, 6.94, 1e-9);   // head
+  EXPECT_NEAR(b->segments[0].mass, 6.94, 1e-9);    // head
   EXPECT_NEAR(b->segments[10].mass, 14.16, 1e-9);  // left thigh
   EXPECT_EQ(b->segments[10].name, "left_thigh");
   EXPECT_NEAR(b->segments[10].comFraction, 0.4095, 1e-12);

@@ -1,5 +1,6 @@
 // The body trajectories and angular velocities of many frames at once (body_batch.h) against the per-frame poses
-// and Eigen, on real clips (or a generated one without the data, support/lane_clip.h); every lane width against the one-frame kernels, bit for bit.
+// and Eigen, on real clips (or a generated one without the data, support/lane_clip.h); every lane width against the
+// one-frame kernels, bit for bit.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -12,12 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "core/motion/kinematics.h"
 #include "core/physics/anthropometry.h"
-#include "core/physics/detail/body_batch.h"
-#include "core/physics/detail/body_lanes.h"
 #include "core/physics/center_of_mass.h"
 #include "core/physics/derivative.h"
-#include "core/motion/kinematics.h"
+#include "core/physics/detail/body_batch.h"
+#include "core/physics/detail/body_lanes.h"
 #include "core/preprocess/preprocess.h"
 #include "support/lane_clip.h"
 #include "support/real_clip.h"
@@ -67,9 +68,10 @@ void expectBatchMatchesPoses(const Skeleton& s, const Motion& m, const std::stri
   detail::angularVelocityFrames(batch.rotations.data(), batch.frameCount(), segs, batch.fps, omega.data());
   const double w = maxRelative(omega, referenceOmega(ref, segs));
   EXPECT_LT(w, test::kBatchOmegaRelative) << name;
-  std::printf("[ figure ] %s at %.0f Hz, batch vs per-frame poses: centres %.2e m, rotations %.2e, heading %.2e rad, "
-              "angular velocity %.2e (relative)\n",
-              name.c_str(), m.fps, centres, rotations, heading, w);
+  std::printf(
+      "[ figure ] %s at %.0f Hz, batch vs per-frame poses: centres %.2e m, rotations %.2e, heading %.2e rad, "
+      "angular velocity %.2e (relative)\n",
+      name.c_str(), m.fps, centres, rotations, heading, w);
 }
 
 TEST(BodyBatch, TrajectoriesAndAngularVelocitiesMatchThePerFramePoses) {

@@ -69,8 +69,8 @@ TEST(SavitzkyGolay, ReducesWhiteNoiseFarBelowTheSecondDifference) {
   const Eigen::MatrixXd d = secondDifference(x, fps);
   auto rms = [](const Eigen::MatrixXd& m) { return std::sqrt(m.middleRows(20, 1960).squaredNorm() / 1960.0); };
   // Theory: second difference sqrt(6) * 1e-3 * 120^2 = 35 m/s^2; the 13-frame cubic filter ~ 0.6 m/s^2.
-  std::cout << "white noise 1 mm at 120 Hz: rms second difference " << rms(d) << " m/s^2, Savitzky-Golay "
-            << rms(a) << " m/s^2\n";
+  std::cout << "white noise 1 mm at 120 Hz: rms second difference " << rms(d) << " m/s^2, Savitzky-Golay " << rms(a)
+            << " m/s^2\n";
   EXPECT_NEAR(rms(d), std::sqrt(6.0) * 1e-3 * fps * fps, 2.0);
   EXPECT_LT(rms(a), rms(d) / 30.0);
 }

@@ -22,7 +22,7 @@ TEST(Flight, FindsOnePhase) {
 }
 
 TEST(Flight, ShortPhasesAreDropped) {
-  EXPECT_TRUE(detectFlight(freeFallBetween(100, 30, 34), 120.0).empty());  // 5 frames < 0.05 s
+  EXPECT_TRUE(detectFlight(freeFallBetween(100, 30, 34), 120.0).empty());   // 5 frames < 0.05 s
   EXPECT_EQ(detectFlight(freeFallBetween(100, 30, 35), 120.0).size(), 1u);  // 6 frames
 }
 

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "core/io/clip_io.h"
-#include "core/physics/joint_flips.h"
 #include "core/motion/kinematics.h"
+#include "core/physics/joint_flips.h"
 #include "core/preprocess/preprocess.h"
 #include "support/asf_like_skeleton.h"
 #include "support/test_data.h"

@@ -128,8 +128,8 @@ TEST(PhysicsFeatures, SpinningBodyHasLEqualToInertiaTimesRate) {
             << p->localAngularMomentum.row(60) << "\n";
   for (int f = 0; f < 120; f += 7) {
     const Eigen::Vector3d l = p->localAngularMomentum.row(f).transpose();
-    EXPECT_LT((l - expected).norm(), test::kSpinRelative * expected.norm()) << f << ": " << l.transpose()
-                                                                            << " vs " << expected.transpose();
+    EXPECT_LT((l - expected).norm(), test::kSpinRelative * expected.norm())
+        << f << ": " << l.transpose() << " vs " << expected.transpose();
   }
 }
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/io/clip_io.h"
-#include "core/physics/derivative.h"
 #include "core/motion/kinematics.h"
+#include "core/physics/derivative.h"
 #include "core/physics/physics_features.h"
 #include "support/test_data.h"
 
@@ -57,9 +57,10 @@ TEST(PhysicsReal, EveryHdm05HopFliesAtG) {
   ASSERT_EQ(clips.size(), 36u);
   const PhysicsOptions options;
   const int trim = savitzkyGolayWindow(120.0, options.filter) / 2;  // frames the filter blurs at each edge
-  std::printf("clip | flight phases (AMC frames) | longest (frames) | mean a_y over it, trimmed %d frames a side | "
-              "feet off the floor (3 cm) | mean a_y there, trimmed\n",
-              trim);
+  std::printf(
+      "clip | flight phases (AMC frames) | longest (frames) | mean a_y over it, trimmed %d frames a side | "
+      "feet off the floor (3 cm) | mean a_y there, trimmed\n",
+      trim);
   double worst = 0.0, sumMeans = 0.0, sgSquares = 0.0, rawSquares = 0.0;
   int noiseFrames = 0;
   int withinOne = 0;
@@ -74,8 +75,8 @@ TEST(PhysicsReal, EveryHdm05HopFliesAtG) {
     // Each clip is one hop: its flight is the longest phase, at least 0.15 s, overlapping the frames where the feet
     // are off the floor. (A few clips have a second short phase: listed in the table.)
     ASSERT_FALSE(f->flight.empty()) << name;
-    const FrameInterval& p = *std::max_element(f->flight.begin(), f->flight.end(),
-                                               [](auto& a, auto& b) { return a.length() < b.length(); });
+    const FrameInterval& p =
+        *std::max_element(f->flight.begin(), f->flight.end(), [](auto& a, auto& b) { return a.length() < b.length(); });
     EXPECT_GE(p.length(), 18) << name;
     const FrameInterval air = feetOffGround(*clip, 0.03);
     EXPECT_GT(std::min(p.last, air.last) - std::max(p.first, air.first), p.length() / 2) << name;

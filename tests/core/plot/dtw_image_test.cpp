@@ -9,13 +9,14 @@ namespace {
 
 TEST(DtwImage, DarkDiagonalRedPathNeutralOutsideTheTube) {
   const test::SmoothSignal s(4, 9);
-  const FeatureMatrix a = s.sample(100, [](int i) { return i; }, 4);
+  const FeatureMatrix a = s.sample(
+      100, [](int i) { return i; }, 4);
   Result<DtwResult> r = exactDtw(a, a);
   ASSERT_TRUE(r.ok());
   DtwImageOptions opt;
   opt.maxSize = 200;
   const Image full = drawDtwImage(a, a, fullTube(100, 100), {}, opt);
-  ASSERT_EQ(full.width, 200);  // 2 pixels a cell
+  ASSERT_EQ(full.width, 200);                                 // 2 pixels a cell
   EXPECT_LT(full.get(51, 50).r, 20);                          // identical frames: black
   EXPECT_GT(full.get(10, 190).r, full.get(190, 190).r + 50);  // far off the diagonal: brighter
   const Image withPath = drawDtwImage(a, a, fullTube(100, 100), r->path, opt);
@@ -43,7 +44,7 @@ TEST(DtwImage, LongMatricesAreDownsampled) {
   const Image img = drawDtwImage(a, a, t, fine, {});
   EXPECT_EQ(img.width, 512);
   EXPECT_EQ(img.height, 512);
-  EXPECT_EQ(img.get(100, 100).r, 255);                      // path
+  EXPECT_EQ(img.get(100, 100).r, 255);                          // path
   EXPECT_EQ(img.get(400, 100).r, DtwImageOptions{}.outside.r);  // outside the band
 }
 

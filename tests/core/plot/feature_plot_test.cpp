@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/plot/bitmap_font.h"
 #include "core/physics/features_csv.h"
+#include "core/plot/bitmap_font.h"
 #include "support/asf_like_skeleton.h"
 
 namespace mm {
@@ -45,11 +45,11 @@ TEST(FeaturePlot, DrawsCurvesAndShadesFlight) {
 TEST(BitmapFont, DrawsGlyphsOnlyWhereTheBitsAre) {
   Image img(20, 10);
   drawText(img, 1, 1, "1", {0, 0, 0});
-  EXPECT_TRUE(same(img.get(1 + 2, 1), {0, 0, 0}));        // top of the 1
-  EXPECT_TRUE(same(img.get(1, 1), {255, 255, 255}));      // left of it
+  EXPECT_TRUE(same(img.get(1 + 2, 1), {0, 0, 0}));    // top of the 1
+  EXPECT_TRUE(same(img.get(1, 1), {255, 255, 255}));  // left of it
   EXPECT_EQ(textWidth("AB"), 11);
   EXPECT_EQ(textWidth("AB", 2), 22);
-  drawText(img, 15, 5, "\x01 offscreen", {0, 0, 0});      // unknown glyph and clipping: no crash
+  drawText(img, 15, 5, "\x01 offscreen", {0, 0, 0});  // unknown glyph and clipping: no crash
 }
 
 TEST(FeaturesCsv, HeaderAndOneRowPerFrame) {

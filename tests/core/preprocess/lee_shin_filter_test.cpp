@@ -8,8 +8,8 @@
 #include <random>
 
 #include "core/motion/rotations.h"
-#include "support/tolerances.h"
 #include "support/synthetic_clip.h"
+#include "support/tolerances.h"
 
 namespace mm {
 namespace {
@@ -64,7 +64,8 @@ TEST(LeeShin, MasksAndWeights) {
 TEST(LeeShin, ConstantAndConstantVelocityRotationsPassUnchanged) {
   const Eigen::Quaterniond q0(Eigen::AngleAxisd(1.0, Eigen::Vector3d(1, 2, 3).normalized()));
   const Eigen::Vector3d w(0.02, -0.05, 0.03);  // half rotation vector per frame
-  for (const LeeShinOptions& o : {LeeShinOptions{MaskKind::kBinomial, 9, 1, 1}, LeeShinOptions{MaskKind::kGaussian, 0, 3.0, 2}}) {
+  for (const LeeShinOptions& o :
+       {LeeShinOptions{MaskKind::kBinomial, 9, 1, 1}, LeeShinOptions{MaskKind::kGaussian, 0, 3.0, 2}}) {
     QuatMotion constant = rotationClip(50, [&](int) { return q0; });
     QuatMotion velocity = rotationClip(300, [&](int f) { return q0 * expMap(f * w); });
     const QuatMotion c0 = constant, v0 = velocity;
@@ -80,9 +81,8 @@ TEST(LeeShin, ConstantAndConstantVelocityRotationsPassUnchanged) {
 TEST(LeeShin, StaysUnitLengthAndDoesNotDrift) {
   std::mt19937 rng(5);
   std::normal_distribution<double> noise(0.0, 2.0 * kDeg);
-  QuatMotion clip = rotationClip(600, [&](int f) {
-    return smooth(f) * expMap(0.5 * Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
-  });
+  QuatMotion clip = rotationClip(
+      600, [&](int f) { return smooth(f) * expMap(0.5 * Eigen::Vector3d(noise(rng), noise(rng), noise(rng))); });
   const QuatMotion input = clip;
   ASSERT_TRUE(filterLeeShin(clip, {MaskKind::kBinomial, 7, 1, 3}).ok());
   for (int f = 0; f < clip.frameCount(); ++f) EXPECT_NEAR(clip.quat(f, 0).norm(), 1.0, test::kExact);
@@ -104,9 +104,8 @@ TEST(LeeShin, ReducesHighFrequencyNoise) {
     std::mt19937 rng(9);
     std::normal_distribution<double> noise(0.0, sigmaDeg * kDeg);
     // Per-axis rotation noise of sigmaDeg degrees (half-angle vector = half the rotation vector).
-    QuatMotion noisy = rotationClip(1200, [&](int f) {
-      return smooth(f) * expMap(0.5 * Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
-    });
+    QuatMotion noisy = rotationClip(
+        1200, [&](int f) { return smooth(f) * expMap(0.5 * Eigen::Vector3d(noise(rng), noise(rng), noise(rng))); });
     const double before = rmsAngle(noisy, clean, 10, 1190);
     for (int width : {5, 9}) {
       QuatMotion filtered = noisy;
@@ -125,7 +124,8 @@ TEST(LeeShin, SmallAnglesMatchTheLinearMask) {
   std::normal_distribution<double> noise(0.0, 1e-4);
   std::vector<double> angle(40);
   for (double& a : angle) a = noise(rng);
-  QuatMotion clip = rotationClip(40, [&](int f) { return expMap(Eigen::Vector3d(0, 0.5 * angle[static_cast<size_t>(f)], 0)); });
+  QuatMotion clip =
+      rotationClip(40, [&](int f) { return expMap(Eigen::Vector3d(0, 0.5 * angle[static_cast<size_t>(f)], 0)); });
   ASSERT_TRUE(filterLeeShin(clip, {MaskKind::kBinomial, 5, 1, 1}).ok());
   const double a[5] = {1 / 16.0, 4 / 16.0, 6 / 16.0, 4 / 16.0, 1 / 16.0};
   for (int f = 2; f < 38; ++f) {

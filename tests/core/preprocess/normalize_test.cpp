@@ -5,8 +5,8 @@
 #include <numbers>
 
 #include "core/motion/kinematics.h"
-#include "support/tolerances.h"
 #include "support/synthetic_clip.h"
+#include "support/tolerances.h"
 
 namespace mm {
 namespace {

@@ -8,9 +8,9 @@
 
 #include "core/io/clip_io.h"
 #include "core/motion/kinematics.h"
+#include "core/motion/quat_motion.h"
 #include "core/preprocess/normalize.h"
 #include "core/preprocess/preprocess.h"
-#include "core/motion/quat_motion.h"
 #include "support/real_clip.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
@@ -23,15 +23,16 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // Largest distance between the same joint (origins and tips) in two clips, metres.
 double maxJointDistance(const Skeleton& s, const Motion& a, const Motion& b) {
   double worst = 0.0;
-  for (const auto& [x, y] : {std::pair{jointOrigins(s, a), jointOrigins(s, b)}, std::pair{jointTips(s, a), jointTips(s, b)}})
+  for (const auto& [x, y] :
+       {std::pair{jointOrigins(s, a), jointOrigins(s, b)}, std::pair{jointTips(s, a), jointTips(s, b)}})
     for (int f = 0; f < x.rows(); ++f)
       for (int c = 0; c < x.cols(); c += 3) worst = std::max(worst, (x.block<1, 3>(f, c) - y.block<1, 3>(f, c)).norm());
   return worst;
 }
 
 const char* const kClips[] = {"hdm05/amc/kickLFront1Reps/HDM_bd_kickLFront1Reps_001_120.amc",
-                              "hdm05/amc/lieDownFloor/HDM_bd_lieDownFloor_001_120.amc",
-                              "cmu/amc/05_02.amc", "cmu/amc/135_07.amc"};
+                              "hdm05/amc/lieDownFloor/HDM_bd_lieDownFloor_001_120.amc", "cmu/amc/05_02.amc",
+                              "cmu/amc/135_07.amc"};
 
 TEST(PreprocessData, EulerQuaternionEulerKeepsEveryFrameOfRealClips) {
   MM_REQUIRE_DATA();
@@ -42,13 +43,17 @@ TEST(PreprocessData, EulerQuaternionEulerKeepsEveryFrameOfRealClips) {
       for (int r = 0; r < q.layout.rotationCount(); ++r) ASSERT_GE(q.quat(f, r).dot(q.quat(f - 1, r)), 0.0);
     const Motion back = toMotion(q, c.motion.values.row(0).data());
     const double err = maxJointDistance(c.skeleton, c.motion, back);
-    std::printf("[ figure ] %s: %d frames, Euler->quaternion->Euler max joint error %.2e m\n", name, c.motion.frameCount(), err);
+    std::printf("[ figure ] %s: %d frames, Euler->quaternion->Euler max joint error %.2e m\n", name,
+                c.motion.frameCount(), err);
     EXPECT_LT(err, test::kEulerPoseMetres) << name;
     // Continuity: no value jumps by more than the input's largest frame-to-frame step (no 360-degree wraps).
-    const double inStep = (c.motion.values.bottomRows(c.motion.frameCount() - 1) - c.motion.values.topRows(c.motion.frameCount() - 1))
-                              .cwiseAbs().maxCoeff();
+    const double inStep =
+        (c.motion.values.bottomRows(c.motion.frameCount() - 1) - c.motion.values.topRows(c.motion.frameCount() - 1))
+            .cwiseAbs()
+            .maxCoeff();
     const double outStep = (back.values.bottomRows(back.frameCount() - 1) - back.values.topRows(back.frameCount() - 1))
-                               .cwiseAbs().maxCoeff();
+                               .cwiseAbs()
+                               .maxCoeff();
     std::printf("[ figure ] %s: largest frame-to-frame channel step in %.3f deg, out %.3f deg\n", name, inStep / kDeg,
                 outStep / kDeg);
     EXPECT_LE(outStep, std::max(inStep, 30 * kDeg) + 1e-9) << name;
@@ -75,8 +80,10 @@ TEST(PreprocessData, ResampleTo50HzFollowsTheOriginal) {
       if (u < 1e-9) exactWorst = std::max(exactWorst, d);
     }
   }
-  std::printf("[ figure ] 120 -> 50 Hz %s: max joint distance to the original (linear between frames) %.2e m, at "
-              "coinciding frames %.2e m\n", kClips[0], worst, exactWorst);
+  std::printf(
+      "[ figure ] 120 -> 50 Hz %s: max joint distance to the original (linear between frames) %.2e m, at "
+      "coinciding frames %.2e m\n",
+      kClips[0], worst, exactWorst);
   EXPECT_LT(worst, 0.005);
   EXPECT_LT(exactWorst, test::kEulerPoseMetres);
 }

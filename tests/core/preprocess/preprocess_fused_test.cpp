@@ -8,10 +8,10 @@
 
 #include "core/io/clip_io.h"
 #include "core/motion/kinematics.h"
+#include "core/motion/quat_motion.h"
 #include "core/preprocess/lee_shin_filter.h"
 #include "core/preprocess/normalize.h"
 #include "core/preprocess/preprocess.h"
-#include "core/motion/quat_motion.h"
 #include "core/preprocess/resample.h"
 #include "support/real_clip.h"
 #include "support/test_data.h"

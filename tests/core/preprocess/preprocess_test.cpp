@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "core/motion/kinematics.h"
-#include "support/tolerances.h"
 #include "support/synthetic_clip.h"
+#include "support/tolerances.h"
 
 namespace mm {
 namespace {

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "core/motion/rotations.h"
-#include "support/tolerances.h"
 #include "support/synthetic_clip.h"
+#include "support/tolerances.h"
 
 namespace mm {
 namespace {
@@ -25,7 +25,8 @@ TEST(Resample, IntegerRatioTakesEveryFourthFrameExactly) {
   const QuatMotion r = resample(q, 30.0).value();
   ASSERT_EQ(r.frameCount(), 121);
   EXPECT_EQ(r.fps, 30.0);
-  for (int k = 0; k < r.frameCount(); ++k) EXPECT_TRUE((r.values.row(k).array() == q.values.row(4 * k).array()).all()) << k;
+  for (int k = 0; k < r.frameCount(); ++k)
+    EXPECT_TRUE((r.values.row(k).array() == q.values.row(4 * k).array()).all()) << k;
   // Through channels: every 4th frame's pose.
   const Motion rm = resample(s, m, 30.0).value();
   Motion every4;

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
-#include "core/studies/blend_study.h"
-#include "core/morph/morph_decomposition.h"
 #include "core/morph/detail/morph_model_data.h"
+#include "core/morph/morph_decomposition.h"
+#include "core/studies/blend_study.h"
 #include "support/small_manifest.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"

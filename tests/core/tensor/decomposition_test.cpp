@@ -5,9 +5,9 @@
 
 #include <filesystem>
 
-#include "core/motion/kinematics.h"
-#include "core/morph/morph_decomposition.h"
 #include "core/morph/detail/morph_model_data.h"
+#include "core/morph/morph_decomposition.h"
+#include "core/motion/kinematics.h"
 #include "support/small_manifest.h"
 #include "support/tensor_testing.h"
 #include "support/test_data.h"
@@ -38,7 +38,8 @@ TEST(Decomposition, EqualSizeAndHooiNoWorseThanStHosvd) {
   DecompositionOptions o;
   double err[3];
   int k = 0;
-  for (DecompositionMethod m : {DecompositionMethod::kHosvd, DecompositionMethod::kStHosvd, DecompositionMethod::kHooi}) {
+  for (DecompositionMethod m :
+       {DecompositionMethod::kHosvd, DecompositionMethod::kStHosvd, DecompositionMethod::kHooi}) {
     o.method = m;
     auto t = decomposeAt(x, full, ranks, o);
     ASSERT_TRUE(t.ok()) << t.error().what();
@@ -49,7 +50,8 @@ TEST(Decomposition, EqualSizeAndHooiNoWorseThanStHosvd) {
   EXPECT_LE(err[2], err[1] + test::kHooiFitSlack);  // HOOI starts from ST-HOSVD and never loses fit
   EXPECT_LT(err[2], err[0]);                        // and beats the plain truncation on random data
   // At the lossless ranks every method is exact.
-  for (DecompositionMethod m : {DecompositionMethod::kHosvd, DecompositionMethod::kStHosvd, DecompositionMethod::kHooi}) {
+  for (DecompositionMethod m :
+       {DecompositionMethod::kHosvd, DecompositionMethod::kStHosvd, DecompositionMethod::kHooi}) {
     o.method = m;
     auto t = decomposeAt(x, full, losslessRanks(x.dims()), o);
     ASSERT_TRUE(t.ok());
@@ -123,7 +125,8 @@ TEST_F(MorphDecompositionTest, HooiModelIsSavedAndSynthesisesAsBefore) {
   ASSERT_FALSE(again.ok());
   EXPECT_NE(again.error().message.find("already truncated (hooi)"), std::string::npos);
 
-  const std::vector<Eigen::VectorXd> w = {Eigen::Vector2d(0.5, 0.5), Eigen::VectorXd::Ones(1), Eigen::Vector2d(1.5, -0.5)};
+  const std::vector<Eigen::VectorXd> w = {Eigen::Vector2d(0.5, 0.5), Eigen::VectorXd::Ones(1),
+                                          Eigen::Vector2d(1.5, -0.5)};
   auto before = model->synthesize(w);
   ASSERT_TRUE(before.ok());
   const auto path = std::filesystem::temp_directory_path() / ("mm_hooi_" + std::to_string(::getpid()) + ".mmm");

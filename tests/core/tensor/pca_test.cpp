@@ -16,7 +16,8 @@ MatrixXd sampleData(unsigned seed) {
   // 40 samples of 7 variables with a non-zero mean and decaying variances.
   std::mt19937_64 rng(seed);
   MatrixXd x = test::randomMatrix(40, 7, rng);
-  for (Index j = 0; j < 7; ++j) x.col(j) = x.col(j) * std::pow(0.6, static_cast<double>(j)) + MatrixXd::Constant(40, 1, 2.0 + j);
+  for (Index j = 0; j < 7; ++j)
+    x.col(j) = x.col(j) * std::pow(0.6, static_cast<double>(j)) + MatrixXd::Constant(40, 1, 2.0 + j);
   return x * test::randomOrthonormal(7, 7, rng);
 }
 

@@ -53,8 +53,8 @@ TEST(TensorCompletion, RecoversHiddenCellsOfALowRankTensor) {
   ASSERT_TRUE(r.ok()) << r.error().what();
   EXPECT_TRUE(r->converged) << r->iterations << " iterations, last change " << r->lastChange;
   const double err = relativeError(truth, r->completed);
-  std::printf("[ figures ] synthetic completion: %d iterations, relative error %.2e, residual %.2e\n", r->iterations, err,
-              r->residual);
+  std::printf("[ figures ] synthetic completion: %d iterations, relative error %.2e, residual %.2e\n", r->iterations,
+              err, r->residual);
   EXPECT_LT(err, test::kCompletionRecovery);
   EXPECT_LT(r->residual, test::kCompletionRecovery);
   // Observed entries are never changed.

@@ -76,7 +76,8 @@ TEST(ModelFile, SavesAtomicallyAndLoads) {
 
 TEST(ModelFile, RejectsTruncatedCorruptedForeignAndFutureFiles) {
   const std::string good = *encodeModelFile(sampleModel());
-  for (std::size_t n : {std::size_t{0}, std::size_t{7}, std::size_t{31}, std::size_t{32}, good.size() / 2, good.size() - 1}) {
+  for (std::size_t n :
+       {std::size_t{0}, std::size_t{7}, std::size_t{31}, std::size_t{32}, good.size() / 2, good.size() - 1}) {
     auto r = decodeModelFile(good.substr(0, n), "t.mmm");
     ASSERT_FALSE(r.ok()) << n;
     EXPECT_NE(r.error().what().find("t.mmm"), std::string::npos);

@@ -21,12 +21,14 @@ namespace mm::detail {
 class OnePassAmc {
  public:
   OnePassAmc(std::string_view text, const Skeleton& skeleton, int maxFrames, AmcReadCode code)
-      : p_(text.data()), end_(text.data() + text.size()), sk_(skeleton), text_(text),
+      : p_(text.data()),
+        end_(text.data() + text.size()),
+        sk_(skeleton),
+        text_(text),
         maxFrames_(static_cast<size_t>(std::clamp(maxFrames, 0, kMaxAmcFrames))) {
 #if defined(MODEMORPH_AVX512_MASKS)
-    avx512_ = code == AmcReadCode::kBest && __builtin_cpu_supports("avx512f") &&
-              __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("bmi") &&
-              __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
+    avx512_ = code == AmcReadCode::kBest && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+              __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
 #else
     (void)code;
 #endif
@@ -54,9 +56,7 @@ class OnePassAmc {
     int successor = -1;
   };
   // The joint that followed the previous one last time (the first of the last frame at a frame's start), or -1.
-  int predictedIndex() const {
-    return previous_ < 0 ? frameStart_ : keys_[static_cast<size_t>(previous_)].successor;
-  }
+  int predictedIndex() const { return previous_ < 0 ? frameStart_ : keys_[static_cast<size_t>(previous_)].successor; }
   // Whether the 16 bytes at p start with the spelling of key (key.len > 0).
   static bool startsWithKey(const char* p, const NameKey& key) {
     return (((load8(p) ^ key.word[0]) & key.mask[0]) | ((load8(p + 8) ^ key.word[1]) & key.mask[1])) == 0;

@@ -33,8 +33,8 @@ MODEMORPH_USUAL_LINES_TARGET void OnePassAmc::MODEMORPH_USUAL_LINES() {
       return;
     const size_t count = key.count, first = key.first;
     const std::uint64_t values = token & ~((std::uint64_t{2} << key.len) - 1);
-    if (!boundedLine(p_, values, masks, count, words_.data() + first) &&
-        !exponentValues(values, masks, count, first) && !valuesOneByOne(values, masks.dot, count, first))
+    if (!boundedLine(p_, values, masks, count, words_.data() + first) && !exponentValues(values, masks, count, first) &&
+        !valuesOneByOne(values, masks.dot, count, first))
       return;
     keys_[static_cast<size_t>(j)].stamp = static_cast<long long>(frames_);
     previous_ = j;

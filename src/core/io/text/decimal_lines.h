@@ -44,8 +44,9 @@ struct LineMasks {
   const auto bits = [](__m128i x) { return static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(x))); };
   for (int i = 0; i < 2; ++i) {
     const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * i));
-    const __m128i b = _mm_or_si128(_mm_cmpeq_epi8(x, space), _mm_or_si128(_mm_cmpeq_epi8(x, tab), _mm_cmpeq_epi8(x, cr)));
-    const __m128i d = _mm_sub_epi8(x, zero);                      // digits: 0..9 as unsigned bytes
+    const __m128i b =
+        _mm_or_si128(_mm_cmpeq_epi8(x, space), _mm_or_si128(_mm_cmpeq_epi8(x, tab), _mm_cmpeq_epi8(x, cr)));
+    const __m128i d = _mm_sub_epi8(x, zero);  // digits: 0..9 as unsigned bytes
     const __m128i digit = _mm_cmpeq_epi8(_mm_min_epu8(d, nine), d);
     const __m128i dots = _mm_cmpeq_epi8(x, period), minus = _mm_cmpeq_epi8(x, dash);
     const int at = shift + 16 * i;
@@ -99,7 +100,8 @@ inline std::uint64_t digitWordValue(std::uint64_t w) {
   w &= kDigitNibbles;
   w = (w * 10) + (w >> 8);
   return (((w & 0x000000FF000000FFu) * (100 + (1000000ULL << 32))) +
-          (((w >> 16) & 0x000000FF000000FFu) * (1 + (10000ULL << 32)))) >> 32;
+          (((w >> 16) & 0x000000FF000000FFu) * (1 + (10000ULL << 32)))) >>
+         32;
 }
 // The divisor of a value word: 10^fraction digits, negative for a negative value (dividing by -10^k gives exactly
 // -(m / 10^k), IEEE rounding being symmetric, and -0.0 for m = 0).
@@ -157,7 +159,7 @@ inline double wordValue(std::uint64_t w) {
     const int t = s + negative, len = e - t;
     const int d = __builtin_ctzll(stops >> t);  // digits before the dot (len when there is none; bit e is a stop)
     const int hasDot = d < len;
-    const int n = len - hasDot, f = n - d;  // digits in all, after the dot
+    const int n = len - hasDot, f = n - d;      // digits in all, after the dot
     badDigits |= static_cast<unsigned>(n - 1);  // 8 or more when n is not 1 to 8
     // The 8 bytes that end the token (a) and the 8 before its last byte (b): the f fraction digits are the top f
     // bytes of a, the d integer digits the next d bytes of b (the dot dropped), so the n digits are at the top.
@@ -218,8 +220,8 @@ MODEMORPH_AVX512_TARGET inline void digitRowAvx512(const std::uint64_t* words, c
     const __m512i pairs =
         _mm512_add_epi16(_mm512_mullo_epi16(_mm512_and_si512(x, lowBytes), ten), _mm512_srli_epi16(x, 8));
     const __m512i fours = _mm512_madd_epi16(pairs, hundredOne);
-    const __m512i eights = _mm512_add_epi64(_mm512_maskz_mul_epu32(0xFF, fours, tenThousand),
-                                            _mm512_maskz_srli_epi64(0xFF, fours, 32));
+    const __m512i eights =
+        _mm512_add_epi64(_mm512_maskz_mul_epu32(0xFF, fours, tenThousand), _mm512_maskz_srli_epi64(0xFF, fours, 32));
     const __m512d m = _mm512_sub_pd(_mm512_castsi512_pd(_mm512_or_si512(eights, exponent)), two52);
     _mm512_mask_storeu_pd(out + i, k, _mm512_mul_pd(_mm512_div_pd(m, divisor), _mm512_maskz_loadu_pd(k, scale + i)));
   }

@@ -9,7 +9,7 @@
 namespace mm::detail {
 
 inline constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+                                    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
 inline bool isDigit(char c) { return static_cast<unsigned>(c - '0') < 10u; }
 
@@ -33,7 +33,8 @@ inline int eightDigits(const char* p, std::uint64_t& value) {
   v <<= 8 * (8 - n);         // the n digits at the top, zeros (leading zero digits) below
   v = (v * 10) + (v >> 8);
   v = (((v & 0x000000FF000000FFu) * (100 + (1000000ULL << 32))) +
-       (((v >> 16) & 0x000000FF000000FFu) * (1 + (10000ULL << 32)))) >> 32;
+       (((v >> 16) & 0x000000FF000000FFu) * (1 + (10000ULL << 32)))) >>
+      32;
   value = v;
   return n;
 }
@@ -166,7 +167,7 @@ inline bool boundedDecimal(const char* t, int len, std::uint64_t dots, double& o
                                                 0xFFFFFFFFFFFF,
                                                 0xFFFFFFFFFFFFFF,
                                                 ~std::uint64_t{0}};  // the low i bytes set
-  const std::uint64_t low = kLowBytes[d];  // d <= n <= 8
+  const std::uint64_t low = kLowBytes[d];                            // d <= n <= 8
   std::uint64_t w = (a & low) | (b & ~low);  // the digits after the dot moved down one byte, over it
   const std::uint64_t keep = kLowBytes[n];
   const std::uint64_t nonDigit = (((w & 0xF0F0F0F0F0F0F0F0u) ^ 0x3030303030303030u) |
@@ -177,7 +178,8 @@ inline bool boundedDecimal(const char* t, int len, std::uint64_t dots, double& o
   w <<= 8 * (8 - n);
   w = (w * 10) + (w >> 8);
   w = (((w & 0x000000FF000000FFu) * (100 + (1000000ULL << 32))) +
-       (((w >> 16) & 0x000000FF000000FFu) * (1 + (10000ULL << 32)))) >> 32;
+       (((w >> 16) & 0x000000FF000000FFu) * (1 + (10000ULL << 32)))) >>
+      32;
   static constexpr double kSign[] = {1.0, -1.0};
   // Division by 1e0 is exact; so is the sign, applied by a multiplication off the division's path (-0.0 kept).
   out = kSign[negative] * (static_cast<double>(static_cast<std::int64_t>(w)) / kPow10[len - d - hasDot]);

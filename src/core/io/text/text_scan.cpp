@@ -188,13 +188,15 @@ bool TextScanner::readInt(int& value, std::string_view what) {
   }
   auto [ptr, ec] = std::from_chars(first, last, value);
   if (ec == std::errc() && ptr == last) return true;
-  lastError_ = error(quoted(tok) + " " +
-                     (ec == std::errc::result_out_of_range ? "is out of range" : "is not an integer") +
-                     "; expected " + std::string(what));
+  lastError_ =
+      error(quoted(tok) + " " + (ec == std::errc::result_out_of_range ? "is out of range" : "is not an integer") +
+            "; expected " + std::string(what));
   return false;
 }
 
-Error TextScanner::error(std::string message) const { return makeError(file_, lineNo_, tokenColumn_, std::move(message)); }
+Error TextScanner::error(std::string message) const {
+  return makeError(file_, lineNo_, tokenColumn_, std::move(message));
+}
 
 Error TextScanner::errorAt(int line, int column, std::string message) const {
   return makeError(file_, line, column, std::move(message));

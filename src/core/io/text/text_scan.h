@@ -98,7 +98,7 @@ class TextScanner {
   size_t pos_ = 0;        // start of the next line
   size_t lineBegin_ = 0;  // offset of the current line
   size_t lineEnd_ = 0;
-  size_t cursor_ = 0;     // offset inside the current line
+  size_t cursor_ = 0;  // offset inside the current line
   int lineNo_ = 0;
   int tokenColumn_ = 1;
   Error lastError_;

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "core/morph/dof_codec.h"
-#include "core/tensor/hosvd.h"
 #include "core/dataset/manifest.h"
+#include "core/morph/dof_codec.h"
 #include "core/morph/morph_model.h"
+#include "core/tensor/hosvd.h"
 #include "core/tensor/synthesis.h"
 #include "core/tensor/tensor.h"
 
@@ -17,23 +17,23 @@ namespace mm {
 
 struct MorphModelData {
   Manifest manifest;
-  std::vector<Skeleton> skeletons;      // per cell, linear cell order (first natural mode fastest)
-  std::vector<Motion> aligned;          // per cell: preprocessed, on the reference timeline
+  std::vector<Skeleton> skeletons;       // per cell, linear cell order (first natural mode fastest)
+  std::vector<Motion> aligned;           // per cell: preprocessed, on the reference timeline
   std::vector<std::vector<int>> cellAt;  // label index per natural mode, per cell
   int referenceCell = 0;
   int frames = 0;
   double fps = 30.0;
-  std::optional<DofCodec> codec;         // built on the reference skeleton
-  Tensor data;                           // frame-dof: frames x dofs x natural modes (data arrangement: reshaped)
-  TuckerModel full;                      // lossless N-mode SVD of the tensor in the manifest's arrangement, or
-                                         // the truncated model of decomposition (morph_decomposition.h)
-  std::string decomposition;             // empty: `full` is lossless; else how it was truncated ("hooi", ...)
-  std::optional<TuckerModel> truncation; // the current truncation when below the full ranks (setRanks)
+  std::optional<DofCodec> codec;          // built on the reference skeleton
+  Tensor data;                            // frame-dof: frames x dofs x natural modes (data arrangement: reshaped)
+  TuckerModel full;                       // lossless N-mode SVD of the tensor in the manifest's arrangement, or
+                                          // the truncated model of decomposition (morph_decomposition.h)
+  std::string decomposition;              // empty: `full` is lossless; else how it was truncated ("hooi", ...)
+  std::optional<TuckerModel> truncation;  // the current truncation when below the full ranks (setRanks)
   std::vector<int> ranks;
   std::optional<Synthesizer> synthesizer;  // of `truncated`: made by the first synthesis after setRanks
   std::vector<std::string> modeNames;
-  Eigen::VectorXd seed;                  // the reference's first Motion row: guides decoded Euler angles
-  std::vector<bool> estimated;           // per linear cell: filled by completion (empty: none)
+  Eigen::VectorXd seed;         // the reference's first Motion row: guides decoded Euler angles
+  std::vector<bool> estimated;  // per linear cell: filled by completion (empty: none)
   CompletionReport completion;
 
   // The current truncation: `full` itself at the full ranks (not copied: a tensor-sized copy costs a page

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/motion/rotation_batch.h"
 #include "core/motion/detail/rotation_kernels.h"
+#include "core/motion/rotation_batch.h"
 
 namespace mm::detail {
 inline namespace MODEMORPH_LANES_ISA {  // see lanes.h
@@ -29,12 +29,15 @@ template <LaneVector V>
 MODEMORPH_LANES_TARGET ThreeDofFn<V> threeDofFor(const RotationLayout& l) {
   switch (9 * l.axis[0] + 3 * l.axis[1] + l.axis[2]) {
 #define MODEMORPH_THREE_DOF(i, j, k) \
-  case 9 * i + 3 * j + k: return &threeDofFixed<V, i, j, k>;
-    MODEMORPH_THREE_DOF(0, 1, 0) MODEMORPH_THREE_DOF(0, 1, 2) MODEMORPH_THREE_DOF(0, 2, 0) MODEMORPH_THREE_DOF(0, 2, 1)
-    MODEMORPH_THREE_DOF(1, 0, 1) MODEMORPH_THREE_DOF(1, 0, 2) MODEMORPH_THREE_DOF(1, 2, 0) MODEMORPH_THREE_DOF(1, 2, 1)
-    MODEMORPH_THREE_DOF(2, 0, 1) MODEMORPH_THREE_DOF(2, 0, 2) MODEMORPH_THREE_DOF(2, 1, 0) MODEMORPH_THREE_DOF(2, 1, 2)
+  case 9 * i + 3 * j + k:            \
+    return &threeDofFixed<V, i, j, k>;
+    MODEMORPH_THREE_DOF(0, 1, 0)
+    MODEMORPH_THREE_DOF(0, 1, 2) MODEMORPH_THREE_DOF(0, 2, 0) MODEMORPH_THREE_DOF(0, 2, 1) MODEMORPH_THREE_DOF(1, 0, 1)
+        MODEMORPH_THREE_DOF(1, 0, 2) MODEMORPH_THREE_DOF(1, 2, 0) MODEMORPH_THREE_DOF(1, 2, 1)
+            MODEMORPH_THREE_DOF(2, 0, 1) MODEMORPH_THREE_DOF(2, 0, 2) MODEMORPH_THREE_DOF(2, 1, 0)
+                MODEMORPH_THREE_DOF(2, 1, 2)
 #undef MODEMORPH_THREE_DOF
-    default: return nullptr;  // rotationLayout refuses equal successive axes
+                    default : return nullptr;  // rotationLayout refuses equal successive axes
   }
 }
 
@@ -50,19 +53,29 @@ template <LaneVector V>
 MODEMORPH_LANES_TARGET FewDofFn<V> fewDofFor(const RotationLayout& l) {
   if (l.count == 1) {
     switch (l.axis[0]) {
-      case 0: return &fewDofFixed<V, 1, 0, 0>;
-      case 1: return &fewDofFixed<V, 1, 1, 0>;
-      default: return &fewDofFixed<V, 1, 2, 0>;
+      case 0:
+        return &fewDofFixed<V, 1, 0, 0>;
+      case 1:
+        return &fewDofFixed<V, 1, 1, 0>;
+      default:
+        return &fewDofFixed<V, 1, 2, 0>;
     }
   }
   switch (3 * l.axis[0] + l.axis[1]) {
-    case 1: return &fewDofFixed<V, 2, 0, 1>;
-    case 2: return &fewDofFixed<V, 2, 0, 2>;
-    case 3: return &fewDofFixed<V, 2, 1, 0>;
-    case 5: return &fewDofFixed<V, 2, 1, 2>;
-    case 6: return &fewDofFixed<V, 2, 2, 0>;
-    case 7: return &fewDofFixed<V, 2, 2, 1>;
-    default: return nullptr;  // rotationLayout refuses equal successive axes
+    case 1:
+      return &fewDofFixed<V, 2, 0, 1>;
+    case 2:
+      return &fewDofFixed<V, 2, 0, 2>;
+    case 3:
+      return &fewDofFixed<V, 2, 1, 0>;
+    case 5:
+      return &fewDofFixed<V, 2, 1, 2>;
+    case 6:
+      return &fewDofFixed<V, 2, 2, 0>;
+    case 7:
+      return &fewDofFixed<V, 2, 2, 1>;
+    default:
+      return nullptr;  // rotationLayout refuses equal successive axes
   }
 }
 
@@ -178,7 +191,7 @@ MODEMORPH_LANES_TARGET inline Lanes8 truncateLanes(Lanes8 x) {  // by halves in 
 template <LaneVector V>
 MODEMORPH_LANES_TARGET inline V roundHalfAwayLanes(V x) {
 #if defined(MODEMORPH_LANES_AVX2) || defined(MODEMORPH_LANES_AVX512)
-  if constexpr (kLanesOf<V> > 2) {
+  if constexpr (kLanesOf < V >> 2) {
     const V t = truncateLanes(x);
     const V f = x - t;
     const auto away = flipSigns(f, signBits(f)) >= 0.5;

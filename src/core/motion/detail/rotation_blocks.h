@@ -5,8 +5,8 @@
 #pragma once
 
 #include "core/motion/detail/euler_blocks.h"  // candidateBlocks, chooseAcross
-#include "core/motion/rotation_batch.h"
 #include "core/motion/detail/rotation_kernels.h"
+#include "core/motion/rotation_batch.h"
 
 namespace mm::detail {
 
@@ -24,12 +24,12 @@ bool avx512Blocks(WideBlocks& out);
 
 inline namespace MODEMORPH_LANES_ISA {  // see lanes.h
 
-
 // The loop for one layout whose count and axes are known when compiling (Count, A0-A2), everything inlined
 // (flatten): the axes' indexing folded away, the same operations on the values. The columns come from `columns`.
 template <LaneVector V, int Count, int A0, int A1, int A2>
-MODEMORPH_LANES_TARGET __attribute__((flatten)) int eulerBlocksFixed(const RotationLayout& columns, const double* values,
-                                                                     std::ptrdiff_t stride, int n, double* const q[4]) {
+MODEMORPH_LANES_TARGET __attribute__((flatten)) int eulerBlocksFixed(const RotationLayout& columns,
+                                                                     const double* values, std::ptrdiff_t stride, int n,
+                                                                     double* const q[4]) {
   constexpr RotationLayout l{Count, {A0, A1, A2}, {}};
   constexpr int N = kLanesOf<V>;
   int f = 0;
@@ -56,31 +56,44 @@ MODEMORPH_LANES_TARGET int eulerBlocks(const RotationLayout& l, const double* va
   if (l.count == 3) {
     switch (9 * l.axis[0] + 3 * l.axis[1] + l.axis[2]) {
 #define MODEMORPH_EULER_THREE(i, j, k) \
-  case 9 * i + 3 * j + k: return eulerBlocksFixed<V, 3, i, j, k>(l, values, stride, n, q);
-      MODEMORPH_EULER_THREE(0, 1, 0) MODEMORPH_EULER_THREE(0, 1, 2) MODEMORPH_EULER_THREE(0, 2, 0)
-      MODEMORPH_EULER_THREE(0, 2, 1) MODEMORPH_EULER_THREE(1, 0, 1) MODEMORPH_EULER_THREE(1, 0, 2)
-      MODEMORPH_EULER_THREE(1, 2, 0) MODEMORPH_EULER_THREE(1, 2, 1) MODEMORPH_EULER_THREE(2, 0, 1)
-      MODEMORPH_EULER_THREE(2, 0, 2) MODEMORPH_EULER_THREE(2, 1, 0) MODEMORPH_EULER_THREE(2, 1, 2)
+  case 9 * i + 3 * j + k:              \
+    return eulerBlocksFixed<V, 3, i, j, k>(l, values, stride, n, q);
+      MODEMORPH_EULER_THREE(0, 1, 0)
+      MODEMORPH_EULER_THREE(0, 1, 2) MODEMORPH_EULER_THREE(0, 2, 0) MODEMORPH_EULER_THREE(0, 2, 1)
+          MODEMORPH_EULER_THREE(1, 0, 1) MODEMORPH_EULER_THREE(1, 0, 2) MODEMORPH_EULER_THREE(1, 2, 0)
+              MODEMORPH_EULER_THREE(1, 2, 1) MODEMORPH_EULER_THREE(2, 0, 1) MODEMORPH_EULER_THREE(2, 0, 2)
+                  MODEMORPH_EULER_THREE(2, 1, 0) MODEMORPH_EULER_THREE(2, 1, 2)
 #undef MODEMORPH_EULER_THREE
-      default: return 0;  // rotationLayout refuses equal successive axes (the caller converts one at a time)
+                      default
+          : return 0;  // rotationLayout refuses equal successive axes (the caller converts one at a time)
     }
   }
   if (l.count == 2) {
     switch (3 * l.axis[0] + l.axis[1]) {
-      case 1: return eulerBlocksFixed<V, 2, 0, 1, 0>(l, values, stride, n, q);
-      case 2: return eulerBlocksFixed<V, 2, 0, 2, 0>(l, values, stride, n, q);
-      case 3: return eulerBlocksFixed<V, 2, 1, 0, 0>(l, values, stride, n, q);
-      case 5: return eulerBlocksFixed<V, 2, 1, 2, 0>(l, values, stride, n, q);
-      case 6: return eulerBlocksFixed<V, 2, 2, 0, 0>(l, values, stride, n, q);
-      case 7: return eulerBlocksFixed<V, 2, 2, 1, 0>(l, values, stride, n, q);
-      default: return 0;
+      case 1:
+        return eulerBlocksFixed<V, 2, 0, 1, 0>(l, values, stride, n, q);
+      case 2:
+        return eulerBlocksFixed<V, 2, 0, 2, 0>(l, values, stride, n, q);
+      case 3:
+        return eulerBlocksFixed<V, 2, 1, 0, 0>(l, values, stride, n, q);
+      case 5:
+        return eulerBlocksFixed<V, 2, 1, 2, 0>(l, values, stride, n, q);
+      case 6:
+        return eulerBlocksFixed<V, 2, 2, 0, 0>(l, values, stride, n, q);
+      case 7:
+        return eulerBlocksFixed<V, 2, 2, 1, 0>(l, values, stride, n, q);
+      default:
+        return 0;
     }
   }
   if (l.count == 1) {
     switch (l.axis[0]) {
-      case 0: return eulerBlocksFixed<V, 1, 0, 0, 0>(l, values, stride, n, q);
-      case 1: return eulerBlocksFixed<V, 1, 1, 0, 0>(l, values, stride, n, q);
-      default: return eulerBlocksFixed<V, 1, 2, 0, 0>(l, values, stride, n, q);
+      case 0:
+        return eulerBlocksFixed<V, 1, 0, 0, 0>(l, values, stride, n, q);
+      case 1:
+        return eulerBlocksFixed<V, 1, 1, 0, 0>(l, values, stride, n, q);
+      default:
+        return eulerBlocksFixed<V, 1, 2, 0, 0>(l, values, stride, n, q);
     }
   }
   return 0;
@@ -122,7 +135,8 @@ MODEMORPH_LANES_TARGET int applyBlocks(const QuatSeries& q, const std::vector<in
     V a[4], e[4] = {}, r[4], t[3] = {};
     for (int k = 0; k < 4; ++k) a[k] = gather<V>(q.c(k), frames.data() + i);
     for (size_t j = 0; j < taps.size(); ++j)
-      for (int k = 0; k < 3; ++k) t[k] = t[k] + b[j] * gather<V>(omega[static_cast<size_t>(k)].data(), taps[j].data() + i);
+      for (int k = 0; k < 3; ++k)
+        t[k] = t[k] + b[j] * gather<V>(omega[static_cast<size_t>(k)].data(), taps[j].data() + i);
     if (all(expSeriesApplies<V>(t))) {
       expSeriesKernel<V>(t, e);
     } else {

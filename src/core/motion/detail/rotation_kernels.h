@@ -6,8 +6,8 @@
 
 #include <type_traits>
 
-#include "core/simd/lane_math.h"
 #include "core/motion/rotations.h"
+#include "core/simd/lane_math.h"
 
 namespace mm::detail {
 
@@ -63,7 +63,8 @@ inline constexpr double kGimbalLock = 1e-12;  // M e_k this close to e_i: a is f
 // (a + pi, -b, c + pi) when i == k. Returns where the result holds: M e_k not within kGimbalLock of the axis e_i
 // (there a is free and the caller picks it) and q finite.
 template <class T>
-MODEMORPH_LANES_TARGET inline auto threeDofCandidates(const RotationLayout& l, const T qIn[4], T first[3], T second[3]) {
+MODEMORPH_LANES_TARGET inline auto threeDofCandidates(const RotationLayout& l, const T qIn[4], T first[3],
+                                                      T second[3]) {
   constexpr double kPi = 3.14159265358979323846;
   T q[4] = {qIn[0], qIn[1], qIn[2], qIn[3]};
   normalizeKernel<T>(q);

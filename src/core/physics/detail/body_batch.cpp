@@ -128,8 +128,8 @@ void omegaAt(const double* rotations, int frames, int s, double fps, double* ome
   const int a = f == 0 ? 0 : f - 1;
   const int b = f == frames - 1 ? frames - 1 : f + 1;
   const double rate = 1.0 / ((b - a) * (1.0 / fps));
-  const Eigen::AngleAxisd aa(Eigen::Matrix3d(rotationAt(rotations, frames, s, b) *
-                                             rotationAt(rotations, frames, s, a).transpose()));
+  const Eigen::AngleAxisd aa(
+      Eigen::Matrix3d(rotationAt(rotations, frames, s, b) * rotationAt(rotations, frames, s, a).transpose()));
   const Eigen::Vector3d w = aa.axis() * aa.angle() * rate;
   for (int k = 0; k < 3; ++k) omega[(3 * static_cast<std::ptrdiff_t>(s) + k) * frames + f] = w[k];
 }

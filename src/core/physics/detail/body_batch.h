@@ -15,9 +15,9 @@
 #include <memory>
 #include <vector>
 
+#include "core/motion/kinematics_plan.h"
 #include "core/physics/anthropometry.h"
 #include "core/physics/center_of_mass.h"
-#include "core/motion/kinematics_plan.h"
 
 namespace mm::detail {
 
@@ -28,14 +28,14 @@ namespace mm::detail {
 struct BatchJoint {
   int parent = -1;
   JointPlan plan;
-  Eigen::Matrix3d fromParent;     // C_p^T rest C (the root: rest C)
-  Eigen::Vector3d offset;         // C_p^T offset (the root: offset)
-  Eigen::Matrix3d translation;    // C_p^T C (the root: C), for translation channels
-  Eigen::Vector3d parentDir;      // C_p^T unit(parent's tip): a parent's `l` moves this joint along it
-  Eigen::Vector3d tip, tipDir;    // C^T tip and C^T unit(tip) (for `l`)
-  Eigen::Matrix3d axisT;          // C^T: R = W C^T
-  int parentLengthColumn = -1;    // the parent's `l` channel, or -1
-  bool translated = false;        // has translation channels
+  Eigen::Matrix3d fromParent;   // C_p^T rest C (the root: rest C)
+  Eigen::Vector3d offset;       // C_p^T offset (the root: offset)
+  Eigen::Matrix3d translation;  // C_p^T C (the root: C), for translation channels
+  Eigen::Vector3d parentDir;    // C_p^T unit(parent's tip): a parent's `l` moves this joint along it
+  Eigen::Vector3d tip, tipDir;  // C^T tip and C^T unit(tip) (for `l`)
+  Eigen::Matrix3d axisT;        // C^T: R = W C^T
+  int parentLengthColumn = -1;  // the parent's `l` channel, or -1
+  bool translated = false;      // has translation channels
 };
 
 struct BatchPoint {  // PosePoint in the scratch block
@@ -53,7 +53,7 @@ struct BodyBatchPlan {
   std::vector<BatchJoint> joints;
   std::vector<int> posed;  // the joints the segments need (and their ancestors), in order: the others are skipped
   std::vector<BatchSegment> segments;
-  bool batched = true;  // false when a joint has more rotation channels than JointPlan holds (then poseTrack)
+  bool batched = true;      // false when a joint has more rotation channels than JointPlan holds (then poseTrack)
   std::vector<double> key;  // what the plan was made from (planKey)
 
   BodyBatchPlan(const BodyModel& body, const Skeleton& skeleton);

@@ -5,10 +5,10 @@
 
 #include <cstddef>
 
-#include "core/physics/detail/body_batch.h"
-#include "core/simd/lanes.h"
-#include "core/simd/lane_math.h"
 #include "core/motion/rotations.h"
+#include "core/physics/detail/body_batch.h"
+#include "core/simd/lane_math.h"
+#include "core/simd/lanes.h"
 
 namespace mm::detail {
 inline namespace MODEMORPH_LANES_ISA {  // see lanes.h
@@ -129,12 +129,14 @@ MODEMORPH_LANES_TARGET void segmentKernel(const BodyBatchPlan& plan, const doubl
     const BatchSegment& seg = plan.segments[s];
     for (int k = 0; k < 3; ++k) {
       const V o = pointAt<V>(seg.origin, scratch, k), e = pointAt<V>(seg.end, scratch, k);
-      storeAt<V>(out.centers + (3 * static_cast<std::ptrdiff_t>(s) + k) * out.frames + f, o + seg.comFraction * (e - o));
+      storeAt<V>(out.centers + (3 * static_cast<std::ptrdiff_t>(s) + k) * out.frames + f,
+                 o + seg.comFraction * (e - o));
     }
     const double* wj = scratch + static_cast<std::ptrdiff_t>(seg.rotationJoint) * kJointScratch * N;
     const Eigen::Matrix3d& axisT = plan.joints[static_cast<size_t>(seg.rotationJoint)].axisT;
     for (int r = 0; r < 3; ++r) {
-      const V w0 = loadAt<V>(wj + (3 * r) * N), w1 = loadAt<V>(wj + (3 * r + 1) * N), w2 = loadAt<V>(wj + (3 * r + 2) * N);
+      const V w0 = loadAt<V>(wj + (3 * r) * N), w1 = loadAt<V>(wj + (3 * r + 1) * N),
+              w2 = loadAt<V>(wj + (3 * r + 2) * N);
       for (int c = 0; c < 3; ++c)  // R = W C^T
         storeAt<V>(out.rotations + (9 * static_cast<std::ptrdiff_t>(s) + 3 * r + c) * out.frames + f,
                    w0 * axisT(0, c) + w1 * axisT(1, c) + w2 * axisT(2, c));
@@ -220,7 +222,8 @@ MODEMORPH_LANES_TARGET int omegaBlocks(const double* rotations, int frames, int 
 
 // out[i] = sum_k w[k] in[i - half + k] (k ascending) for i in [from, to), N at a time; returns the first i not done.
 template <class V>
-MODEMORPH_LANES_TARGET int convolveBlocks(const double* in, double* out, int from, int to, const double* w, int window) {
+MODEMORPH_LANES_TARGET int convolveBlocks(const double* in, double* out, int from, int to, const double* w,
+                                          int window) {
   constexpr int N = kWidth<V>;
   const int half = window / 2;
   int i = from;
@@ -246,7 +249,8 @@ MODEMORPH_LANES_TARGET int momentumBlocks(const SegmentColumns& c, int from, int
     for (int k = 0; k < 9; ++k) rot[k] = loadAt<V>(c.rotation + k * ld + f);
     for (int k = 0; k < 3; ++k) w[k] = loadAt<V>(c.omega + k * ld + f);
     for (int k = 0; k < 3; ++k) a[k] = rot[k] * w[0] + rot[3 + k] * w[1] + rot[6 + k] * w[2];  // R^T w
-    for (int k = 0; k < 3; ++k) b[k] = c.inertia[3 * k] * a[0] + c.inertia[3 * k + 1] * a[1] + c.inertia[3 * k + 2] * a[2];
+    for (int k = 0; k < 3; ++k)
+      b[k] = c.inertia[3 * k] * a[0] + c.inertia[3 * k + 1] * a[1] + c.inertia[3 * k + 2] * a[2];
     for (int k = 0; k < 3; ++k) {
       r[k] = loadAt<V>(c.centre + k * ld + f) - loadAt<V>(c.com + k * ld + f);
       dv[k] = loadAt<V>(c.velocity + k * ld + f) - loadAt<V>(c.comVelocity + k * ld + f);
