@@ -16,8 +16,8 @@ namespace detail {
 // build (MODEMORPH_SIMD=OFF) runs every batch frame by frame.
 const WideBlocks& laneBlocks() {
   static const WideBlocks chosen = [] {
-    WideBlocks wide{};
 #if defined(MODEMORPH_SIMD_WIDE)
+    WideBlocks wide{};
     if (__builtin_cpu_supports("avx512f") && avx512Blocks(wide)) return wide;
     if (__builtin_cpu_supports("avx2") && avx2Blocks(wide)) return wide;
 #endif

@@ -55,6 +55,31 @@ TEST(DecimalLines, LineMasksClassifyEveryByte) {
   }
 }
 
+// The SSE2 masks (where this build has them) and their plain twins agree on every byte.
+TEST(DecimalLines, MaskPlainTwinsEqualTheVectorCode) {
+  std::mt19937_64 rng(11);
+  const std::string alphabet = " \t\r\n.-+eE0123456789abc,/:\x80\xff";
+  for (int i = 0; i < 2000; ++i) {
+    std::string bytes(64, ' ');
+    for (char& c : bytes) c = alphabet[rng() % alphabet.size()];
+    for (int shift : {0, 32}) {
+      detail::LineMasks vec, plain;
+      ASSERT_TRUE(detail::lineMasks32(bytes.data(), shift, vec));
+      detail::lineMasks32Plain(bytes.data(), shift, plain);
+      EXPECT_EQ(vec.blank, plain.blank);
+      EXPECT_EQ(vec.newline, plain.newline);
+      EXPECT_EQ(vec.dot, plain.dot);
+      EXPECT_EQ(vec.minus, plain.minus);
+      EXPECT_EQ(vec.numeric, plain.numeric);
+    }
+    std::uint64_t e = 0, plus = 0, e2 = 0, plus2 = 0;
+    ASSERT_TRUE(detail::exponentMasks(bytes.data(), e, plus));
+    detail::exponentMasksPlain(bytes.data(), e2, plus2);
+    EXPECT_EQ(e, e2);
+    EXPECT_EQ(plus, plus2);
+  }
+}
+
 // A line as the AMC reader gives it to boundedLine: `name`, then `tokens`, each after `gaps[k]`, then `end`, in a
 // buffer after the end of a previous line (boundedLine reads up to 8 bytes before the line).
 struct BoundedLineCase {

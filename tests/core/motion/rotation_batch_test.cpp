@@ -24,6 +24,7 @@
 #include "core/motion/quat_motion.h"
 #include "core/motion/rotation_batch.h"
 #include "core/preprocess/preprocess.h"
+#include "core/simd/config.h"
 #include "support/lane_clip.h"
 #include "support/real_clip.h"
 #include "support/test_data.h"
@@ -337,6 +338,7 @@ TEST(RotationBatch, QuaternionsToEulerEqualsItsPlainTwin) {
 
 // The AVX2 and AVX-512 lane loops (where this CPU has them) give the bits of the SSE2 ones, every block of frames.
 TEST(RotationBatch, EveryLaneWidthGivesTheSameBits) {
+  if (!detail::kSimd) GTEST_SKIP() << "the scalar build (MODEMORPH_SIMD=OFF) uses no lane loops";
   std::vector<std::pair<std::string, detail::WideBlocks>> widths;
   detail::WideBlocks w{};
 #if defined(__x86_64__)

@@ -33,9 +33,22 @@ struct LineMasks {
   std::uint64_t numeric = 0;  // digits, '.' and '-'
 };
 
-// The masks of 32 bytes from p (all readable), OR-ed in shifted by `shift` (0 or 32). False where SSE2 is missing
-// (then the callers scan bytewise). Token bounds found this way do not depend on the values being parsed, so the
-// parses of one line overlap.
+// The plain twin of lineMasks32: the same masks a byte at a time (the scalar build's, MODEMORPH_SIMD=OFF).
+inline void lineMasks32Plain(const char* p, int shift, LineMasks& m) {
+  for (int k = 0; k < 32; ++k) {
+    const char c = p[k];
+    const std::uint64_t bit = std::uint64_t{1} << (shift + k);
+    if (c == ' ' || c == '\t' || c == '\r') m.blank |= bit;
+    if (c == '\n') m.newline |= bit;
+    if (c == '.') m.dot |= bit;
+    if (c == '-') m.minus |= bit;
+    if ((c >= '0' && c <= '9') || c == '.' || c == '-') m.numeric |= bit;
+  }
+}
+
+// The masks of 32 bytes from p (all readable), OR-ed in shifted by `shift` (0 or 32), by SSE2 compares (or the
+// plain twin without SSE2). Always true. Token bounds found this way do not depend on the values being parsed, so
+// the parses of one line overlap.
 [[gnu::always_inline]] inline bool lineMasks32(const char* p, int shift, LineMasks& m) {
 #if defined(MODEMORPH_SIMD_SSE2)
   const __m128i space = _mm_set1_epi8(' '), tab = _mm_set1_epi8('\t'), cr = _mm_set1_epi8('\r');
@@ -58,14 +71,14 @@ struct LineMasks {
   }
   return true;
 #else
-  (void)p, (void)shift, (void)m;
-  return false;
+  lineMasks32Plain(p, shift, m);
+  return true;
 #endif
 }
 
 // The masks up to the first '\n', for a line of at most 64 bytes (the 64 bytes from p readable): those of the
 // first 32 bytes, and of the next 32 only when the line goes on (bits after the '\n' may be missing). False when
-// there is no '\n' in the 64 bytes or no SSE2.
+// there is no '\n' in the 64 bytes.
 [[gnu::always_inline]] inline bool lineMasks(const char* p, LineMasks& m) {
   m = {};
   if (!lineMasks32(p, 0, m)) return false;

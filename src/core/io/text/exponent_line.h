@@ -12,7 +12,17 @@
 
 namespace mm::detail {
 
-// The 'e'/'E' bytes and the '+' bytes of the 64 bytes from p as bit masks (all readable). False without SSE2.
+// The plain twin of exponentMasks: the same masks a byte at a time (the scalar build's, MODEMORPH_SIMD=OFF).
+inline void exponentMasksPlain(const char* p, std::uint64_t& e, std::uint64_t& plus) {
+  e = plus = 0;
+  for (int k = 0; k < 64; ++k) {
+    if ((p[k] | 0x20) == 'e') e |= std::uint64_t{1} << k;
+    if (p[k] == '+') plus |= std::uint64_t{1} << k;
+  }
+}
+
+// The 'e'/'E' bytes and the '+' bytes of the 64 bytes from p as bit masks (all readable), by SSE2 compares (or the
+// plain twin without SSE2). Always true.
 inline bool exponentMasks(const char* p, std::uint64_t& e, std::uint64_t& plus) {
 #if defined(MODEMORPH_SIMD_SSE2)
   e = plus = 0;
@@ -24,8 +34,8 @@ inline bool exponentMasks(const char* p, std::uint64_t& e, std::uint64_t& plus) 
   }
   return true;
 #else
-  (void)p, (void)e, (void)plus;
-  return false;
+  exponentMasksPlain(p, e, plus);
+  return true;
 #endif
 }
 

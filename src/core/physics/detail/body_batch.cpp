@@ -96,8 +96,8 @@ const WideBody& laneBody() {
   static const WideBody chosen = [] {
     if constexpr (!kSimd)
       return WideBody{&bodyBlocks<double>, &omegaBlocks<double>, &convolveBlocks<double>, &momentumBlocks<double>};
-    WideBody wide{};
 #if defined(MODEMORPH_SIMD_WIDE)
+    WideBody wide{};
     if (__builtin_cpu_supports("avx512f") && avx512Body(wide)) return wide;
 #endif
     return WideBody{&bodyBlocks<Lanes>, &omegaBlocks<Lanes>, &convolveBlocks<Lanes>, &momentumBlocks<Lanes>};
