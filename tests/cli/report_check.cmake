@@ -24,7 +24,7 @@ if(NOT EXISTS ${md})
   message(FATAL_ERROR "results.md not written beside the output folder")
 endif()
 file(READ ${md} text)
-foreach(section sets com dtw tables blends reconstruction sparse decomposition)
+foreach(section sets com dtw tables blends reconstruction sparse decomposition alignment)
   if(NOT text MATCHES "<!-- section: ${section} -->\n## [^\n]+\n.*<!-- end: ${section} -->")
     message(FATAL_ERROR "results.md lacks section ${section}")
   endif()
@@ -39,7 +39,8 @@ foreach(needle "Source revision: `" "INDEX.tsv`: [0-9]+ clips" "Quick run" "mode
 endforeach()
 foreach(f fig1_com_HDM_bd_hopBothLegs1hops_004_120.png fig2_dtw_com.png fig2_dtw_com_feet.png app-tiny-reach.md
         app-tiny-reach.csv app-tiny-reach_fig3_data_mode.png app-tiny-reach_fig6_pca.png fig7_blend_walk_styles.png
-        fig8_blend_reach_styles.png fig9_blend_actors_styles.png decomposition.md decomposition.csv skating.md sparse-each.md sparse-each.csv)
+        fig8_blend_reach_styles.png fig9_blend_actors_styles.png decomposition.md decomposition.csv skating.md sparse-each.md sparse-each.csv
+        alignment-app-tiny-reach.md)
   if(NOT EXISTS ${out}/${f})
     message(FATAL_ERROR "${f} not written")
   endif()

@@ -1,5 +1,6 @@
 // `modemorph table MANIFEST`: the paper's Tables 1-3 (errors of truncated modes) and the PCA comparison,
-// as Markdown and CSV, with --plot the PNGs of Figures 3-6.
+// as Markdown and CSV, with --plot the PNGs of Figures 3-6, with --alignment-md the alignment study
+// (core/studies/alignment_study.h: key events spread over the aligned cells, linear against the manifest's).
 #include <algorithm>
 #include <cstdio>
 
@@ -9,6 +10,7 @@
 #include "app/shared/table_plots.h"
 #include "app/shared/terminal_progress.h"
 #include "core/dataset/data_root.h"
+#include "core/studies/alignment_study.h"
 #include "core/studies/error_table.h"
 
 namespace mm::app {
@@ -16,7 +18,7 @@ namespace mm::app {
 namespace {
 
 struct TableArgs {
-  std::string manifest, markdown, csv, plotDir, dataRoot, method = "hosvd";
+  std::string manifest, markdown, csv, plotDir, dataRoot, alignmentMd, method = "hosvd";
   int hooiIterations = 50;
   double hooiTolerance = 1e-10;
   bool force = false;
@@ -66,6 +68,17 @@ int runTable(const TableArgs& a) {
       std::fprintf(stderr, "modemorph table: %s\n", s.error().what().c_str());
       return kExitWriteFailed;
     }
+  if (!a.alignmentMd.empty()) {
+    auto study = studyAlignment(*m, {1, 5, 10}, candidateAlignmentFeatures(), terminalProgress("alignment"));
+    if (!study) {
+      std::fprintf(stderr, "modemorph table: %s\n", study.error().what().c_str());
+      return kExitBadInput;
+    }
+    if (Status s = writeFileAtomic(a.alignmentMd, alignmentStudyMarkdown(*study), w); !s) {
+      std::fprintf(stderr, "modemorph table: %s\n", s.error().what().c_str());
+      return kExitWriteFailed;
+    }
+  }
   return kExitOk;
 }
 
@@ -78,6 +91,10 @@ void addTableCommand(CLI::App& app, CommandContext& ctx) {
   c->add_option("--md", a->markdown, "Write the Markdown here instead of standard output");
   c->add_option("--csv", a->csv, "Also write every row as CSV");
   c->add_option("--plot", a->plotDir, "Folder for the PNG plots (Figures 3-6)");
+  c->add_option("--alignment-md", a->alignmentMd,
+                "Also write the alignment study here: the spread of key events (hands, feet, head) over the aligned "
+                "cells, linear normalisation against the manifest's alignment and DTW on other feature sets, and E at "
+                "data-mode ranks 1, 5, 10");
   c->add_option("--data", a->dataRoot, "Data root (default: $MODEMORPH_DATA or ../shared/mocap)");
   c->add_flag("--force", a->force, "Allow replacing an input file");
   c->add_option("--method", a->method,

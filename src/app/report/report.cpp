@@ -108,7 +108,7 @@ std::string fixedNumber(double value, int digits) {
 
 std::vector<ReportSection> reportSections() {
   return {setsSection(),           comSection(),    dtwSection(),          tablesSection(), blendsSection(),
-          reconstructionSection(), sparseSection(), decompositionSection()};
+          reconstructionSection(), sparseSection(), decompositionSection(), alignmentSection()};
 }
 
 namespace {

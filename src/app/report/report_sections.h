@@ -17,6 +17,7 @@ ReportSection blendsSection();          // Figures 7-9: rendered blends, and the
 ReportSection reconstructionSection();  // full-rank reconstruction of every set (report_tables.cpp)
 ReportSection sparseSection();          // hidden cells completed (core/studies/holdout_study.h) (report_studies.cpp)
 ReportSection decompositionSection();   // HOSVD, ST-HOSVD, HOOI; Euler and quaternion (report_studies.cpp)
+ReportSection alignmentSection();       // key events spread over the aligned cells (report_alignment.cpp)
 
 // Manifests of the data sets the report uses, relative to the checkout: the shipped sets, or (quick) the tiny
 // test set.
