@@ -28,11 +28,11 @@ struct Extreme {
   int first = -1, last = -1, at = -1;
 };
 Extreme pronouncedExtreme(const std::vector<double>& v, bool lowest, double minRange, double share, double span) {
-  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-  const double range = *hi - *lo;
+  const auto bounds = std::minmax_element(v.begin(), v.end());  // (no structured binding: lambdas capture it)
+  const double low = *bounds.first, high = *bounds.second, range = high - low;
   if (!(range >= minRange)) return {};
-  const auto extreme = lowest ? lo : hi;
-  auto near = [&](double x) { return lowest ? x <= *lo + share * range : x >= *hi - share * range; };
+  const auto extreme = lowest ? bounds.first : bounds.second;
+  auto near = [&](double x) { return lowest ? x <= low + share * range : x >= high - share * range; };
   size_t first = v.size(), last = 0;
   for (size_t f = 0; f < v.size(); ++f)
     if (near(v[f])) {
