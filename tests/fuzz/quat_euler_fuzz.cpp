@@ -2,7 +2,7 @@
 // (lane loops at the widest width this CPU has) must give what its plain twin quaternionsToEulerFrames gives (one
 // quaternionToEuler per joint per frame), bit for bit, for any layouts, quaternions (unit or not, tiny, huge,
 // near gimbal lock, infinite or NaN) and seed. NaN results only need to be NaN on both sides: the sign bit of a
-// NaN is not a value (it differs between lane widths for the proper Euler orders, such as zxz).
+// NaN carries no value, and the lane widths need not agree on it.
 // Input: byte 0 the joint count (1-4), then per joint a count (1-3) and three axes, a seed flag, then doubles.
 #include <cmath>
 #include <cstddef>

@@ -303,6 +303,11 @@ Status Parser::motion() {
   if (ec != std::errc() || p != ft.data() + ft.size() || frames < 0 || frames > kMaxFrames)
     return sc.error("expected the frame count (0 to " + std::to_string(kMaxFrames) + ") after 'Frames:', found " +
                     quote(ft));
+  // Without channels a frame costs no byte of the file, so a declared count would make a motion of any length
+  // (and everything built on it) out of nothing.
+  if (clip.skeleton.dofCount() == 0 && frames > 0)
+    return sc.error("the skeleton has no channels, so its " + std::to_string(frames) +
+                    " frames move nothing: expected 'Frames: 0' or CHANNELS in the hierarchy");
   if (auto s = expect("Frame", "'Frame Time:'"); !s) return s;
   if (auto s = expect("Time:", "'Time:' after 'Frame'"); !s) return s;
   auto period = number("the frame time in seconds");
@@ -312,8 +317,7 @@ Status Parser::motion() {
 
   const Skeleton& sk = clip.skeleton;
   const int dofs = sk.dofCount();
-  if (dofs == 0 && frames > 0 && !sc.atEnd())
-    return sc.errorHere("the skeleton has no channels, so no values were expected");
+
   // Per value: scale to radians/metres, and the offset that absolute positions subtract.
   std::vector<double> scale(static_cast<size_t>(dofs)), shift(static_cast<size_t>(dofs), 0.0);
   for (const Joint& j : sk.joints)

@@ -32,29 +32,30 @@ TEST_P(BvhBroken, ErrorNamesFileLineColumnAndWhatWasExpected) {
   EXPECT_EQ(e.what().rfind(prefix, 0), 0u) << e.what();
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, BvhBroken,
-                         ::testing::Values(BrokenCase{"bvh_empty.bvh", 1, "expected 'HIERARCHY'"},
-                                           BrokenCase{"bvh_binary_garbage.bvh", 1, "expected 'HIERARCHY'"},
-                                           BrokenCase{"bvh_truncated.bvh", 21, "frame 3 has 4 values, expected 9"},
-                                           BrokenCase{"bvh_wrong_channel_count.bvh", 10, "expected a channel name"},
-                                           BrokenCase{"bvh_value_count.bvh", 20, "frame 2 has 8 values, expected 9"},
-                                           BrokenCase{"bvh_too_many_values.bvh", 21, "frame 3 has more than 9 values"},
-                                           BrokenCase{"bvh_nan.bvh", 20, "expected a finite number"},
-                                           BrokenCase{"bvh_inf.bvh", 21, "expected a finite number"},
-                                           BrokenCase{"bvh_missing_brace.bvh", 15, "is still open: expected '}'"},
-                                           BrokenCase{"bvh_frames_mismatch.bvh", 22,
-                                                      "file ends after 3 frames; 'Frames:' on line 17 declares 5"},
-                                           BrokenCase{"bvh_extra_frames.bvh", 22, "unexpected data after the 3 frames"},
-                                           BrokenCase{"bvh_duplicate_joint.bvh", 6, "duplicate joint name 'hips'"},
-                                           BrokenCase{"bvh_bad_channel.bvh", 9, "expected a channel name"},
-                                           BrokenCase{"bvh_bad_frame_time.bvh", 18, "expected a positive frame time"},
-                                           BrokenCase{"bvh_no_motion.bvh", 16, "expected 'MOTION'"},
-                                           BrokenCase{"bvh_end_site_joint.bvh", 13,
-                                                      "expected OFFSET or '}' in End Site of 'knee'"}),
-                         [](const ::testing::TestParamInfo<BrokenCase>& info) {
-                           std::string n = info.param.file;
-                           return n.substr(0, n.find('.'));
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, BvhBroken,
+    ::testing::Values(BrokenCase{"bvh_empty.bvh", 1, "expected 'HIERARCHY'"},
+                      BrokenCase{"bvh_binary_garbage.bvh", 1, "expected 'HIERARCHY'"},
+                      BrokenCase{"bvh_truncated.bvh", 21, "frame 3 has 4 values, expected 9"},
+                      BrokenCase{"bvh_wrong_channel_count.bvh", 10, "expected a channel name"},
+                      BrokenCase{"bvh_value_count.bvh", 20, "frame 2 has 8 values, expected 9"},
+                      BrokenCase{"bvh_too_many_values.bvh", 21, "frame 3 has more than 9 values"},
+                      BrokenCase{"bvh_nan.bvh", 20, "expected a finite number"},
+                      BrokenCase{"bvh_inf.bvh", 21, "expected a finite number"},
+                      BrokenCase{"bvh_missing_brace.bvh", 15, "is still open: expected '}'"},
+                      BrokenCase{"bvh_frames_mismatch.bvh", 22,
+                                 "file ends after 3 frames; 'Frames:' on line 17 declares 5"},
+                      BrokenCase{"bvh_extra_frames.bvh", 22, "unexpected data after the 3 frames"},
+                      BrokenCase{"bvh_duplicate_joint.bvh", 6, "duplicate joint name 'hips'"},
+                      BrokenCase{"bvh_bad_channel.bvh", 9, "expected a channel name"},
+                      BrokenCase{"bvh_bad_frame_time.bvh", 18, "expected a positive frame time"},
+                      BrokenCase{"bvh_no_motion.bvh", 16, "expected 'MOTION'"},
+                      BrokenCase{"bvh_no_channels_frames.bvh", 11, "has no channels, so its 5000000"},
+                      BrokenCase{"bvh_end_site_joint.bvh", 13, "expected OFFSET or '}' in End Site of 'knee'"}),
+    [](const ::testing::TestParamInfo<BrokenCase>& info) {
+      std::string n = info.param.file;
+      return n.substr(0, n.find('.'));
+    });
 
 constexpr const char* kHead =
     "HIERARCHY\nROOT a\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n}\n"

@@ -9,6 +9,8 @@
 #include "core/base/file_io.h"
 #include "core/io/amc.h"
 #include "core/io/asf.h"
+#include "core/io/bvh.h"
+#include "core/io/bvh_convert.h"
 #include "core/io/skeleton_builder.h"
 #include "fuzz/amc_fuzz_skeleton.h"
 
@@ -21,6 +23,24 @@ std::vector<std::filesystem::path> regressions(const std::string& target) {
   if (!std::filesystem::exists(dir)) return out;
   for (const auto& e : std::filesystem::directory_iterator(dir)) out.push_back(e.path());
   return out;
+}
+
+// bvh_fuzz's finds: a hierarchy without channels that declared millions of frames (no bytes in the file), which
+// bvhToAsf then turned into a motion of that length; now refused with the frame count named.
+TEST(FuzzRegression, BvhInputsAreRefusedOrConvert) {
+  const auto files = regressions("bvh_fuzz");
+  EXPECT_FALSE(files.empty());
+  for (const auto& path : files) {
+    SCOPED_TRACE(path.string());
+    auto text = readFile(path);
+    ASSERT_TRUE(text) << text.error().what();
+    auto clip = parseBvh(*text, path.string());
+    if (!clip) {
+      EXPECT_NE(clip.error().what().find(path.string()), std::string::npos);
+      continue;
+    }
+    EXPECT_TRUE(bvhToAsf(clip->skeleton, clip->motion).ok());
+  }
 }
 
 TEST(FuzzRegression, AmcInputsReadBackOrAreRefused) {
