@@ -314,6 +314,14 @@ if(EXISTS ${MM_CLI_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
   mm_cli_expect(sparse_manifest_allow_missing 0 "12 cells \\(2 actors x 1 styles x 6 repetitions\\), 2 of them empty"
                 manifest --data ${MM_CLI_DATA} --styles grabHighR --actors bd,bk --repetitions 6 --allow-missing
                 -o ${MM_CLI_OUT}/sparse_grab.toml --force)
+  # --alignment auto (the default) measures the candidates and says what it chose; dtw writes the paper's as is.
+  mm_cli_expect(manifest_chooses_alignment 0
+                "^wrote [^\n]*8 cells.*alignment: [^\n]*\\(mean event spread [0-9.]+; linear [0-9.]+, the paper's [0-9.]+\\)"
+                manifest --data ${MM_CLI_DATA} --styles rotateArmsBothBackward1Reps --actors bd,bk
+                -o ${MM_CLI_OUT}/auto_alignment.toml --force)
+  mm_cli_expect(manifest_papers_alignment 0 "^wrote [^\n]*8 cells[^\n]*\n$"
+                manifest --data ${MM_CLI_DATA} --styles rotateArmsBothBackward1Reps --actors bd,bk --alignment dtw
+                -o ${MM_CLI_OUT}/paper_alignment.toml --force)
   mm_cli_expect(sparse_manifest_without_flag 1 "subject bd has only 4 takes of grabHighR, fewer than the 7"
                 manifest --data ${MM_CLI_DATA} --styles grabHighR --actors bd,bk --repetitions 7)
   mm_cli_expect(holdout_each_cell 0 "holdout sparse-rotate-arms: 5 hidden cells; E completion [0-9.]+, baseline [0-9.]+ degrees"

@@ -4,9 +4,11 @@
 #include "app/cli/commands.h"
 #include "app/shared/exit_codes.h"
 #include "app/shared/manifest_toml.h"
+#include "app/shared/terminal_progress.h"
 #include "core/base/file_io.h"
 #include "core/dataset/data_root.h"
 #include "core/dataset/mocap_index.h"
+#include "core/studies/alignment_study.h"
 
 namespace mm::app {
 
@@ -20,12 +22,35 @@ struct ManifestArgs {
   std::string name;
   std::string representation = "euler";
   std::string arrangement = "frame-dof";
-  std::string alignment = "dtw";
+  std::string alignment = "auto";
   std::string dataRoot;
   std::string output;
   bool force = false;
   bool allowMissing = false;
 };
+
+// --alignment auto: the alignment whose key events spread least (core/studies/alignment_study.h), measured on
+// the set's own clips, written into the manifest with what was measured.
+int chooseManifestAlignment(Manifest& m) {
+  auto st = studyAlignment(m, {1, 5, 10}, defaultAlignmentSearch(), terminalProgress("choosing the alignment"));
+  if (!st) {
+    std::fprintf(stderr, "modemorph manifest: choosing the alignment: %s\n", st.error().what().c_str());
+    return kExitBadInput;
+  }
+  const AlignmentVariant& chosen = st->variants[static_cast<size_t>(st->chosen)];
+  const auto spread = [&](int k) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f", st->variants[static_cast<size_t>(k)].meanSpreadFraction);
+    return std::string(text);
+  };
+  m.alignment = chosen.options;
+  m.description += "; alignment chosen by the spread of " + std::to_string(st->commonEvents) +
+                   " key events over the cells: " + spread(st->chosen) + " of the timeline (linear " + spread(1) +
+                   ", the paper's " + spread(st->paper) + ")";
+  std::fprintf(stderr, "alignment: %s (mean event spread %s; linear %s, the paper's %s)\n", chosen.name.c_str(),
+               spread(st->chosen).c_str(), spread(1).c_str(), spread(st->paper).c_str());
+  return kExitOk;
+}
 
 int runManifest(const ManifestArgs& a) {
   const std::filesystem::path root = a.dataRoot.empty() ? defaultDataRoot() : std::filesystem::path(a.dataRoot);
@@ -52,6 +77,9 @@ int runManifest(const ManifestArgs& a) {
     std::fprintf(stderr, "modemorph manifest: %s\n", m.error().what().c_str());
     return kExitBadInput;
   }
+  m->dataRoot = root;  // the clips the alignment is measured on (the written manifest names no root)
+  if (a.alignment == "auto")
+    if (int code = chooseManifestAlignment(*m); code != kExitOk) return code;
   const std::string text = writeManifest(*m);
   if (a.output.empty() || a.output == "-") {
     std::fputs(text.c_str(), stdout);
@@ -90,8 +118,11 @@ void addManifestCommand(CLI::App& app, CommandContext& ctx) {
   c->add_option("--arrangement", args->arrangement, "data (frames*dofs in one mode) or frame-dof")
       ->check(CLI::IsMember({"data", "frame-dof"}))
       ->capture_default_str();
-  c->add_option("--alignment", args->alignment, "dtw, linear or none")
-      ->check(CLI::IsMember({"dtw", "linear", "none"}))
+  c->add_option("--alignment", args->alignment,
+                "auto (measure and keep the alignment whose key events spread least: linear, or DTW with one of a "
+                "few feature sets on each style's own timeline), dtw (the paper's: every clip onto the reference "
+                "take), linear or none")
+      ->check(CLI::IsMember({"auto", "dtw", "linear", "none"}))
       ->capture_default_str();
   c->add_option("--data", args->dataRoot, "Data root (default: $MODEMORPH_DATA or ../shared/mocap)");
   c->add_option("-o,--output", args->output, "Output .toml (default: standard output)");

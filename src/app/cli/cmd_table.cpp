@@ -69,7 +69,7 @@ int runTable(const TableArgs& a) {
       return kExitWriteFailed;
     }
   if (!a.alignmentMd.empty()) {
-    auto study = studyAlignment(*m, {1, 5, 10}, candidateAlignmentFeatures(), terminalProgress("alignment"));
+    auto study = studyAlignment(*m, {1, 5, 10}, defaultAlignmentSearch(), terminalProgress("alignment"));
     if (!study) {
       std::fprintf(stderr, "modemorph table: %s\n", study.error().what().c_str());
       return kExitBadInput;

@@ -6,6 +6,7 @@
 #include "app/report/report_sections.h"
 #include "app/shared/table_plots.h"
 #include "app/shared/terminal_progress.h"
+#include "core/studies/alignment_study.h"
 #include "core/studies/error_table.h"
 
 namespace mm::app {
@@ -36,18 +37,17 @@ Result<SectionOutput> runSets(ReportContext& ctx) {
     const Manifest& man = m.manifest();
     std::vector<int> t = {m.frameCount(), static_cast<int>(m.skeleton().dofCount())};
     for (const NaturalMode& nm : man.modes) t.push_back(static_cast<int>(nm.labels.size()));
-    std::string align = toString(man.alignment.method);
-    if (man.alignment.method == AlignmentMethod::kDtw)
-      align += " (" + man.alignment.algorithm + ", radius " + std::to_string(man.alignment.radius) + ") on `" +
-               man.alignment.features + "`";
+    const std::string align = "`" + alignmentName(man.alignment) + "`";
     md << "| `" << man.name << "` | " << man.description << " | " << man.cells.size() << " | " << m.frameCount()
        << " at " << fixedNumber(man.fps, 0) << " Hz | " << dims(t) << " | " << toString(man.representation) << " | "
        << align << " |\n";
     out.data.push_back(clipsNote(manifest, m));
   }
   md << "\nEvery set: the Lee-Shin orientation filter (binomial mask of 5 taps), root moved to the origin and "
-        "turned to face +Z, resampled from 120 Hz, and every clip time-warped to the set's reference clip (the "
-        "first actor's first take of the first style). The error E is the paper's: the mean absolute difference "
+        "turned to face +Z, resampled from 120 Hz, and every clip time-aligned as the alignment column says (chosen "
+        "per set by measuring, section \"Time alignment measured by key events\"; the timeline is as long as the "
+        "set's reference clip, the first actor's first take of the first style). The error E is the paper's: the mean "
+        "absolute difference "
         "of the rotation DOFs in degrees over every frame of every clip, where each difference is first wrapped to "
         "[-180, 180] degrees (the same rotation a turn away is no error; the paper's formula does not say so). The "
         "tables give the plain mean of the unwrapped differences beside it (\"unwrapped\"), \"=\" where the two "

@@ -212,6 +212,12 @@ Status parseManifestSettings(const Reader& r, const toml::table& doc, Manifest& 
     MM_TRY(r.get(*a, "algorithm", m.alignment.algorithm, "\"exact\" or \"imdtw\""));
     MM_TRY(r.get(*a, "radius", m.alignment.radius, "an integer"));
     MM_TRY(r.get(*a, "window", m.alignment.window, "an integer"));
+    int reference = static_cast<int>(m.alignment.reference);
+    MM_TRY(parseEnum(r, *a, "reference", {"take", "style", "mean"}, reference));
+    m.alignment.reference = static_cast<AlignmentReference>(reference);
+    MM_TRY(r.get(*a, "max_run", m.alignment.maxRun, "an integer"));
+    MM_TRY(r.get(*a, "centre_window", m.alignment.centreWindow, "true or false"));
+    MM_TRY(r.get(*a, "smooth", m.alignment.smooth, "an integer"));
   }
   if (const toml::table* p = doc["preprocess"].as_table()) {
     MM_TRY(r.get(*p, "filter", m.preprocess.filter, "true or false"));
@@ -337,7 +343,11 @@ std::string writeManifest(const Manifest& m) {
                     {"features", m.alignment.features},
                     {"algorithm", m.alignment.algorithm},
                     {"radius", m.alignment.radius},
-                    {"window", m.alignment.window}};
+                    {"window", m.alignment.window},
+                    {"reference", toString(m.alignment.reference)},
+                    {"max_run", m.alignment.maxRun},
+                    {"centre_window", m.alignment.centreWindow},
+                    {"smooth", m.alignment.smooth}};
   out << "\n[alignment]\n" << align << "\n";
   toml::table pre{{"filter", m.preprocess.filter},
                   {"filter_width", m.preprocess.filterWidth},

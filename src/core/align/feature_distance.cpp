@@ -5,37 +5,53 @@
 
 namespace mm {
 
+Result<std::vector<FeatureMatrix>> combineFeatureSets(const std::vector<std::vector<FeatureBlock>>& clips) {
+  if (clips.empty() || clips[0].empty()) return makeError("feature blocks: no clip or an empty list of features");
+  Eigen::Index dims = 0;
+  for (const std::vector<FeatureBlock>& c : clips)
+    if (c.size() != clips[0].size())
+      return makeError("feature blocks: every clip needs the same list of features, got " +
+                       std::to_string(clips[0].size()) + " and " + std::to_string(c.size()));
+  for (std::size_t k = 0; k < clips[0].size(); ++k) {
+    for (const std::vector<FeatureBlock>& c : clips) {
+      if (c[k].name != clips[0][k].name || c[k].values.cols() != clips[0][k].values.cols())
+        return makeError("feature blocks: '" + clips[0][k].name + "' and '" + c[k].name + "' do not match");
+      if (k > 0 && c[k].values.rows() != c[0].values.rows())
+        return makeError("feature blocks: '" + c[k].name + "' has a different frame count");
+      if (!c[k].values.allFinite()) return makeError("feature '" + c[k].name + "' has non-finite values");
+    }
+    dims += clips[0][k].values.cols();
+  }
+  std::vector<FeatureMatrix> out(clips.size());
+  for (std::size_t c = 0; c < clips.size(); ++c) out[c].resize(clips[c][0].values.rows(), dims);
+  Eigen::Index col = 0;
+  for (std::size_t k = 0; k < clips[0].size(); ++k) {
+    const Eigen::Index width = clips[0][k].values.cols();
+    double frames = 0.0;
+    Eigen::RowVectorXd sum = Eigen::RowVectorXd::Zero(width);
+    for (const std::vector<FeatureBlock>& c : clips) {
+      frames += static_cast<double>(c[k].values.rows());
+      sum += c[k].values.colwise().sum();
+    }
+    const Eigen::RowVectorXd mean = sum / std::max(1.0, frames);
+    double ss = 0.0;
+    for (const std::vector<FeatureBlock>& c : clips) ss += (c[k].values.rowwise() - mean).squaredNorm();
+    const double sigma = std::sqrt(ss / std::max(1.0, frames * static_cast<double>(width)));
+    const double scale = sigma > 1e-12 ? clips[0][k].weight / sigma : 0.0;
+    for (std::size_t c = 0; c < clips.size(); ++c)
+      out[c].middleCols(col, width) = (clips[c][k].values.rowwise() - mean) * scale;
+    col += width;
+  }
+  return out;
+}
+
 Result<FeaturePair> combineFeatures(const std::vector<FeatureBlock>& a, const std::vector<FeatureBlock>& b) {
   if (a.empty() || a.size() != b.size())
     return makeError("feature blocks: both clips need the same non-empty list of features, got " +
                      std::to_string(a.size()) + " and " + std::to_string(b.size()));
-  Eigen::Index dims = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if (a[k].name != b[k].name || a[k].values.cols() != b[k].values.cols())
-      return makeError("feature blocks: '" + a[k].name + "' and '" + b[k].name + "' do not match");
-    if (k > 0 && (a[k].values.rows() != a[0].values.rows() || b[k].values.rows() != b[0].values.rows()))
-      return makeError("feature blocks: '" + a[k].name + "' has a different frame count");
-    if (!a[k].values.allFinite() || !b[k].values.allFinite())
-      return makeError("feature '" + a[k].name + "' has non-finite values");
-    dims += a[k].values.cols();
-  }
-  FeaturePair out;
-  out.a.resize(a[0].values.rows(), dims);
-  out.b.resize(b[0].values.rows(), dims);
-  Eigen::Index col = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    const RowMatrix& va = a[k].values;
-    const RowMatrix& vb = b[k].values;
-    const double frames = static_cast<double>(va.rows() + vb.rows());
-    const Eigen::RowVectorXd mean = (va.colwise().sum() + vb.colwise().sum()) / std::max(1.0, frames);
-    const double ss = (va.rowwise() - mean).squaredNorm() + (vb.rowwise() - mean).squaredNorm();
-    const double sigma = std::sqrt(ss / std::max(1.0, frames * static_cast<double>(va.cols())));
-    const double scale = sigma > 1e-12 ? a[k].weight / sigma : 0.0;
-    out.a.middleCols(col, va.cols()) = (va.rowwise() - mean) * scale;
-    out.b.middleCols(col, vb.cols()) = (vb.rowwise() - mean) * scale;
-    col += va.cols();
-  }
-  return out;
+  auto both = combineFeatureSets({a, b});
+  if (!both) return both.error();
+  return FeaturePair{std::move((*both)[0]), std::move((*both)[1])};
 }
 
 void normaliseRows(FeatureMatrix& f) {
@@ -45,7 +61,7 @@ void normaliseRows(FeatureMatrix& f) {
   }
 }
 
-FeatureMatrix windowFeatures(const FeatureMatrix& f, int window) {
+FeatureMatrix windowFeatures(const FeatureMatrix& f, int window, bool centred) {
   const Eigen::Index n = f.rows();
   const Eigen::Index w = std::max(1, window);
   FeatureMatrix out(n, f.cols());
@@ -56,6 +72,21 @@ FeatureMatrix windowFeatures(const FeatureMatrix& f, int window) {
     s += f.row(i);
     if (i + w < n) s -= f.row(i + w);
     out.row(i) = s;
+  }
+  if (centred) {  // F(i) = forward sum from i - back, the first rows truncated at frame 0
+    const Eigen::Index back = (w - 1) / 2;
+    FeatureMatrix shifted(n, f.cols());
+    Eigen::RowVectorXd head = Eigen::RowVectorXd::Zero(f.cols());
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (i >= back) {
+        shifted.row(i) = out.row(i - back);
+        continue;
+      }
+      head.setZero();
+      for (Eigen::Index k = 0; k <= std::min(n - 1, i + w / 2); ++k) head += f.row(k);
+      shifted.row(i) = head;
+    }
+    out = std::move(shifted);
   }
   normaliseRows(out);
   return out;

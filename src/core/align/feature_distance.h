@@ -23,9 +23,16 @@ struct FeaturePair {
 
 // Blocks of A and B must have the same names, order and dims (as FeatureExtractor::extract gives them).
 Result<FeaturePair> combineFeatures(const std::vector<FeatureBlock>& a, const std::vector<FeatureBlock>& b);
+// The same for any number of clips, each block normalised over all of them together (a common feature space for
+// a template averaged from many takes, dtw_barycenter.h).
+Result<std::vector<FeatureMatrix>> combineFeatureSets(const std::vector<std::vector<FeatureBlock>>& clips);
 
-// Window features; window >= 1 (window 1 = unit-length frame features).
-FeatureMatrix windowFeatures(const FeatureMatrix& f, int window);
+// Window features; window >= 1 (window 1 = unit-length frame features). Forward (the paper): F(i) sums
+// f(i) .. f(i + window - 1). Centred: F(i) sums f(i - (window - 1) / 2) .. f(i + window / 2), so F(i) describes
+// the motion around frame i; a forward window describes the motion a little after it, by an amount that grows
+// with the clip's speed, which biases DTW between takes played at other speeds by about
+// (window - 1) / 2 * (1 - speed ratio) frames (tests/core/morph/known_warp_test.cpp measures it).
+FeatureMatrix windowFeatures(const FeatureMatrix& f, int window, bool centred = false);
 
 // Rows scaled to unit length (zero rows stay zero).
 void normaliseRows(FeatureMatrix& f);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/align/feature_distance.h"
+#include "core/align/slope_dtw.h"
 
 namespace mm {
 
@@ -155,8 +156,8 @@ Result<DtwResult> tubeDtw(const FeatureMatrix& a, const FeatureMatrix& b, const 
 
 Result<ImdtwResult> imdtw(const FeatureMatrix& a, const FeatureMatrix& b, const ImdtwOptions& options) {
   if (Status s = validateDtwInputs(a, b, "IMDTW", false); !s) return s.error();
-  if (options.radius < 0 || options.coarsestFrames < 1 || options.maxLevels < 0)
-    return makeError("IMDTW: radius and maxLevels must be >= 0 and coarsestFrames >= 1");
+  if (options.radius < 0 || options.coarsestFrames < 1 || options.maxLevels < 0 || options.maxRun < 0)
+    return makeError("IMDTW: radius, maxLevels and maxRun must be >= 0 and coarsestFrames >= 1");
   const Eigen::Index shorter = std::min(a.rows(), b.rows());
   int levels = 0;
   while (levels < options.maxLevels &&
@@ -199,7 +200,8 @@ Result<ImdtwResult> imdtw(const FeatureMatrix& a, const FeatureMatrix& b, const 
     const FeatureMatrix& fb = levelB(k);
     const int rows = static_cast<int>(fa.rows()), cols = static_cast<int>(fb.rows());
     Tube tube = k == levels ? fullTube(rows, cols) : projectPath(path, rows, cols, options.radius);
-    Result<DtwResult> r = tubeDtw(fa, fb, tube);
+    Result<DtwResult> r =
+        options.maxRun > 0 ? slopeLimitedTubeDtw(fa, fb, tube, options.maxRun) : tubeDtw(fa, fb, tube);
     if (!r) return makeError("IMDTW level " + std::to_string(k) + ": " + r.error().message);
     out.dtw.cellsEvaluated += r->cellsEvaluated;
     peak = std::max(peak, r->bytesAllocated + path.capacity() * sizeof(PathStep));

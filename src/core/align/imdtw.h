@@ -50,6 +50,8 @@ struct ImdtwOptions {
   // solved exactly.
   int coarsestFrames = 256;
   int maxLevels = 30;  // upper bound on the number of coarsenings (0 = plain exact DTW)
+  // Slope limit at every level (slope_dtw.h): at most this many steps in a row off the diagonal; 0 = none.
+  int maxRun = 0;
 };
 
 struct ImdtwResult {

@@ -29,6 +29,21 @@ Result<std::vector<double>> warpTimes(const WarpPath& path, int firstFrames, int
   return t;
 }
 
+std::vector<double> smoothWarpTimes(const std::vector<double>& times, int halfWidth) {
+  const int n = static_cast<int>(times.size());
+  std::vector<double> out(times.size());
+  for (int i = 0; i < n; ++i) {
+    const int r = std::max(0, std::min({halfWidth, i, n - 1 - i}));
+    double sum = 0.0;
+    for (int k = i - r; k <= i + r; ++k) sum += times[static_cast<std::size_t>(k)];
+    out[static_cast<std::size_t>(i)] = sum / (2 * r + 1);
+    if (i > 0)
+      out[static_cast<std::size_t>(i)] =
+          std::max(out[static_cast<std::size_t>(i)], out[static_cast<std::size_t>(i - 1)]);
+  }
+  return out;
+}
+
 Result<Motion> sampleMotion(const Skeleton& skeleton, const Motion& motion, const std::vector<double>& times,
                             double fps) {
   const int frames = motion.frameCount();

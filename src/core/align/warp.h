@@ -28,6 +28,12 @@ enum class Reference { kFirst, kSecond };
 Result<std::vector<double>> warpTimes(const WarpPath& path, int firstFrames, int secondFrames,
                                       Reference reference = Reference::kFirst);
 
+// Warp times smoothed by a moving average of 2 halfWidth + 1 frames (the window shrinks symmetrically at the ends,
+// so the first and last times stay): a DTW path is a staircase of whole frames, a recorded motion's timing is
+// smooth, and the average removes the half-frame stairs (tests/core/morph/known_warp_test.cpp). The result stays
+// non-decreasing. halfWidth 0 leaves the times as they are.
+std::vector<double> smoothWarpTimes(const std::vector<double>& times, int halfWidth);
+
 // The clip sampled at fractional frames `times` (each in [0, frames-1]); fps of the result = `fps`.
 Result<Motion> sampleMotion(const Skeleton& skeleton, const Motion& motion, const std::vector<double>& times,
                             double fps);

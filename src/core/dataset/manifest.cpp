@@ -125,6 +125,9 @@ Status Manifest::validate() const {
   if (alignment.radius < 1 || alignment.radius > 10000)
     return makeError(f, 0, 0, "alignment.radius must be in 1..10000");
   if (alignment.window < 1 || alignment.window > 1000) return makeError(f, 0, 0, "alignment.window must be in 1..1000");
+  if (alignment.maxRun < 0 || alignment.maxRun > kMaxAlignmentRun)
+    return makeError(f, 0, 0, "alignment.max_run must be in 0.." + std::to_string(kMaxAlignmentRun));
+  if (alignment.smooth < 0 || alignment.smooth > 1000) return makeError(f, 0, 0, "alignment.smooth must be in 0..1000");
   if (alignment.algorithm != "exact" && alignment.algorithm != "imdtw")
     return makeError(f, 0, 0, "alignment.algorithm must be 'exact' or 'imdtw'");
   if (preprocess.filterWidth < 1 || preprocess.filterWidth > 101)
@@ -142,6 +145,18 @@ const char* toString(AlignmentMethod m) {
       return "linear";
     case AlignmentMethod::kNone:
       return "none";
+  }
+  return "?";
+}
+
+const char* toString(AlignmentReference r) {
+  switch (r) {
+    case AlignmentReference::kTake:
+      return "take";
+    case AlignmentReference::kStyle:
+      return "style";
+    case AlignmentReference::kMean:
+      return "mean";
   }
   return "?";
 }

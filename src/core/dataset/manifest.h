@@ -15,6 +15,8 @@ namespace mm {
 enum class Representation { kEuler, kQuaternion };
 enum class Arrangement { kData, kFrameDof };  // one data mode (frames*dofs) or frame and DOF modes
 enum class AlignmentMethod { kDtw, kLinear, kNone };
+// The timeline DTW warps onto (AlignmentOptions::reference).
+enum class AlignmentReference { kTake, kStyle, kMean };
 
 struct NaturalMode {
   std::string name;                 // "actor", "style", "repetition", or any other
@@ -46,7 +48,23 @@ struct AlignmentOptions {
   std::string algorithm = "imdtw";  // "exact" or "imdtw"
   int radius = 8;                   // IMDTW tube radius, frames at each level
   int window = 4;                   // frames summed into a window feature
+  bool centreWindow = false;        // the window around each frame, not after it (align/feature_distance.h)
+  int smooth = 0;                   // warp times averaged over 2 smooth + 1 frames (align/warp.h smoothWarpTimes)
+  // DTW's timeline. kTake: every clip onto the manifest's reference take (the paper). kStyle: the takes of each
+  // style (the natural mode named "style"; all cells when there is none) onto that style's take with the
+  // reference's other labels (its first observed take when that cell is empty). kMean: the takes of each style
+  // onto a template averaged from all of them (align/dtw_barycenter.h). With kStyle and kMean each style's timeline
+  // is then stretched linearly onto the reference's frame count: styles are different motions, and a warp across
+  // them matches a hand that rises in one with a hand that falls in the other.
+  AlignmentReference reference = AlignmentReference::kTake;
+  int maxRun = 0;  // slope limit (align/slope_dtw.h): at most this many path steps in a row off the diagonal; 0 none
+  // Method kNone with clips of other lengths: frame k of every clip at frame k of the reference's timeline, a
+  // shorter clip holding its last pose, a longer one cut (the alignment study's "no alignment"); else an error.
+  bool holdEnds = false;
 };
+
+// The largest AlignmentOptions::maxRun (align/slope_dtw.h kMaxSlopeRun).
+inline constexpr int kMaxAlignmentRun = 100;
 
 struct PreprocessSettings {
   bool filter = true;     // Lee-Shin orientation smoothing
@@ -91,6 +109,7 @@ struct Manifest {
 const char* toString(Representation r);
 const char* toString(Arrangement a);
 const char* toString(AlignmentMethod m);
+const char* toString(AlignmentReference r);  // "take", "style", "mean"
 
 // Refuse manifests that ask for more than the machine can hold.
 inline constexpr size_t kMaxManifestCells = 4096;

@@ -4,11 +4,10 @@
 #include <mutex>
 #include <optional>
 
-#include "core/align/feature_distance.h"
-#include "core/align/imdtw.h"
 #include "core/align/warp.h"
 #include "core/base/parallel.h"
 #include "core/io/clip_io.h"
+#include "core/morph/detail/morph_alignment.h"
 #include "core/morph/detail/morph_model_data.h"
 #include "core/morph/morph_completion.h"
 #include "core/morph/morph_model.h"
@@ -19,9 +18,9 @@ namespace mm {
 
 namespace {
 
-Error cellError(const Manifest& m, const ManifestCell& c, const std::string& what) {
-  return makeError(m.file.string(), c.line, 0, "cell (" + m.describe(c.at) + "): " + what);
-}
+using detail::AlignmentInputs;
+using detail::alignmentTimes;
+using detail::cellError;
 
 // Skeletons of the ASF/AMC cells, each ASF read once for all the cells that share it (5 actors, 40 cells).
 using SkeletonCache = std::map<std::filesystem::path, Result<Skeleton>>;
@@ -55,52 +54,6 @@ Result<Clip> loadCell(const Manifest& m, const ManifestCell& c, const SkeletonCa
   if (!clip) return cellError(m, c, clip.error().what());
   if (clip->motion.frameCount() < 2) return cellError(m, c, "the clip has fewer than 2 frames");
   return clip;
-}
-
-// `refBlocks`: the reference's feature blocks, extracted once for all cells.
-Result<Motion> alignToReference(const Manifest& m, const ManifestCell& c, const Clip& ref, const Clip& clip,
-                                const FeatureExtractor& extractor, const DtwFeatureOptions& features,
-                                const std::vector<FeatureBlock>& refBlocks) {
-  const int n = ref.motion.frameCount();
-  const int other = clip.motion.frameCount();
-  switch (m.alignment.method) {
-    case AlignmentMethod::kNone:
-      if (other != n)
-        return cellError(m, c,
-                         "has " + std::to_string(other) + " frames, the reference " + std::to_string(n) +
-                             "; alignment 'none' needs clips of equal length (use 'linear' or 'dtw')");
-      return clip.motion;
-    case AlignmentMethod::kLinear: {
-      std::vector<double> times(static_cast<size_t>(n));
-      for (int i = 0; i < n; ++i) times[static_cast<size_t>(i)] = n > 1 ? i * double(other - 1) / (n - 1) : 0.0;
-      auto r = sampleMotion(clip.skeleton, clip.motion, times, ref.motion.fps);
-      if (!r) return cellError(m, c, r.error().what());
-      return r;
-    }
-    case AlignmentMethod::kDtw:
-      break;
-  }
-  auto blocks = extractor.extract(features.features, clip.skeleton, clip.motion);
-  if (!blocks) return cellError(m, c, "features: " + blocks.error().what());
-  auto f = combineFeatures(refBlocks, *blocks);
-  if (!f) return cellError(m, c, "features: " + f.error().what());
-  f->a = windowFeatures(f->a, features.window);
-  f->b = windowFeatures(f->b, features.window);
-  WarpPath path;
-  if (m.alignment.algorithm == "exact") {
-    auto r = exactDtw(f->a, f->b);
-    if (!r) return cellError(m, c, r.error().what());
-    path = std::move(r->path);
-  } else {
-    ImdtwOptions o;
-    o.radius = m.alignment.radius;
-    auto r = imdtw(f->a, f->b, o);
-    if (!r) return cellError(m, c, r.error().what());
-    path = std::move(r->dtw.path);
-  }
-  auto w = warpToReference(clip.skeleton, clip.motion, path, n, ref.motion.fps, Reference::kFirst);
-  if (!w) return cellError(m, c, w.error().what());
-  return w;
 }
 
 PreprocessOptions morphPreprocessOptions(const Manifest& manifest) {
@@ -206,42 +159,30 @@ struct MorphBuildRun {
     d.seed = ref().motion.values.row(0).transpose();
   }
 
-  // DTW alignment: the manifest's features, and the reference's feature blocks extracted once for all cells.
-  Status alignmentFeatures(const FeatureExtractor& extractor, DtwFeatureOptions& features,
-                           std::vector<FeatureBlock>& refBlocks) const {
-    features.window = manifest.alignment.window;
-    if (manifest.alignment.method != AlignmentMethod::kDtw) return okStatus();
-    auto fs = parseFeatureSet(manifest.alignment.features, manifest.file.string() + ": alignment.features");
-    if (!fs) return fs.error();
-    features.features = std::move(*fs);
-    auto b = extractor.extract(features.features, ref().skeleton, ref().motion);
-    if (!b) return cellError(manifest, *byIndex[static_cast<size_t>(d.referenceCell)], "features: " + b.error().what());
-    refBlocks = std::move(*b);
-    return okStatus();
-  }
-
-  // 2. Every clip aligned to the reference's timeline, then its Euler angles put on the branch nearest the
-  // reference's first frame (the same poses, continuous in time), so that the tensor does not average 360-degree
-  // wraps or the two Euler solutions of a joint across clips (an upside-down root halfway between two clips
-  // otherwise). On the workers, one cell per item.
+  // 2. Every clip read on the reference's timeline at the times of its alignment (detail/morph_alignment.h),
+  // then its Euler angles put on the branch nearest the reference's first frame (the same poses, continuous in
+  // time), so that the tensor does not average 360-degree wraps or the two Euler solutions of a joint across clips
+  // (an upside-down root halfway between two clips otherwise). On the workers, one cell per item.
   Status alignCells() {
-    const FeatureExtractor extractor = defaultFeatureExtractor();
-    DtwFeatureOptions features;
-    std::vector<FeatureBlock> refBlocks;
-    if (Status s = alignmentFeatures(extractor, features, refBlocks); !s) return s;
+    AlignmentInputs in{manifest, clips, byIndex, d.referenceCell, workers, {}, {}};
+    if (progress) in.report = [this](double f, const std::string& what) { report(0.45 + 0.4 * f, what); };
+    if (cancel) in.cancelled = [this] { return cancelled(); };
+    auto times = alignmentTimes(in);
+    if (!times) return times.error();
+    d.warpTimes = std::move(*times);
     d.aligned.resize(cells);
-    std::atomic<size_t> aligned{0};
+    // The reference's times are the identity unless it is warped onto a style's timeline.
+    const bool identity =
+        manifest.alignment.method != AlignmentMethod::kDtw || manifest.alignment.reference == AlignmentReference::kTake;
     parallelFor(cells, workers, [&](size_t i) {
       if (!observed[i]) return;
       if (cancelled()) return void(failed[i] = makeError("model build cancelled"));
-      report(0.45 + 0.4 * static_cast<double>(aligned++) / static_cast<double>(cells),
-             "aligning " + byIndex[i]->motion.filename().string());
-      if (static_cast<int>(i) == d.referenceCell) {
+      if (identity && static_cast<int>(i) == d.referenceCell) {  // the reference take itself, unresampled
         d.aligned[i] = ref().motion;
         return;
       }
-      auto a = alignToReference(manifest, *byIndex[i], ref(), clips[i], extractor, features, refBlocks);
-      if (!a) return void(failed[i] = a.error());
+      auto a = sampleMotion(clips[i].skeleton, clips[i].motion, d.warpTimes[i], ref().motion.fps);
+      if (!a) return void(failed[i] = cellError(manifest, *byIndex[i], a.error().what()));
       // The branch chosen in the channels themselves (euler_branch.h): what a round trip through quaternions
       // (toMotion(toQuatMotion(a), seed)) gives, without its trigonometry and round-off.
       if (Status s = rebranchMotion(clips[i].skeleton, *a, d.seed.data()); !s)

@@ -23,6 +23,11 @@ const Skeleton& MorphModel::skeleton() const {
 }
 const Skeleton& MorphModel::cellSkeleton(int cell) const { return d_->skeletons[static_cast<size_t>(cell)]; }
 const Motion& MorphModel::alignedClip(int cell) const { return d_->aligned[static_cast<size_t>(cell)]; }
+const std::vector<double>& MorphModel::cellWarpTimes(int cell) const {
+  static const std::vector<double> kNoWarp;
+  const size_t c = static_cast<size_t>(cell);
+  return c < d_->warpTimes.size() ? d_->warpTimes[c] : kNoWarp;
+}
 std::vector<std::string> MorphModel::modeNames() const { return d_->modeNames; }
 int MorphModel::firstNaturalMode() const { return d_->technicalModes(); }
 const std::vector<int>& MorphModel::ranks() const { return d_->ranks; }

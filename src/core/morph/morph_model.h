@@ -71,6 +71,9 @@ class MorphModel {
   const Skeleton& cellSkeleton(int cell) const;  // each cell's own skeleton
   const Motion& alignedClip(int cell) const;     // preprocessed and aligned original of a cell (estimated cells:
                                                  // the completed values decoded; they have no original)
+  // How a cell was time-warped: per timeline frame, the (fractional) frame of its preprocessed clip shown there.
+  // Empty for estimated cells and for a model read from a file (the file keeps the aligned data, not the warps).
+  const std::vector<double>& cellWarpTimes(int cell) const;
   // Sparse data sets (morph_completion.cpp): cells the manifest left empty, filled by tensor completion. Known
   // for loaded models too (saved in the model file); errors() counts only the other cells.
   bool cellEstimated(int cell) const;

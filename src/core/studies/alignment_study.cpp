@@ -12,18 +12,6 @@ using detail::fixedText;
 
 namespace {
 
-std::string alignmentName(const AlignmentOptions& a) {
-  switch (a.method) {
-    case AlignmentMethod::kNone:
-      return "none";
-    case AlignmentMethod::kLinear:
-      return "linear";
-    case AlignmentMethod::kDtw:
-      break;
-  }
-  return "dtw " + a.algorithm + " " + a.features;
-}
-
 // The key events of every observed cell's aligned clip, and per style (the natural mode named "style", else all
 // cells as one group) the spread of those every cell of the style has, named "<style>: <event>".
 Result<std::vector<EventSpread>> alignedEventSpread(const MorphModel& model) {
@@ -79,6 +67,7 @@ Result<AlignmentVariant> studyVariant(const Manifest& manifest, const AlignmentO
   if (!model) return model.error();
   AlignmentVariant v;
   v.name = alignmentName(alignment);
+  v.options = alignment;
   auto spread = alignedEventSpread(*model);
   if (!spread) return spread.error();
   v.events = std::move(*spread);
@@ -87,85 +76,207 @@ Result<AlignmentVariant> studyVariant(const Manifest& manifest, const AlignmentO
   return v;
 }
 
+bool sameAlignment(const AlignmentOptions& a, const AlignmentOptions& b) {
+  if (a.method != b.method) return false;
+  if (a.method != AlignmentMethod::kDtw) return a.holdEnds == b.holdEnds;
+  return a.features == b.features && a.algorithm == b.algorithm && a.radius == b.radius && a.window == b.window &&
+         a.reference == b.reference && a.maxRun == b.maxRun && a.centreWindow == b.centreWindow && a.smooth == b.smooth;
+}
+
+struct PlannedVariant {
+  AlignmentOptions options;
+  std::string role;
+};
+
+// none, linear, the paper's, the manifest's own (when it is none of those), then the candidates; no repeats.
+std::vector<PlannedVariant> planVariants(const Manifest& manifest, const AlignmentSearch& search) {
+  std::vector<PlannedVariant> out;
+  const auto add = [&](const AlignmentOptions& o, const std::string& role) {
+    for (const PlannedVariant& p : out)
+      if (sameAlignment(p.options, o)) return;
+    out.push_back({o, role});
+  };
+  AlignmentOptions none = manifest.alignment;
+  none.method = AlignmentMethod::kNone;
+  none.holdEnds = true;
+  add(none, "no alignment");
+  AlignmentOptions linear = manifest.alignment;
+  linear.method = AlignmentMethod::kLinear;
+  linear.holdEnds = false;
+  add(linear, "linear");
+  AlignmentOptions paper;
+  paper.algorithm = manifest.alignment.algorithm;
+  add(paper, "the paper's");
+  add(manifest.alignment, "the manifest's");
+  for (const std::string& features : search.features)
+    for (AlignmentReference r : search.references) {
+      AlignmentOptions dtw = manifest.alignment;
+      dtw.method = AlignmentMethod::kDtw;
+      dtw.features = features;
+      dtw.reference = r;
+      dtw.maxRun = search.maxRun;
+      dtw.centreWindow = search.centreWindow;
+      dtw.smooth = search.smooth;
+      dtw.holdEnds = false;
+      add(dtw, "candidate");
+    }
+  return out;
+}
+
+// Every variant scored on the same events: those all variants but "none" have (a warp can blur an event out of
+// some cell).
+void scoreVariants(AlignmentStudy& st) {
+  std::vector<std::string> common;
+  for (const EventSpread& e : st.variants[1].events) {
+    bool everywhere = true;
+    for (size_t k = 1; k < st.variants.size(); ++k)
+      everywhere = everywhere && std::any_of(st.variants[k].events.begin(), st.variants[k].events.end(),
+                                             [&](const EventSpread& x) { return x.name == e.name; });
+    if (everywhere) common.push_back(e.name);
+  }
+  for (AlignmentVariant& v : st.variants) {
+    double fraction = 0.0, frames = 0.0;
+    int scored = 0;
+    for (const EventSpread& x : v.events)
+      if (std::find(common.begin(), common.end(), x.name) != common.end()) {
+        fraction += x.fraction;
+        frames += x.frames;
+        ++scored;
+      }
+    v.scoredEvents = scored;
+    v.meanSpreadFraction = scored ? fraction / scored : 0.0;
+    v.meanSpreadFrames = scored ? frames / scored : 0.0;
+  }
+  st.commonEvents = static_cast<int>(common.size());
+}
+
+// Least spread (not "none"); the choice: the least spread of the variants but "none" whose E is within the slack
+// of the paper's at every rank (the paper's own always is).
+void chooseVariant(AlignmentStudy& st) {
+  const AlignmentVariant& paper = st.variants[static_cast<size_t>(st.paper)];
+  st.best = 1;
+  st.chosen = st.paper;
+  for (size_t k = 1; k < st.variants.size(); ++k) {
+    const AlignmentVariant& v = st.variants[k];
+    if (v.meanSpreadFraction < st.variants[static_cast<size_t>(st.best)].meanSpreadFraction)
+      st.best = static_cast<int>(k);
+    bool errorsHold = true;
+    for (size_t r = 0; r < v.meanDegrees.size(); ++r)
+      errorsHold = errorsHold && v.meanDegrees[r] <= paper.meanDegrees[r] * (1.0 + kAlignmentErrorSlack);
+    if (errorsHold && v.meanSpreadFraction < st.variants[static_cast<size_t>(st.chosen)].meanSpreadFraction)
+      st.chosen = static_cast<int>(k);
+  }
+}
+
 }  // namespace
 
+std::string alignmentName(const AlignmentOptions& a) {
+  switch (a.method) {
+    case AlignmentMethod::kNone:
+      return "none";
+    case AlignmentMethod::kLinear:
+      return "linear";
+    case AlignmentMethod::kDtw:
+      break;
+  }
+  std::string name = "dtw " + a.algorithm + " " + a.features;
+  if (a.reference == AlignmentReference::kTake && a.maxRun > 0) name += ", onto the take";
+  if (a.reference == AlignmentReference::kStyle) name += ", per style";
+  if (a.reference == AlignmentReference::kMean) name += ", mean template";
+  if (a.maxRun > 0) name += ", max_run " + std::to_string(a.maxRun);
+  if (a.centreWindow) name += ", centred";
+  if (a.smooth > 0) name += ", smooth " + std::to_string(a.smooth);
+  return name;
+}
+
 std::vector<std::string> candidateAlignmentFeatures() {
-  return {"hands_acc", "hands_pos:2,hands_vel,feet_pos", "feet_acc,feet_vel", "com_acc,feet_acc"};
+  return {AlignmentOptions{}.features, "hands_acc", "hands_pos:2,hands_vel,feet_pos", "feet_acc,feet_vel",
+          "com_acc,feet_acc"};
+}
+
+AlignmentSearch defaultAlignmentSearch() {
+  AlignmentSearch s;
+  s.features = candidateAlignmentFeatures();
+  return s;
 }
 
 Result<AlignmentStudy> studyAlignment(const Manifest& manifest, const std::vector<int>& dataRanks,
-                                      const std::vector<std::string>& candidates, const ProgressFn& progress) {
+                                      const AlignmentSearch& search, const ProgressFn& progress) {
   AlignmentStudy st;
   st.dataSet = manifest.name;
-  std::vector<AlignmentOptions> variants;
-  AlignmentOptions linear = manifest.alignment;
-  linear.method = AlignmentMethod::kLinear;
-  variants.push_back(linear);
-  if (manifest.alignment.method != AlignmentMethod::kLinear) variants.push_back(manifest.alignment);
-  for (const std::string& features : candidates) {
-    AlignmentOptions dtw = manifest.alignment;
-    dtw.method = AlignmentMethod::kDtw;
-    dtw.features = features;
-    if (manifest.alignment.method == AlignmentMethod::kDtw && features == manifest.alignment.features) continue;
-    variants.push_back(dtw);
-  }
-  for (size_t k = 0; k < variants.size(); ++k) {
-    if (progress) progress(double(k) / double(variants.size()), "alignment " + alignmentName(variants[k]));
+  const std::vector<PlannedVariant> plan = planVariants(manifest, search);
+  for (size_t k = 0; k < plan.size(); ++k) {
+    if (progress) progress(double(k) / double(plan.size()), "alignment " + alignmentName(plan[k].options));
     MorphModel model;
-    auto v = studyVariant(manifest, variants[k], dataRanks, &model);
+    auto v = studyVariant(manifest, plan[k].options, dataRanks, &model);
     if (!v) return v.error();
+    v->role = plan[k].role;
+    if (v->role == "the paper's") st.paper = static_cast<int>(k);
     st.cells = model.cellCount() - model.estimatedCellCount();
     st.referenceFrames = model.frameCount();
     st.variants.push_back(std::move(*v));
   }
-  // Every variant scored on the same events: those all variants have (a warp can blur an event out of some cell).
-  std::vector<std::string> common;
-  for (const EventSpread& e : st.variants[0].events) {
-    bool everywhere = true;
-    for (const AlignmentVariant& v : st.variants)
-      everywhere = everywhere && std::any_of(v.events.begin(), v.events.end(),
-                                             [&](const EventSpread& x) { return x.name == e.name; });
-    if (everywhere) common.push_back(e.name);
-  }
-  std::vector<double> score(st.variants.size(), 0.0);
-  for (size_t k = 0; k < st.variants.size(); ++k) {
-    for (const EventSpread& x : st.variants[k].events)
-      if (std::find(common.begin(), common.end(), x.name) != common.end()) score[k] += x.fraction;
-    score[k] = common.empty() ? 0.0 : score[k] / static_cast<double>(common.size());
-    st.variants[k].meanSpreadFraction = score[k];
-  }
-  st.commonEvents = static_cast<int>(common.size());
-  st.best = static_cast<int>(std::min_element(score.begin(), score.end()) - score.begin());
+  scoreVariants(st);
+  chooseVariant(st);
   if (progress) progress(1.0, "done");
   return st;
 }
 
+namespace {
+
+void variantRow(std::ostringstream& o, const AlignmentStudy& st, size_t k) {
+  const AlignmentVariant& v = st.variants[k];
+  std::string marks;
+  if (static_cast<int>(k) == st.chosen) marks += " **(chosen)**";
+  if (static_cast<int>(k) == st.best) marks += " (least spread)";
+  o << "| " << v.name << marks << " | " << v.role << " | " << fixedText(v.meanSpreadFraction, 3) << " | "
+    << fixedText(v.meanSpreadFrames, 1) << " |";
+  if (v.scoredEvents != st.commonEvents) o << " " << v.scoredEvents << " of " << st.commonEvents << " |";
+  else o << " " << v.scoredEvents << " |";
+  for (double e : v.meanDegrees) o << " " << fixedText(e, 2) << " |";
+  o << "\n";
+}
+
+void variantHeader(std::ostringstream& o, const AlignmentStudy& st) {
+  o << "| alignment | role | mean spread | in frames | events |";
+  for (int r : st.variants.front().dataRanks) o << " E at data rank " << r << " |";
+  o << "\n|---|---|---:|---:|---:|";
+  for (size_t k = 0; k < st.variants.front().dataRanks.size(); ++k) o << "---:|";
+  o << "\n";
+}
+
+// The candidate with these features and this reference, or -1.
+int findCandidate(const AlignmentStudy& st, const std::string& features, AlignmentReference reference) {
+  for (size_t k = 0; k < st.variants.size(); ++k) {
+    const AlignmentOptions& a = st.variants[k].options;
+    const std::string& role = st.variants[k].role;
+    if ((role == "candidate" || role == "the manifest's") && a.method == AlignmentMethod::kDtw &&
+        a.features == features && a.reference == reference && a.maxRun > 0)
+      return static_cast<int>(k);
+  }
+  return -1;
+}
+
+}  // namespace
+
 std::string alignmentStudyMarkdown(const AlignmentStudy& st) {
   std::ostringstream o;
   o << "**Alignment of `" << st.dataSet << "`** (" << st.cells << " cells on a timeline of " << st.referenceFrames
-    << " frames): the spread of each key event over the aligned cells, as a fraction of the timeline (standard "
-       "deviation; \"-\" where not every cell of the style has the event), and E of the data mode truncated to a "
-       "few ranks. The mean spread is over the events every variant has ("
+    << " frames): the spread of each key event over the aligned cells (standard deviation of its frame, as a "
+       "fraction of the timeline and in frames; \"-\" where not every cell of the style has the event), and E of "
+       "the data mode truncated to a few ranks. The mean spread is over the "
     << st.commonEvents
-    << " of them); the variant "
-       "with the smallest is marked.\n\n| alignment | mean spread |";
-  const AlignmentVariant& first = st.variants.front();
-  for (int r : first.dataRanks) o << " E at data rank " << r << " |";
-  o << "\n|---|---:|";
-  for (size_t k = 0; k < first.dataRanks.size(); ++k) o << "---:|";
-  o << "\n";
-  for (const AlignmentVariant& v : st.variants) {
-    o << "| " << v.name << (&v == &st.variants[static_cast<size_t>(st.best)] ? " (least spread)" : "") << " | "
-      << fixedText(v.meanSpreadFraction, 3) << " |";
-    for (double e : v.meanDegrees) o << " " << fixedText(e, 2) << " |";
-    o << "\n";
-  }
+    << " events every variant but \"none\" has. Chosen: the least spread among the variants but \"none\" whose E "
+       "is at every rank within "
+    << fixedText(100.0 * kAlignmentErrorSlack, 0) << "% of the paper's alignment's.\n\n";
+  variantHeader(o, st);
+  for (size_t k = 0; k < st.variants.size(); ++k) variantRow(o, st, k);
   o << "\n| event |";
   for (const AlignmentVariant& v : st.variants) o << " " << v.name << " |";
   o << "\n|---|";
   for (size_t k = 0; k < st.variants.size(); ++k) o << "---:|";
   o << "\n";
-  for (const EventSpread& e : first.events) {
+  for (const EventSpread& e : st.variants[1].events) {
     o << "| " << e.name << " |";
     for (const AlignmentVariant& v : st.variants) {
       const auto it =
@@ -174,6 +285,36 @@ std::string alignmentStudyMarkdown(const AlignmentStudy& st) {
     }
     o << "\n";
   }
+  return o.str();
+}
+
+std::string alignmentSummaryMarkdown(const AlignmentStudy& st) {
+  // The chosen candidate's features, or when linear was chosen those of the candidate with the least spread.
+  const AlignmentVariant* featured = nullptr;
+  for (const AlignmentVariant& v : st.variants)
+    if (v.role == "candidate" && (!featured || v.meanSpreadFraction < featured->meanSpreadFraction)) featured = &v;
+  if (const AlignmentVariant& c = st.variants[static_cast<size_t>(st.chosen)];
+      c.options.method == AlignmentMethod::kDtw && c.role != "the paper's")
+    featured = &c;
+  std::vector<size_t> rows;
+  for (size_t k = 0; k < st.variants.size(); ++k)
+    if (st.variants[k].role != "candidate" && st.variants[k].role != "the manifest's") rows.push_back(k);
+  if (featured)
+    for (AlignmentReference r : {AlignmentReference::kTake, AlignmentReference::kStyle, AlignmentReference::kMean})
+      if (const int k = findCandidate(st, featured->options.features, r); k >= 0)
+        rows.push_back(static_cast<size_t>(k));
+  std::ostringstream o;
+  o << "**`" << st.dataSet << "`** (" << st.cells << " cells, " << st.referenceFrames << " frames, " << st.commonEvents
+    << " events):\n\n";
+  variantHeader(o, st);
+  for (size_t k : rows) variantRow(o, st, k);
+  const AlignmentVariant& chosen = st.variants[static_cast<size_t>(st.chosen)];
+  if (chosen.role == "linear")
+    o << "\nNo warp spreads the events of this set less than linear normalisation with an E no worse than the "
+         "paper's: the manifest uses linear normalisation.\n";
+  else if (chosen.meanSpreadFraction >= st.variants[1].meanSpreadFraction)
+    o << "\nNo warp with an E no worse than the paper's spreads the events of this set less than linear "
+         "normalisation, whose E is worse: the manifest keeps the paper's alignment.\n";
   return o.str();
 }
 

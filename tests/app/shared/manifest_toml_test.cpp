@@ -67,6 +67,31 @@ TEST(ManifestToml, WriteThenReadGivesTheSameManifest) {
   EXPECT_EQ(back->cells[1].motion, m->cells[1].motion);
 }
 
+TEST(ManifestToml, AlignmentSettingsRoundTrip) {
+  std::string text = kSmall;
+  text.replace(text.find("method = \"linear\""), 17,
+               "method = \"dtw\"\nreference = \"mean\"\nmax_run = 2\ncentre_window = true\nsmooth = 2");
+  auto m = parseManifest(text, "tiny.toml", "/data");
+  ASSERT_TRUE(m.ok()) << m.error().what();
+  EXPECT_EQ(m->alignment.reference, AlignmentReference::kMean);
+  EXPECT_EQ(m->alignment.maxRun, 2);
+  EXPECT_TRUE(m->alignment.centreWindow);
+  EXPECT_EQ(m->alignment.smooth, 2);
+  auto back = parseManifest(writeManifest(*m), "again.toml", "/data");
+  ASSERT_TRUE(back.ok()) << back.error().what();
+  EXPECT_EQ(back->alignment.reference, AlignmentReference::kMean);
+  EXPECT_EQ(back->alignment.maxRun, 2);
+  EXPECT_TRUE(back->alignment.centreWindow);
+  EXPECT_EQ(back->alignment.smooth, 2);
+  // Absent keys: the paper's alignment (every clip onto the reference take, no limit, forward windows).
+  auto plain = parseManifest(kSmall, "tiny.toml", "/data");
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(plain->alignment.reference, AlignmentReference::kTake);
+  EXPECT_EQ(plain->alignment.maxRun, 0);
+  EXPECT_FALSE(plain->alignment.centreWindow);
+  EXPECT_EQ(plain->alignment.smooth, 0);
+}
+
 struct BadCase {
   const char* name;
   std::string from, to;  // text replacement applied to kSmall
@@ -104,7 +129,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"label count", "at = [\"a\", \"s1\", \"1\"]\nmotion = \"x/a.amc\"",
                               "at = [\"a\", \"s1\"]\nmotion = \"x/a.amc\"", 23, "expected 3 labels"},
                       BadCase{"no motion", "motion = \"/abs/b.amc\"", "", 27, "expected motion"},
-                      BadCase{"radius", "method = \"linear\"", "method = \"dtw\"\nradius = 0", 0, "alignment.radius"}),
+                      BadCase{"radius", "method = \"linear\"", "method = \"dtw\"\nradius = 0", 0, "alignment.radius"},
+                      BadCase{"reference", "method = \"linear\"", "reference = \"median\"", 20,
+                              "expected one of 'take', 'style', 'mean'"},
+                      BadCase{"max run", "method = \"linear\"", "max_run = -1", 0, "alignment.max_run"},
+                      BadCase{"smooth", "method = \"linear\"", "smooth = 5000", 0, "alignment.smooth"},
+                      BadCase{"centre window", "method = \"linear\"", "centre_window = 3", 20,
+                              "centre_window: expected true or false"}),
     [](const auto& info) {
       std::string n = info.param.name;
       for (char& ch : n)

@@ -54,5 +54,42 @@ TEST(FeatureDistance, WindowFeaturesAreNormalisedSums) {
   EXPECT_NEAR(d, 2.0, test::kExact);
 }
 
+TEST(FeatureDistance, ManyClipsShareOneNormalisation) {
+  RowMatrix a(2, 1), b(2, 1), c(2, 1);
+  a << 0, 2;
+  b << 4, 6;
+  c << 8, 10;
+  auto all = combineFeatureSets({{{"x", 3.0, a}}, {{"x", 3.0, b}}, {{"x", 3.0, c}}});
+  ASSERT_TRUE(all.ok()) << all.error().what();
+  // Over all six values: mean 5, rms deviation sqrt(70/6); weight 3.
+  const double sigma = std::sqrt(70.0 / 6.0);
+  EXPECT_NEAR((*all)[0](0, 0), 3.0 * -5.0 / sigma, test::kExact);
+  EXPECT_NEAR((*all)[2](1, 0), 3.0 * 5.0 / sigma, test::kExact);
+  // Two clips: what combineFeatures gives.
+  auto two = combineFeatureSets({{{"x", 1.0, a}}, {{"x", 1.0, b}}});
+  auto pair = combineFeatures({{"x", 1.0, a}}, {{"x", 1.0, b}});
+  ASSERT_TRUE(two.ok() && pair.ok());
+  EXPECT_EQ((*two)[0], pair->a);
+  EXPECT_EQ((*two)[1], pair->b);
+  EXPECT_FALSE(combineFeatureSets({}).ok());
+  EXPECT_FALSE(combineFeatureSets({{{"x", 1.0, a}}, {{"y", 1.0, b}}}).ok());
+}
+
+TEST(FeatureDistance, CentredWindowsSumAroundTheirFrame) {
+  FeatureMatrix g(5, 2);
+  g << 1, 0, 0, 1, 1, 1, 1, 0, 0, 1;
+  // Window 3: frames i-1 .. i+1; window 4: i-1 .. i+2; both truncated at the ends.
+  const FeatureMatrix w3 = windowFeatures(g, 3, true);
+  EXPECT_NEAR(w3(0, 0), 1 / std::sqrt(2.0), test::kExact);  // (1,0)+(0,1)
+  EXPECT_NEAR(w3(1, 0), 2 / std::sqrt(8.0), test::kExact);  // (1,0)+(0,1)+(1,1) = (2,2)
+  EXPECT_NEAR(w3(4, 0), 1 / std::sqrt(2.0), test::kExact);  // (1,0)+(0,1)
+  const FeatureMatrix w4 = windowFeatures(g, 4, true);
+  const FeatureMatrix forward = windowFeatures(g, 4);
+  for (int i = 1; i < 5; ++i) EXPECT_EQ(w4.row(i), forward.row(i - 1)) << i;
+  EXPECT_NEAR(w4(0, 0), 1 / std::sqrt(2.0), test::kExact);  // frames 0..2: (2,2)
+  // Window 1 is the same either way.
+  EXPECT_EQ(windowFeatures(g, 1, true), windowFeatures(g, 1));
+}
+
 }  // namespace
 }  // namespace mm

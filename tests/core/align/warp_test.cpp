@@ -79,5 +79,25 @@ TEST(Warp, WarpedClipHasTheReferenceFrameCount) {
   EXPECT_FALSE(sampleMotion(s, other, {7.0}, 120.0).ok());
 }
 
+TEST(Warp, SmoothedTimesKeepTheirEndsAndOrder) {
+  // A staircase (a path's half-frame stairs) around the line t = 1.5 k.
+  const std::vector<double> stairs = {0, 1, 3, 4, 6, 7, 9, 10, 12, 13.5};
+  const std::vector<double> s = smoothWarpTimes(stairs, 2);
+  ASSERT_EQ(s.size(), stairs.size());
+  EXPECT_EQ(s.front(), 0.0);
+  EXPECT_EQ(s.back(), 13.5);
+  EXPECT_NEAR(s[1], (0 + 1 + 3) / 3.0, 1e-12);  // the window shrinks at the ends
+  EXPECT_NEAR(s[4], (3 + 4 + 6 + 7 + 9) / 5.0, 1e-12);
+  for (size_t k = 1; k < s.size(); ++k) EXPECT_GE(s[k], s[k - 1]);
+  double before = 0.0, after = 0.0;  // nearer the line it follows
+  for (size_t k = 2; k + 2 < s.size(); ++k) {
+    before += std::abs(stairs[k] - 1.5 * k);
+    after += std::abs(s[k] - 1.5 * k);
+  }
+  EXPECT_LT(after, before);
+  EXPECT_EQ(smoothWarpTimes(stairs, 0), stairs);
+  EXPECT_TRUE(smoothWarpTimes({}, 2).empty());
+}
+
 }  // namespace
 }  // namespace mm

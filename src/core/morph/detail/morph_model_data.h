@@ -17,9 +17,11 @@ namespace mm {
 
 struct MorphModelData {
   Manifest manifest;
-  std::vector<Skeleton> skeletons;       // per cell, linear cell order (first natural mode fastest)
-  std::vector<Motion> aligned;           // per cell: preprocessed, on the reference timeline
-  std::vector<std::vector<int>> cellAt;  // label index per natural mode, per cell
+  std::vector<Skeleton> skeletons;             // per cell, linear cell order (first natural mode fastest)
+  std::vector<Motion> aligned;                 // per cell: preprocessed, on the reference timeline
+  std::vector<std::vector<double>> warpTimes;  // per cell: the frame of its preprocessed clip at each timeline
+                                               // frame (empty: estimated, or a model read from a file)
+  std::vector<std::vector<int>> cellAt;        // label index per natural mode, per cell
   int referenceCell = 0;
   int frames = 0;
   double fps = 30.0;
