@@ -1,7 +1,9 @@
 // Building the HDM05 reach model (5 actors x {grabHighR, depositFloorR} x 4 takes, 40 clips) from files, beside
 // the time to parse its clips from the same files in the same run. Goal: the build costs at most three times
 // the parse (BM_BuildVsParse: the ratio in wall-clock and in CPU time, with the build on one thread and on
-// all). Also: one re-truncation (setRanks) and one synthesis after a slider move.
+// all). The mean-template alignment (each style's takes onto a template averaged from them, the shipped reach
+// manifest's) against today's alignment onto the reference take: goal at most 3x (BM_MeanTemplateVsTake). Also:
+// one re-truncation (setRanks) and one synthesis after a slider move.
 // Run: build/bench/model_build_bench
 #include <benchmark/benchmark.h>
 
@@ -112,6 +114,51 @@ void BM_BuildVsParse(benchmark::State& state) {
   state.counters["threads"] = mm::workerCount(static_cast<int>(state.range(0)), m->cells.size());
 }
 BENCHMARK(BM_BuildVsParse)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The shipped reach manifest's alignment (scripts/regenerate-manifests.sh): DTW barycenter template per style.
+mm::Manifest meanTemplateManifest(const mm::Manifest& m) {
+  mm::Manifest out = m;
+  out.alignment.reference = mm::AlignmentReference::kMean;
+  out.alignment.maxRun = 2;
+  out.alignment.centreWindow = true;
+  out.alignment.smooth = 2;
+  return out;
+}
+
+// Builds with the paper's alignment (every clip onto the reference take) and with the mean template, timed
+// alternately in each iteration: mean_over_take (wall-clock) and mean_over_take_cpu. Arg: worker threads.
+void BM_MeanTemplateVsTake(benchmark::State& state) {
+  const mm::Manifest* m = reachManifest();
+  if (!m) {
+    state.SkipWithError("no data: set MODEMORPH_DATA");
+    return;
+  }
+  const mm::Manifest mean = meanTemplateManifest(*m);
+  using Clock = std::chrono::steady_clock;
+  double take = 0.0, templ = 0.0, takeCpu = 0.0, templCpu = 0.0;
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    const double c0 = processCpuSeconds();
+    auto a = mm::buildMorphModel(*m, {}, nullptr, threads);
+    const auto t1 = Clock::now();
+    const double c1 = processCpuSeconds();
+    auto b = mm::buildMorphModel(mean, {}, nullptr, threads);
+    const auto t2 = Clock::now();
+    const double c2 = processCpuSeconds();
+    if (!a || !b) {
+      state.SkipWithError((a ? b.error() : a.error()).what().c_str());
+      return;
+    }
+    take += std::chrono::duration<double>(t1 - t0).count();
+    templ += std::chrono::duration<double>(t2 - t1).count();
+    takeCpu += c1 - c0;
+    templCpu += c2 - c1;
+  }
+  state.counters["mean_over_take"] = templ / take;
+  state.counters["mean_over_take_cpu"] = templCpu / takeCpu;
+}
+BENCHMARK(BM_MeanTemplateVsTake)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_SliderMove(benchmark::State& state) {
   const mm::Manifest* m = reachManifest();

@@ -31,22 +31,26 @@ Result<double> alignTakes(const std::vector<FeatureMatrix>& takes, const Feature
   return sum / static_cast<double>(takes.size());
 }
 
-// The take whose DTW costs to all the others sum least (ties: the first).
-Result<int> medoidTake(const std::vector<FeatureMatrix>& takes, const AlignFunction& align, int threads) {
+// The take whose DTW costs to all the others sum least (ties: the first). Ranked by the plain DTW cost (steps
+// (1,0), (0,1), (1,1), cost only, linear memory), whatever aligner the rounds use: k (k - 1) / 2 pairs are the
+// bulk of the work, and the start only needs to be a central take.
+Result<int> medoidTake(const std::vector<FeatureMatrix>& takes, int threads) {
   const std::size_t n = takes.size();
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b) pairs.emplace_back(a, b);
+  std::vector<double> cost(pairs.size(), 0.0);
+  std::vector<std::optional<Error>> failed(pairs.size());
+  parallelFor(pairs.size(), workerCount(threads, pairs.size()), [&](std::size_t k) {
+    auto r = exactDtwCost(takes[pairs[k].first], takes[pairs[k].second]);
+    if (!r) return void(failed[k] = r.error());
+    cost[k] = r->cost;
+  });
   std::vector<double> total(n, 0.0);
-  for (std::size_t a = 0; a < n; ++a) {
-    std::vector<FeatureMatrix> others;
-    for (std::size_t b = a + 1; b < n; ++b) others.push_back(takes[b]);
-    if (others.empty()) continue;
-    std::vector<WarpPath> paths;
-    auto mean = alignTakes(others, takes[a], align, threads, paths);
-    if (!mean) return mean.error();
-    for (std::size_t b = a + 1; b < n; ++b) {
-      const double c = pathCost(takes[a], takes[b], paths[b - a - 1]);
-      total[a] += c;
-      total[b] += c;
-    }
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (failed[k]) return *failed[k];
+    total[pairs[k].first] += cost[k];
+    total[pairs[k].second] += cost[k];
   }
   int best = 0;
   for (std::size_t k = 1; k < n; ++k)
@@ -96,7 +100,7 @@ Result<Barycenter> dtwBarycenter(const std::vector<FeatureMatrix>& takes, const 
   const int length =
       options.frames > 0 ? options.frames : std::max(2, static_cast<int>(std::lround(frames / double(takes.size()))));
   Barycenter out;
-  auto medoid = medoidTake(takes, align, options.threads);
+  auto medoid = medoidTake(takes, options.threads);
   if (!medoid) return medoid.error();
   out.medoid = *medoid;
   out.mean = resampleFeatures(takes[static_cast<std::size_t>(out.medoid)], length);

@@ -2,7 +2,7 @@
 // "A global averaging method for dynamic time warping"), for the paper's distance 1 - <F1(i), F2(j)> over unit
 // window features (feature_distance.h).
 //
-// Start: the medoid (the take whose DTW costs to all others sum least), resampled linearly to `frames` rows and
+// Start: the medoid (the take whose plain DTW costs to all others sum least), resampled linearly to `frames` rows and
 // renormalised. Each round aligns every take to the template (template first, take second) and replaces each
 // template row by the normalised sum of the take rows matched with it. For this distance that is the best row for
 // the given paths (the unit vector maximising the sum of inner products), so the total path cost never rises;
@@ -25,7 +25,7 @@ using AlignFunction = std::function<Result<WarpPath>(const FeatureMatrix& templ,
 struct BarycenterOptions {
   int frames = 0;           // template rows; 0 = the mean length of the takes
   int maxIterations = 10;   // rounds of align + average
-  double tolerance = 1e-3;  // stop when the mean path cost falls by less than this share
+  double tolerance = 1e-2;  // stop when the mean path cost falls by less than this share
   int threads = 1;          // takes aligned in parallel (the result does not depend on the count)
 };
 
