@@ -20,7 +20,9 @@ Result<SectionOutput> runAlignment(ReportContext& ctx) {
       "hand, foot and the head entering and leaving the top or bottom quarter of its height range, its fastest "
       "frame, the first foot landing and last lift-off), and the tables give the standard deviation of each "
       "event's frame over the cells of a style, as a fraction of the timeline, averaged over the events every "
-      "variant has, with E of the data mode truncated to ranks 1, 5 and 10. The rows: no alignment (frame k of "
+      "variant has, with the feature distance of the aligned cells (the paper's distance and features, each cell "
+      "against its style's mean at the same frame) and E of the data mode truncated to ranks 1, 5 and 10. The rows: no "
+      "alignment (frame k of "
       "every clip at frame k), linear time normalisation, the paper's alignment (every clip onto the reference "
       "take with `com_acc,feet_acc:2,hands_acc`), and DTW with the feature set of the chosen alignment (of the "
       "candidate with the least spread when the paper's is kept) onto the reference take, onto each style's own "
@@ -33,7 +35,7 @@ Result<SectionOutput> runAlignment(ReportContext& ctx) {
       "tests/core/morph/known_warp_test.cpp checks on takes with known warps that this lands every moving frame "
       "within 1 frame of the truth. Each set's full table (every variant and event): "
       "alignment-<set>.md.\n\n";
-  for (const std::string& manifest : reportDataSets(ctx.quick())) {
+  for (const std::string& manifest : alignmentDataSets(ctx.quick())) {
     auto model = ctx.model(manifest);
     if (!model) return model.error();
     std::fprintf(stderr, "  alignment study of %s\n", dataSetName(manifest).c_str());

@@ -22,6 +22,8 @@ ReportSection alignmentSection();       // key events spread over the aligned ce
 // Manifests of the data sets the report uses, relative to the checkout: the shipped sets, or (quick) the tiny
 // test set.
 std::vector<std::string> reportDataSets(bool quick);
+// Those and the other shipped sets (sparse, walks in quaternions): the alignment section covers every one.
+std::vector<std::string> alignmentDataSets(bool quick);
 // The set's name from its manifest path ("assets/datasets/hdm05-reach.toml" -> "hdm05-reach").
 std::string dataSetName(const std::string& manifest);
 

@@ -230,6 +230,15 @@ std::vector<std::string> reportDataSets(bool quick) {
           "assets/datasets/cmu-131-walks.toml", "assets/datasets/hdm05-reach-quat.toml"};
 }
 
+std::vector<std::string> alignmentDataSets(bool quick) {
+  std::vector<std::string> sets = reportDataSets(quick);
+  if (!quick) {
+    sets.push_back("assets/datasets/hdm05-reach-sparse.toml");
+    sets.push_back("assets/datasets/cmu-131-walks-quat.toml");
+  }
+  return sets;
+}
+
 std::string dataSetName(const std::string& manifest) { return std::filesystem::path(manifest).stem().string(); }
 
 ReportSection setsSection() {

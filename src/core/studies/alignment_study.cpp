@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "core/align/feature_distance.h"
 #include "core/studies/detail/table_text.h"
 #include "core/tensor/hosvd.h"
 
@@ -43,6 +44,45 @@ Result<std::vector<EventSpread>> alignedEventSpread(const MorphModel& model) {
   return spread;
 }
 
+// AlignmentVariant::featureDistance of a model's aligned cells.
+Result<double> alignedFeatureDistance(const MorphModel& model) {
+  const AlignmentOptions paper;
+  auto set = parseFeatureSet(paper.features);
+  if (!set) return set.error();
+  const FeatureExtractor extractor = defaultFeatureExtractor();
+  const Manifest& man = model.manifest();
+  int styleMode = -1;
+  for (size_t k = 0; k < man.modes.size(); ++k)
+    if (man.modes[k].name == "style") styleMode = static_cast<int>(k);
+  const int groups = styleMode < 0 ? 1 : static_cast<int>(man.modes[static_cast<size_t>(styleMode)].labels.size());
+  double sum = 0.0;
+  long count = 0;
+  for (int g = 0; g < groups; ++g) {
+    std::vector<std::vector<FeatureBlock>> blocks;
+    for (int c = 0; c < model.cellCount(); ++c) {
+      if (model.cellEstimated(c)) continue;
+      if (styleMode >= 0 && model.cellLabels(c)[static_cast<size_t>(styleMode)] != g) continue;
+      auto b = extractor.extract(*set, model.cellSkeleton(c), model.alignedClip(c));
+      if (!b) return b.error();
+      blocks.push_back(std::move(*b));
+    }
+    if (blocks.empty()) continue;
+    auto combined = combineFeatureSets(blocks);
+    if (!combined) return combined.error();
+    std::vector<FeatureMatrix> windows;
+    for (const FeatureMatrix& f : *combined) windows.push_back(windowFeatures(f, paper.window));
+    FeatureMatrix mean = FeatureMatrix::Zero(windows[0].rows(), windows[0].cols());
+    for (const FeatureMatrix& w : windows) mean += w;
+    normaliseRows(mean);
+    for (const FeatureMatrix& w : windows)
+      for (Eigen::Index t = 0; t < w.rows(); ++t) {
+        sum += 1.0 - w.row(t).dot(mean.row(t));
+        ++count;
+      }
+  }
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
 // E of the data mode (data arrangement) truncated to each rank, the natural modes kept whole (ST-HOSVD).
 Status addDataModeErrors(const MorphModel& model, const std::vector<int>& ranks, AlignmentVariant& v) {
   const Tensor x = model.arrangedTensor(Arrangement::kData);
@@ -71,6 +111,9 @@ Result<AlignmentVariant> studyVariant(const Manifest& manifest, const AlignmentO
   auto spread = alignedEventSpread(*model);
   if (!spread) return spread.error();
   v.events = std::move(*spread);
+  auto distance = alignedFeatureDistance(*model);
+  if (!distance) return distance.error();
+  v.featureDistance = *distance;
   if (Status s = addDataModeErrors(*model, ranks, v); !s) return s.error();
   if (kept) *kept = std::move(*model);
   return v;
@@ -233,14 +276,15 @@ void variantRow(std::ostringstream& o, const AlignmentStudy& st, size_t k) {
     << fixedText(v.meanSpreadFrames, 1) << " |";
   if (v.scoredEvents != st.commonEvents) o << " " << v.scoredEvents << " of " << st.commonEvents << " |";
   else o << " " << v.scoredEvents << " |";
+  o << " " << fixedText(v.featureDistance, 3) << " |";
   for (double e : v.meanDegrees) o << " " << fixedText(e, 2) << " |";
   o << "\n";
 }
 
 void variantHeader(std::ostringstream& o, const AlignmentStudy& st) {
-  o << "| alignment | role | mean spread | in frames | events |";
+  o << "| alignment | role | mean spread | in frames | events | feature distance |";
   for (int r : st.variants.front().dataRanks) o << " E at data rank " << r << " |";
-  o << "\n|---|---|---:|---:|---:|";
+  o << "\n|---|---|---:|---:|---:|---:|";
   for (size_t k = 0; k < st.variants.front().dataRanks.size(); ++k) o << "---:|";
   o << "\n";
 }
@@ -263,8 +307,9 @@ std::string alignmentStudyMarkdown(const AlignmentStudy& st) {
   std::ostringstream o;
   o << "**Alignment of `" << st.dataSet << "`** (" << st.cells << " cells on a timeline of " << st.referenceFrames
     << " frames): the spread of each key event over the aligned cells (standard deviation of its frame, as a "
-       "fraction of the timeline and in frames; \"-\" where not every cell of the style has the event), and E of "
-       "the data mode truncated to a few ranks. The mean spread is over the "
+       "fraction of the timeline and in frames; \"-\" where not every cell of the style has the event), the feature "
+       "distance of the aligned cells (the paper's 1 - <F1, F2> with its features, each cell against its style's "
+       "mean at the same frame) and E of the data mode truncated to a few ranks. The mean spread is over the "
     << st.commonEvents
     << " events every variant but \"none\" has. Chosen: the least spread among the variants but \"none\" whose E "
        "is at every rank within "

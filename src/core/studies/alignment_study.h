@@ -48,6 +48,11 @@ struct AlignmentVariant {
   double meanSpreadFraction = 0.0;  // mean of their spreads over the common events (fractions of the timeline)
   double meanSpreadFrames = 0.0;    // the same in frames of the timeline
   int scoredEvents = 0;             // common events this variant has
+  // How alike the aligned cells' motion is frame by frame: the mean over the observed cells and timeline frames of
+  // the paper's distance 1 - <F_c(t), F_s(t)>, with the paper's features (alignment defaults: forward windows of 4
+  // frames) of each aligned clip and F_s(t) the normalised mean of its style's cells; the same features for every
+  // variant, so that the variants compare (each DTW variant minimised its own features' distance along its path).
+  double featureDistance = 0.0;
   std::vector<int> dataRanks;       // ranks of the data mode (data arrangement) at which E was measured
   std::vector<double> meanDegrees;  // E at those ranks (clamped to the mode's size)
 };

@@ -35,6 +35,7 @@ TEST(AlignmentStudy, MeasuresNoneLinearThePapersAndTheManifestsAlignment) {
       EXPECT_TRUE(e.fraction >= 0.0 && e.fraction <= 0.5) << v.name << " " << e.name << " " << e.fraction;
     }
     EXPECT_GE(v.meanSpreadFraction, 0.0);
+    EXPECT_TRUE(v.featureDistance > 0.0 && v.featureDistance < 2.0) << v.name << " " << v.featureDistance;
     // Rank 10 is beyond the data mode's 4 cells: clamped, and lossless there.
     ASSERT_EQ(v.dataRanks, (std::vector<int>{1, 2, 4})) << v.name;
     ASSERT_EQ(v.meanDegrees.size(), 3u);
