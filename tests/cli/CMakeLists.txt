@@ -290,6 +290,9 @@ if(EXISTS ${MM_DATA}/INDEX.tsv OR "$ENV{CI}" STREQUAL "true")
               --targets 2 --md ${MM_WORK}/compare.md --csv ${MM_WORK}/compare.csv --skating-md ${MM_WORK}/skating.md
               --skating-csv ${MM_WORK}/skating.csv --force
               PASS "wrote .*compare.md.*wrote .*compare.csv.*wrote .*skating.md.*wrote .*skating.csv")
+  mm_cli_exit(compare_alignment CODE 0 ARGS compare ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -q --sizes 0.1
+              --targets 2 --md ${MM_WORK}/compare_a.md --alignment-md ${MM_WORK}/compare_alignment.md --force
+              PASS "wrote .*compare_a.md.*wrote .*compare_alignment.md")
   mm_cli_exit(compare_stdout CODE 0 ARGS compare ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -q --sizes 0.1
               --targets 2 PASS "Equal stored size.*\\| 10 % = [0-9]+ \\|.*Equal error")
   mm_cli_exit(compare_write_under_a_file CODE 4 ARGS compare ${MM_CLI_FIXTURES}/rotate_arms.toml --data ${MM_DATA} -q

@@ -11,6 +11,7 @@
 #include "app/shared/terminal_progress.h"
 #include "core/dataset/data_root.h"
 #include "core/morph/morph_decomposition.h"
+#include "core/studies/alignment_study.h"
 #include "core/studies/blend_study.h"
 #include "core/studies/decomposition_study.h"
 
@@ -20,7 +21,7 @@ namespace {
 
 struct CompareArgs {
   std::vector<std::string> manifests;
-  std::string markdown, csv, skatingMarkdown, skatingCsv, dataRoot, sizes, targets;
+  std::string markdown, csv, skatingMarkdown, skatingCsv, alignmentMarkdown, dataRoot, sizes, targets;
   int hooiIterations = 50;
   double hooiTolerance = 1e-8;
   double flipDegrees = kFlipDegreesPerFrame;
@@ -87,6 +88,7 @@ int runCompare(const CompareArgs& a) {
 
   CompareSettings settings{so, bo, a.blendSize};
   CompareResults results;
+  std::string alignment;  // --alignment-md: the alignment study of each set
   for (const std::string& file : a.manifests) {
     auto m = readManifest(file, root);
     if (!m) return fail(m.error(), kExitBadInput);
@@ -94,6 +96,12 @@ int runCompare(const CompareArgs& a) {
     if (!model) return fail(model.error(), kExitBadInput);
     if (Status s = compareModel(*model, settings, a.quiet ? ProgressFn{} : terminalProgress("comparing"), results); !s)
       return fail(s.error(), kExitInternal);
+    if (!a.alignmentMarkdown.empty()) {
+      auto st = studyAlignment(*m, {1, 5, 10}, defaultAlignmentSearch(),
+                               a.quiet ? ProgressFn{} : terminalProgress("alignment study"));
+      if (!st) return fail(st.error(), kExitBadInput);
+      alignment += alignmentStudyMarkdown(*st) + "\n";
+    }
     if (!a.quiet) std::fprintf(stderr, "compared %s\n", file.c_str());
   }
   const std::vector<DataSetStudy>& studies = results.studies;
@@ -133,7 +141,10 @@ int runCompare(const CompareArgs& a) {
       {&a.skatingMarkdown, a.skatingMarkdown.empty() ? std::string()
                                                      : "# Joint flips and foot skating of originals and blends\n\n" +
                                                            header + blendStudyMarkdown(blends)},
-      {&a.skatingCsv, a.skatingCsv.empty() ? std::string() : blendStudyCsv(blends)}};
+      {&a.skatingCsv, a.skatingCsv.empty() ? std::string() : blendStudyCsv(blends)},
+      {&a.alignmentMarkdown, a.alignmentMarkdown.empty()
+                                 ? std::string()
+                                 : "# Time alignment measured by key events\n\n" + header + alignment}};
   for (const auto& [path, text] : outputs) {
     if (Status s = writeOut(*path, text, w); !s) return fail(s.error(), kExitWriteFailed);
     if (!path->empty()) std::printf("wrote %s\n", path->c_str());
@@ -153,6 +164,9 @@ void addCompareCommand(CLI::App& app, CommandContext& ctx) {
   c->add_option("--csv", a->csv, "Write every decomposition row as CSV");
   c->add_option("--skating-md", a->skatingMarkdown, "Write the flip and foot-skating tables (Markdown)");
   c->add_option("--skating-csv", a->skatingCsv, "Write the flip and foot-skating rows as CSV");
+  c->add_option("--alignment-md", a->alignmentMarkdown,
+                "Write the alignment study of each set (Markdown): key events spread over the aligned cells for no "
+                "alignment, linear, the paper's and the candidate alignments, with E at data-mode ranks 1, 5, 10");
   c->add_option("--sizes", a->sizes,
                 "Stored-size budgets as shares of the raw clip numbers (default 0.3,0.1,0.05,0.02,0.01)");
   c->add_option("--targets", a->targets, "Target errors E in degrees (default 0.5,1,2,4)");
