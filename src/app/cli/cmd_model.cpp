@@ -11,6 +11,7 @@
 #include "core/dataset/data_root.h"
 #include "core/io/clip_export.h"
 #include "core/io/clip_io.h"
+#include "core/morph/clip_synthesis.h"
 #include "core/morph/morph_decomposition.h"
 #include "core/morph/morph_model.h"
 
@@ -118,7 +119,13 @@ struct SynthArgs {
   std::map<std::string, std::string> weights;  // mode -> spec
   std::vector<std::string> extra;              // mode=spec
   bool force = false;
+  std::string timing = "blended";
+  double fps = 0.0;  // 0: the data set's source rate
+  bool noPlantFeet = false;
 };
+
+// AMC carries no frame rate and every reader takes it as 120 Hz: another rate needs --fps and gets a warning.
+constexpr double kAmcAssumedFps = 120.0;
 
 int runSynth(SynthArgs a) {
   auto model = openModel(a.model, a.dataRoot, false);
@@ -146,14 +153,39 @@ int runSynth(SynthArgs a) {
     if (Status st = checkRanks(*model, r); !st) return fail("synth", st.error());
     if (Status st = model->setRanks(r); !st) return fail("synth", st.error());
   }
-  auto clip = model->synthesize(w);
+  ClipSynthesisOptions o;
+  o.timing = a.timing == "reference" ? SynthesisTiming::kReference : SynthesisTiming::kBlended;
+  o.fps = a.fps;
+  o.plantFeet = !a.noPlantFeet;
+  const bool amc = lowerExtension(a.output) == ".amc";
+  const double rate = a.fps > 0.0 ? a.fps : model->sourceFps();
+  if (amc && rate != kAmcAssumedFps) {
+    if (a.fps <= 0.0)
+      return fail("synth",
+                  makeError(a.output +
+                            ": AMC carries no frame rate and readers take it as 120 Hz; this data set's "
+                            "rate is " +
+                            std::to_string(rate) + " Hz: give --fps (or write BVH, which carries its rate)"),
+                  kExitUsage);
+    std::fprintf(stderr,
+                 "modemorph synth: warning: %s is written at %g Hz, but AMC carries no rate and readers take it as "
+                 "120 Hz\n",
+                 a.output.c_str(), rate);
+  }
+  auto clip = synthesizeClip(*model, w, o);
   if (!clip) return fail("synth", clip.error());
+  for (const std::string& note : clip->notes) std::fprintf(stderr, "modemorph synth: %s\n", note.c_str());
   WriteOptions opt;
   opt.force = a.force;
   opt.inputs = {a.model};
-  if (Status st = exportClip(a.output, model->skeleton(), *clip, opt, a.asfOut); !st)
+  if (Status st = exportClip(a.output, clip->skeleton, clip->motion, opt, a.asfOut); !st)
     return fail("synth", st.error(), kExitWriteFailed);
-  std::printf("wrote %s: %d frames at %g Hz\n", a.output.c_str(), clip->frameCount(), clip->fps);
+  std::printf("wrote %s: %d frames at %g Hz (%.3f s, %s timing)", a.output.c_str(), clip->motion.frameCount(),
+              clip->motion.fps, clip->seconds, a.timing.c_str());
+  if (clip->plantedSpans > 0)
+    std::printf(", %d foot contacts planted (largest residual %.2f cm, root lowered up to %.1f cm)", clip->plantedSpans,
+                clip->plantResidualCm, clip->rootLoweringCm);
+  std::printf("\n");
   return kExitOk;
 }
 
@@ -199,6 +231,19 @@ void addModelCommands(CLI::App& app, CommandContext& ctx) {
   synth->add_option("--asf", s->asfOut, "Also write the skeleton (ASF) for an AMC output");
   synth->add_option("--data", s->dataRoot, "Data root for a manifest");
   synth->add_flag("--force", s->force, "Allow replacing an input file");
+  synth
+      ->add_option("--timing", s->timing,
+                   "blended (the cells' own timing blended with the weights: a halfway blend of a 2 s and a 3 s "
+                   "take lasts 2.5 s) or reference (the reference take's timeline)")
+      ->check(CLI::IsMember({"blended", "reference"}))
+      ->capture_default_str();
+  synth
+      ->add_option("--fps", s->fps,
+                   "Frame rate of the clip (default: the data set's source rate, 120 Hz for HDM05 and CMU)")
+      ->check(CLI::Range(1.0, 1000.0));
+  synth->add_flag("--no-plant-feet", s->noPlantFeet,
+                  "Leave the feet as the blend gives them (default: each foot contact the cells vote for is pinned "
+                  "to the floor with leg IK)");
   synth->callback([s, &ctx] { ctx.exitCode = runSynth(*s); });
 }
 

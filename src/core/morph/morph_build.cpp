@@ -8,6 +8,7 @@
 #include "core/base/parallel.h"
 #include "core/io/clip_io.h"
 #include "core/morph/detail/morph_alignment.h"
+#include "core/morph/detail/morph_cell_traits.h"
 #include "core/morph/detail/morph_model_data.h"
 #include "core/morph/morph_completion.h"
 #include "core/morph/morph_model.h"
@@ -21,6 +22,7 @@ namespace {
 using detail::AlignmentInputs;
 using detail::alignmentTimes;
 using detail::cellError;
+using detail::cellTraits;
 
 // Skeletons of the ASF/AMC cells, each ASF read once for all the cells that share it (5 actors, 40 cells).
 using SkeletonCache = std::map<std::filesystem::path, Result<Skeleton>>;
@@ -79,7 +81,8 @@ struct MorphBuildRun {
         workers(workerCount(threads, cells)),
         clips(cells),
         byIndex(cells, nullptr),
-        failed(cells) {}
+        failed(cells),
+        seconds(cells, 0.0) {}
 
   const Manifest& manifest;
   const ProgressFn& progress;
@@ -91,6 +94,7 @@ struct MorphBuildRun {
   std::vector<Clip> clips;                   // per cell, loaded and preprocessed
   std::vector<const ManifestCell*> byIndex;  // per cell, null for a missing one
   std::vector<std::optional<Error>> failed;  // per cell
+  std::vector<double> seconds;               // per cell: its clip's duration at the source rate
   int firstObserved = -1;
   std::mutex reportMutex;
   double reported = 0.0;
@@ -132,6 +136,7 @@ struct MorphBuildRun {
       if (!clip) return void(failed[i] = clip.error());
       auto p = preprocess(clip->skeleton, clip->motion, pre);
       if (!p) return void(failed[i] = cellError(manifest, c, "preprocess: " + p.error().what()));
+      seconds[i] = (clip->motion.frameCount() - 1) / clip->motion.fps;  // before resampling drops the tail
       clip->motion = std::move(*p);
       clips[i] = std::move(*clip);
     });
@@ -188,6 +193,26 @@ struct MorphBuildRun {
       if (Status s = rebranchMotion(clips[i].skeleton, *a, d.seed.data()); !s)
         return void(failed[i] = cellError(manifest, *byIndex[i], s.error().what()));
       d.aligned[i] = std::move(*a);
+    });
+    if (auto e = firstFailure()) return *e;
+    return okStatus();
+  }
+
+  // 2b. What a usable synthesis needs of each cell (detail/morph_cell_traits.h): contacts through the warp,
+  // where the feet stood, bone lengths.
+  Status describeCells() {
+    d.sourceFps = manifest.sourceFps;
+    d.contacts.assign(cells, {});
+    d.contactY.assign(cells, {});
+    d.boneLengths.assign(cells, {});
+    d.cellSeconds = seconds;
+    parallelFor(cells, workers, [&](size_t i) {
+      if (!observed[i]) return;
+      auto traits = cellTraits(clips[i].skeleton, clips[i].motion, d.warpTimes[i]);
+      if (!traits) return void(failed[i] = cellError(manifest, *byIndex[i], traits.error().what()));
+      d.contacts[i] = std::move(traits->contacts);
+      d.contactY[i] = std::move(traits->contactY);
+      d.boneLengths[i] = std::move(traits->boneLengths);
     });
     if (auto e = firstFailure()) return *e;
     return okStatus();
@@ -275,6 +300,7 @@ Result<MorphModel> buildMorphModel(const Manifest& manifest, const ProgressFn& p
   if (Status s = run.checkChannelLayouts(); !s) return s.error();
   run.takeReferenceTimeline();
   if (Status s = run.alignCells(); !s) return s.error();
+  if (Status s = run.describeCells(); !s) return s.error();
   if (Status s = run.fillTensor(); !s) return s.error();
   if (Status s = run.estimateMissingCells(); !s) return s.error();
   if (Status s = run.decompose(); !s) return s.error();

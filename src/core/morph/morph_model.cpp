@@ -22,6 +22,7 @@ const Skeleton& MorphModel::skeleton() const {
   return d_->skeletons[d_->skeletons.size() == 1 ? 0 : static_cast<size_t>(d_->referenceCell)];
 }
 const Skeleton& MorphModel::cellSkeleton(int cell) const { return d_->skeletons[static_cast<size_t>(cell)]; }
+double MorphModel::sourceFps() const { return d_->sourceFps; }
 const Motion& MorphModel::alignedClip(int cell) const { return d_->aligned[static_cast<size_t>(cell)]; }
 const std::vector<double>& MorphModel::cellWarpTimes(int cell) const {
   static const std::vector<double> kNoWarp;

@@ -65,7 +65,8 @@ class MorphModel {
   const Manifest& manifest() const;
   int frameCount() const;  // frames of every aligned clip (the reference's, at manifest fps)
   double fps() const;
-  int cellCount() const;  // cells with their aligned clips (0 for a model loaded from a file)
+  double sourceFps() const;  // the rate the clips were recorded at (synthesised clips are written at it)
+  int cellCount() const;     // cells with their aligned clips (0 for a model loaded from a file)
   bool hasClips() const;
   const Skeleton& skeleton() const;              // the reference cell's skeleton, for synthesised clips
   const Skeleton& cellSkeleton(int cell) const;  // each cell's own skeleton

@@ -4,6 +4,11 @@
 //   [estimated=linear cell indices] | asf-bytes=N followed by the reference skeleton as ASF text.
 // Version 2 (sparse data sets) adds the `estimated=` line (the cells filled by completion, may be empty); version 1
 // files (no such line, every cell observed) still load.
+// Version 3 (usable synthesis, clip_synthesis.h) adds `source-fps=` and per observed cell `cell-warp=<cell> <frame
+// of its clip at each timeline frame>`, `cell-seconds=<cell> <its clip's duration at the source rate>`,
+// `cell-contacts=<cell> <one 0/1 string per foot point>`, `cell-contact-y=<cell> <height per foot point>` and
+// `cell-bones=<cell> <offset x y z per joint> <tip x y z per joint>`; older files load without them (synthesis then
+// says what it cannot do).
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -19,7 +24,8 @@ namespace mm {
 
 namespace {
 
-constexpr const char* kMagicLine = "modemorph-morph 2";
+constexpr const char* kMagicLine = "modemorph-morph 3";
+constexpr const char* kMagicLineV2 = "modemorph-morph 2";
 constexpr const char* kMagicLineV1 = "modemorph-morph 1";
 
 std::string formatDoubles(const Eigen::VectorXd& v) {
@@ -31,6 +37,106 @@ std::string formatDoubles(const Eigen::VectorXd& v) {
     s += buf;
   }
   return s;
+}
+
+std::string formatVector(const std::vector<double>& v) {
+  return formatDoubles(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+}
+
+// The version-3 lines of every observed cell that has its traits.
+void writeCellTraits(std::ostringstream& meta, const MorphModelData& d) {
+  meta << "\nsource-fps=" << formatDoubles(Eigen::VectorXd::Constant(1, d.sourceFps));
+  for (size_t c = 0; c < d.warpTimes.size(); ++c) {
+    if (d.warpTimes[c].empty()) continue;
+    meta << "\ncell-warp=" << c << " " << formatVector(d.warpTimes[c]);
+    if (c < d.cellSeconds.size()) meta << "\ncell-seconds=" << c << " " << formatVector({d.cellSeconds[c]});
+    if (c < d.boneLengths.size() && !d.boneLengths[c].empty())
+      meta << "\ncell-bones=" << c << " " << formatVector(d.boneLengths[c]);
+    if (c < d.contacts.size() && !d.contacts[c].empty()) {
+      meta << "\ncell-contacts=" << c;
+      for (const std::vector<unsigned char>& point : d.contacts[c]) {
+        meta << ' ';
+        for (unsigned char b : point) meta << (b ? '1' : '0');
+      }
+      meta << "\ncell-contact-y=" << c << " " << formatVector(d.contactY[c]);
+    }
+  }
+}
+
+// "<cell> rest": the cell index (below `cells`) and the rest of the value.
+bool splitCell(const std::string& value, size_t& cell, std::string_view& rest) {
+  const size_t sp = value.find(' ');
+  const std::string_view head(value.data(), sp == std::string::npos ? value.size() : sp);
+  auto r = std::from_chars(head.data(), head.data() + head.size(), cell);
+  if (r.ec != std::errc() || r.ptr != head.data() + head.size()) return false;
+  rest = sp == std::string::npos ? std::string_view() : std::string_view(value).substr(sp + 1);
+  return true;
+}
+
+struct CellLine {
+  size_t cell;
+  std::string key;
+  std::string value;
+  int line;
+};
+
+bool parseDoubles(std::string_view s, std::vector<double>& out);
+
+// The version-3 cell lines into d (its modes, frames and skeleton known).
+Status readCellTraits(const std::vector<CellLine>& lines, MorphModelData& d, const std::string& file) {
+  const size_t cells = d.manifest.cellCount();
+  const size_t joints = d.skeletons.empty() ? 0 : d.skeletons[0].joints.size();
+  if (lines.empty()) return okStatus();
+  d.warpTimes.assign(cells, {});
+  d.contacts.assign(cells, {});
+  d.contactY.assign(cells, {});
+  d.boneLengths.assign(cells, {});
+  d.cellSeconds.assign(cells, 0.0);
+  for (const CellLine& l : lines) {
+    const auto bad = [&](const std::string& what) {
+      return makeError(file, 0, 0, "model metadata line " + std::to_string(l.line) + ": " + l.key + ": " + what);
+    };
+    if (l.cell >= cells)
+      return bad("cell " + std::to_string(l.cell) + " is outside the model's " + std::to_string(cells));
+    std::vector<double> nums;
+    if (l.key == "cell-contacts") {
+      ContactMask mask;
+      std::string_view rest = l.value;
+      while (!rest.empty()) {
+        const size_t sp = rest.find(' ');
+        const std::string_view bits = rest.substr(0, sp);
+        if (bits.size() != static_cast<size_t>(d.frames) || bits.find_first_not_of("01") != std::string_view::npos)
+          return bad("expected one 0/1 string of " + std::to_string(d.frames) + " frames per foot point");
+        std::vector<unsigned char> m;
+        for (char b : bits) m.push_back(b == '1' ? 1 : 0);
+        mask.push_back(std::move(m));
+        rest = sp == std::string_view::npos ? std::string_view() : rest.substr(sp + 1);
+      }
+      d.contacts[l.cell] = std::move(mask);
+      continue;
+    }
+    if (!parseDoubles(l.value, nums)) return bad("expected numbers");
+    for (double v : nums)
+      if (!std::isfinite(v)) return bad("expected finite numbers");
+    if (l.key == "cell-warp") {
+      if (nums.size() != static_cast<size_t>(d.frames)) return bad("expected one time per timeline frame");
+      for (size_t t = 1; t < nums.size(); ++t)
+        if (nums[t] < nums[t - 1] || nums[0] < 0.0) return bad("the times must be non-negative and increasing");
+      d.warpTimes[l.cell] = std::move(nums);
+    } else if (l.key == "cell-seconds") {
+      if (nums.size() != 1 || !(nums[0] >= 0.0)) return bad("expected one duration in seconds");
+      d.cellSeconds[l.cell] = nums[0];
+    } else if (l.key == "cell-bones") {
+      if (nums.size() != 6 * joints) return bad("expected an offset and a tip (6 numbers) per joint of the skeleton");
+      d.boneLengths[l.cell] = std::move(nums);
+    } else {
+      d.contactY[l.cell] = std::move(nums);
+    }
+  }
+  for (size_t c = 0; c < cells; ++c)
+    if (d.contacts[c].size() != d.contactY[c].size())
+      return makeError(file, 0, 0, "cell " + std::to_string(c) + ": foot contacts and their heights do not match");
+  return okStatus();
 }
 
 bool parseDoubles(std::string_view s, std::vector<double>& out) {
@@ -82,6 +188,7 @@ Status MorphModel::save(const std::filesystem::path& path, const WriteOptions& o
       meta << (firstEstimated ? "" : " ") << i;
       firstEstimated = false;
     }
+  writeCellTraits(meta, d);
   meta << "\nasf-bytes=" << asf->size() << "\n" << *asf;
   s.metadata = meta.str();
   return saveModelFile(path, s, options);
@@ -101,13 +208,14 @@ Result<MorphModel> MorphModel::load(const std::filesystem::path& path) {
   int line = 0;
   std::string asfText;
   std::vector<double> estimated;
+  std::vector<CellLine> cellLines;  // read once the modes (and so the cell count) are known
   while (pos < meta.size()) {
     const size_t nl = meta.find('\n', pos);
     const std::string l = meta.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
     pos = nl == std::string::npos ? meta.size() : nl + 1;
     ++line;
     if (line == 1) {
-      if (l != kMagicLine && l != kMagicLineV1)
+      if (l != kMagicLine && l != kMagicLineV2 && l != kMagicLineV1)
         return bad(line, "expected '" + std::string(kMagicLine) + "': not a modemorph morph model");
       continue;
     }
@@ -131,6 +239,16 @@ Result<MorphModel> MorphModel::load(const std::filesystem::path& path) {
         for (double v : nums) d.manifest.reference.push_back(static_cast<int>(v));
       else if (key == "seed") d.seed = Eigen::Map<Eigen::VectorXd>(nums.data(), static_cast<Eigen::Index>(nums.size()));
       else return bad(line, key + ": expected one number");
+    } else if (key == "source-fps") {
+      if (!parseDoubles(value, nums) || nums.size() != 1 || !(nums[0] > 0.0))
+        return bad(line, "source-fps: expected a rate");
+      d.sourceFps = nums[0];
+    } else if (key == "cell-warp" || key == "cell-bones" || key == "cell-contacts" || key == "cell-contact-y" ||
+               key == "cell-seconds") {
+      size_t cell = 0;
+      std::string_view rest;
+      if (!splitCell(value, cell, rest)) return bad(line, key + ": expected a cell index first");
+      cellLines.push_back({cell, key, std::string(rest), line});
     } else if (key == "asf-bytes") {
       size_t n = 0;
       auto r = std::from_chars(value.data(), value.data() + value.size(), n);
@@ -169,6 +287,7 @@ Result<MorphModel> MorphModel::load(const std::filesystem::path& path) {
   }
   d.completion.missingCells = static_cast<int>(estimated.size());
   d.skeletons = {std::move(*sk)};
+  if (Status st = readCellTraits(cellLines, d, file); !st) return st.error();
   d.referenceCell = 0;
   d.full = std::move(stored->model);
   if (Status s = model.setRanks(model.fullRanks()); !s) return s.error();

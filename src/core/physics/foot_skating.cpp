@@ -20,6 +20,17 @@ int findAny(const Skeleton& s, std::initializer_list<const char*> names) {
 
 }  // namespace
 
+std::vector<FootPoint> footPoints(const Skeleton& skeleton) {
+  const FootPoint candidates[] = {{"left ankle", findAny(skeleton, {"lfoot", "LeftFoot", "LeftAnkle"})},
+                                  {"left ball", findAny(skeleton, {"ltoes", "LeftToeBase", "LeftToe"})},
+                                  {"right ankle", findAny(skeleton, {"rfoot", "RightFoot", "RightAnkle"})},
+                                  {"right ball", findAny(skeleton, {"rtoes", "RightToeBase", "RightToe"})}};
+  std::vector<FootPoint> points;
+  for (const FootPoint& p : candidates)
+    if (p.joint >= 0) points.push_back(p);
+  return points;
+}
+
 SlideStats slideStats(std::vector<double> speeds) {
   SlideStats s;
   s.samples = static_cast<int>(speeds.size());
@@ -49,17 +60,7 @@ Result<FootSkating> measure(const Skeleton& skeleton, const Motion& motion, cons
                      " values per frame, the "
                      "skeleton " +
                      std::to_string(skeleton.dofCount()));
-  struct Point {
-    const char* name;
-    int joint;
-  };
-  const Point candidates[] = {{"left ankle", findAny(skeleton, {"lfoot", "LeftFoot", "LeftAnkle"})},
-                              {"left ball", findAny(skeleton, {"ltoes", "LeftToeBase", "LeftToe"})},
-                              {"right ankle", findAny(skeleton, {"rfoot", "RightFoot", "RightAnkle"})},
-                              {"right ball", findAny(skeleton, {"rtoes", "RightToeBase", "RightToe"})}};
-  std::vector<Point> points;
-  for (const Point& p : candidates)
-    if (p.joint >= 0) points.push_back(p);
+  const std::vector<FootPoint> points = footPoints(skeleton);
   if (points.empty())
     return makeError("foot skating: the skeleton '" + skeleton.name +
                      "' has no foot joints (lfoot, ltoes, rfoot, rtoes or LeftFoot, LeftToeBase, ...)");
@@ -81,7 +82,7 @@ Result<FootSkating> measure(const Skeleton& skeleton, const Motion& motion, cons
   if (contactSpeeds) contactSpeeds->clear();
   std::vector<double> pooled, speeds;
   for (size_t pi = 0; pi < points.size(); ++pi) {
-    const Point& p = points[pi];
+    const FootPoint& p = points[pi];
     const int c = 3 * p.joint;
     FootPointSkating r;
     r.point = p.name;

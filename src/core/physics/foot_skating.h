@@ -62,6 +62,13 @@ struct FootSkating {
 // Per foot point (in FootSkating::points order) and frame: 1 in contact, 0 not.
 using ContactMask = std::vector<std::vector<unsigned char>>;
 
+// The foot points a skeleton has, in the order above, each with the joint whose origin it is.
+struct FootPoint {
+  const char* name;  // "left ankle", ...
+  int joint;
+};
+std::vector<FootPoint> footPoints(const Skeleton& skeleton);
+
 // Errors: no foot joint found, fewer than 2 frames, a non-positive fps, negative thresholds.
 // `contactSpeeds` (optional) receives per point the horizontal speeds of its slide samples (m/s), so that several
 // clips can be pooled exactly (slideStats of the concatenation); `contacts` (optional) the detected contact frames.

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/morph/clip_synthesis.h"
+#include "core/motion/kinematics.h"
 #include "core/tensor/synthesis.h"
 
 namespace mm {
@@ -176,6 +178,45 @@ ContactMask inheritedContacts(const BlendStudy& st, const MorphModel& model, con
 }
 }  // namespace
 
+namespace {
+
+// BlendRow's usable-clip columns: the clip with and without the cleanup, slid at its voted contacts.
+Status addUsableClip(const MorphModel& model, const std::vector<Eigen::VectorXd>& weights, BlendRow& row) {
+  ClipSynthesisOptions o;
+  o.plantFeet = false;
+  auto raw = synthesizeClip(model, weights, o);
+  if (!raw) return raw.error();
+  o.plantFeet = true;
+  auto planted = synthesizeClip(model, weights, o);
+  if (!planted) return planted.error();
+  row.usable = true;
+  row.usableFps = planted->motion.fps;
+  if (planted->contacts.empty()) return okStatus();
+  for (const auto& point : planted->contacts)
+    for (unsigned char c : point) row.votedContactFrames += c;
+  std::vector<std::vector<double>> before, after;
+  auto a = measureFootSlideAt(raw->skeleton, raw->motion, raw->contacts, &before);
+  auto b = measureFootSlideAt(planted->skeleton, planted->motion, planted->contacts, &after);
+  if (!a) return a.error();
+  if (!b) return b.error();
+  std::vector<double> x, y;
+  for (const auto& v : before) x.insert(x.end(), v.begin(), v.end());
+  for (const auto& v : after) y.insert(y.end(), v.begin(), v.end());
+  row.unplantedSlide = slideStats(std::move(x));
+  row.plantedSlide = slideStats(std::move(y));
+  const Eigen::MatrixXd origins = jointOrigins(planted->skeleton, planted->motion);
+  const std::vector<FootPoint> points = footPoints(planted->skeleton);
+  for (size_t p = 0; p < points.size() && p < planted->contacts.size(); ++p)
+    for (size_t f = 0; f < planted->contacts[p].size(); ++f)
+      if (planted->contacts[p][f])
+        row.plantedHeightErrorCm = std::max(
+            row.plantedHeightErrorCm,
+            100.0 * std::abs(origins(static_cast<Eigen::Index>(f), 3 * points[p].joint + 1) - planted->pinY[p]));
+  return okStatus();
+}
+
+}  // namespace
+
 Status addBlendRows(BlendStudy& st, const MorphModel& model, const std::string& modelLabel) {
   FootSkatingOptions skating = st.skating;
   for (const BlendSpec& b : standardBlends(model)) {
@@ -198,6 +239,7 @@ Status addBlendRows(BlendStudy& st, const MorphModel& model, const std::string& 
       if (Status s = inherited.add(model.skeleton(), *clip, skating, row, &mask); !s) return s;
       inherited.finishInherited(row);
     }
+    if (Status s = addUsableClip(model, b.vectors, row); !s) return s;
     st.rows.push_back(std::move(row));
   }
   return okStatus();
@@ -270,16 +312,25 @@ std::string blendStudyMarkdown(const std::vector<BlendStudy>& studies) {
       << fixed1(100.0 * s.skating.contactHeightMetres) << " cm of its floor level, moving up or down by at most "
       << fixed1(100.0 * s.skating.contactVerticalSpeed)
       << " cm/s (own contacts); inherited contacts: where the blended source clips (weighted) stand. Slide: the "
-         "horizontal speed (cm/s) between two consecutive contact frames.\n\n"
+         "horizontal speed (cm/s) between two consecutive contact frames. As written: the clip `synth` writes "
+         "(blended timing and skeleton, the source rate) at the contacts its cells vote for, before and after the "
+         "footplant cleanup; the planted height is measured against where the sources' points stood.\n\n"
       << "| model | blend | frames | flip frames | largest jump (degrees, joint) | own contact frames | slide mean "
-         "| slide p95 | inherited contact frames | slide mean | slide p95 | worst point (own): mean |\n"
-      << "|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
-    for (const BlendRow& r : s.rows)
+         "| slide p95 | inherited contact frames | slide mean | slide p95 | worst point (own): mean | as written: "
+         "voted contact frames | slide mean / p95 | planted: slide mean / p95 | planted height off (cm) |\n"
+      << "|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|\n";
+    for (const BlendRow& r : s.rows) {
       o << "| " << r.model << " | " << r.blend << " | " << r.frames << " | " << r.flipFrames << " | "
         << fixed1(r.maxJumpDegrees) << " (" << r.maxJumpJoint << ") | " << r.contactFrames << " | "
         << fixed1(r.slide.meanCmPerS) << " | " << fixed1(r.slide.p95CmPerS) << " | " << r.inheritedContactFrames
         << " | " << fixed1(r.inheritedSlide.meanCmPerS) << " | " << fixed1(r.inheritedSlide.p95CmPerS) << " | "
-        << worstText(r) << " |\n";
+        << worstText(r) << " | ";
+      if (r.usable)
+        o << r.votedContactFrames << " at " << fixed1(r.usableFps) << " Hz | " << fixed1(r.unplantedSlide.meanCmPerS)
+          << " / " << fixed1(r.unplantedSlide.p95CmPerS) << " | " << fixed1(r.plantedSlide.meanCmPerS) << " / "
+          << fixed1(r.plantedSlide.p95CmPerS) << " | " << fixed1(r.plantedHeightErrorCm) << " |\n";
+      else o << "- | - | - | - |\n";
+    }
     o << "\nWeights of the blends:\n\n";
     for (const BlendRow& r : s.rows)
       if (s.rows.size() > 1 && r.model == s.rows[1].model) o << "- " << r.blend << ": `" << r.weights << "`\n";
@@ -291,7 +342,9 @@ std::string blendStudyCsv(const std::vector<BlendStudy>& studies) {
   std::ostringstream o;
   o << "data_set,representation,model,blend,weights,clips,frames,flip_frames,max_jump_degrees,max_jump_joint,"
        "contact_frames,slide_samples,slide_mean_cm_s,slide_p95_cm_s,slide_max_cm_s,worst_point,worst_point_mean_cm_s,"
-       "inherited_contact_frames,inherited_slide_samples,inherited_slide_mean_cm_s,inherited_slide_p95_cm_s\n";
+       "inherited_contact_frames,inherited_slide_samples,inherited_slide_mean_cm_s,inherited_slide_p95_cm_s,"
+       "written_fps,voted_contact_frames,unplanted_slide_mean_cm_s,unplanted_slide_p95_cm_s,planted_slide_mean_cm_s,"
+       "planted_slide_p95_cm_s,planted_height_error_cm\n";
   char buf[256];
   for (const BlendStudy& s : studies)
     for (const BlendRow& r : s.rows) {
@@ -301,8 +354,12 @@ std::string blendStudyCsv(const std::vector<BlendStudy>& studies) {
       std::snprintf(buf, sizeof buf, ",%d,%d,%.3f,%.3f,%.3f,", r.contactFrames, r.slide.samples, r.slide.meanCmPerS,
                     r.slide.p95CmPerS, r.slide.maxCmPerS);
       o << buf << r.worstPointName;
-      std::snprintf(buf, sizeof buf, ",%.3f,%d,%d,%.3f,%.3f\n", r.worstPoint.meanCmPerS, r.inheritedContactFrames,
+      std::snprintf(buf, sizeof buf, ",%.3f,%d,%d,%.3f,%.3f", r.worstPoint.meanCmPerS, r.inheritedContactFrames,
                     r.inheritedSlide.samples, r.inheritedSlide.meanCmPerS, r.inheritedSlide.p95CmPerS);
+      o << buf;
+      std::snprintf(buf, sizeof buf, ",%.1f,%d,%.3f,%.3f,%.3f,%.3f,%.3f\n", r.usableFps, r.votedContactFrames,
+                    r.unplantedSlide.meanCmPerS, r.unplantedSlide.p95CmPerS, r.plantedSlide.meanCmPerS,
+                    r.plantedSlide.p95CmPerS, r.plantedHeightErrorCm);
       o << buf;
     }
   return o.str();

@@ -17,7 +17,8 @@
 //   "extrapolated <a> 1.5 / <b> -0.5" and the mirror one;
 //   "halfway actors <a> / <b>"   and "extrapolated actors 1.5 / -0.5", when the actor mode has two labels or more.
 // A blend's flips are frames where a joint jumps by more than the threshold and more than that joint ever jumps in
-// the originals.
+// the originals. Every blend is also synthesised as `synth` writes it (clip_synthesis.h), and its slide measured at
+// the contacts its cells vote for, before and after the footplant cleanup.
 #pragma once
 
 #include <string>
@@ -49,6 +50,13 @@ struct BlendRow {
   SlideStats inheritedSlide;       // the slide at those frames
   SlideStats worstPoint;           // the foot point with the largest mean slide
   std::string worstPointName;
+  // The clip as `synth` writes it (morph/clip_synthesis.h: blended timing and skeleton, the source rate) at its
+  // voted contacts, without and with the footplant cleanup. Blends only (usable = false for the originals).
+  bool usable = false;
+  double usableFps = 0.0;
+  int votedContactFrames = 0;  // summed over the foot points
+  SlideStats unplantedSlide, plantedSlide;
+  double plantedHeightErrorCm = 0.0;  // largest |height - pin height| of a point over its voted contact frames
 };
 
 struct BlendStudy {

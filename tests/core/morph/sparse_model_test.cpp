@@ -138,11 +138,10 @@ TEST_F(SparseModelTest, ModelFileKeepsTheEstimatedFlagsAndOldFilesLoad) {
   auto stored = loadModelFile(path);
   ASSERT_TRUE(stored.ok());
   std::string& meta = stored->metadata;
-  ASSERT_EQ(meta.rfind("modemorph-morph 2\n", 0), 0u);
-  meta.replace(0, std::string("modemorph-morph 2").size(), "modemorph-morph 1");
-  const size_t e = meta.find("\nestimated=");
-  ASSERT_NE(e, std::string::npos);
-  meta.erase(e, meta.find('\n', e + 1) - e);
+  ASSERT_EQ(meta.rfind("modemorph-morph 3\n", 0), 0u);
+  meta.replace(0, std::string("modemorph-morph 3").size(), "modemorph-morph 1");
+  for (const char* key : {"\nestimated=", "\nsource-fps=", "\ncell-"})  // what versions 2 and 3 added
+    for (size_t e; (e = meta.find(key)) != std::string::npos;) meta.erase(e, meta.find('\n', e + 1) - e);
   const auto old = path.string() + ".v1";
   ASSERT_TRUE(saveModelFile(old, *stored).ok());
   auto v1 = MorphModel::load(old);

@@ -9,6 +9,7 @@
 #include "core/dataset/manifest.h"
 #include "core/morph/dof_codec.h"
 #include "core/morph/morph_model.h"
+#include "core/physics/foot_skating.h"
 #include "core/tensor/hosvd.h"
 #include "core/tensor/synthesis.h"
 #include "core/tensor/tensor.h"
@@ -21,7 +22,17 @@ struct MorphModelData {
   std::vector<Motion> aligned;                 // per cell: preprocessed, on the reference timeline
   std::vector<std::vector<double>> warpTimes;  // per cell: the frame of its preprocessed clip at each timeline
                                                // frame (empty: estimated, or a model read from a file)
-  std::vector<std::vector<int>> cellAt;        // label index per natural mode, per cell
+  // Per cell, what a usable synthesis needs (clip_synthesis.h), empty for estimated cells: the foot contacts of its
+  // own clip carried onto the timeline through its warp (per foot point of the reference skeleton, per timeline
+  // frame), each point's world height where it stood (metres), its skeleton's bones (per joint the offset, then
+  // per joint the tip: 6 numbers a joint, metres), its clip's duration at the source rate (seconds; the 30 Hz
+  // timeline ends up to a frame earlier). Saved in the model file from version 3.
+  std::vector<ContactMask> contacts;
+  std::vector<std::vector<double>> contactY;
+  std::vector<std::vector<double>> boneLengths;
+  std::vector<double> cellSeconds;
+  double sourceFps = 120.0;              // the rate the clips were recorded at: what synthesised clips are written at
+  std::vector<std::vector<int>> cellAt;  // label index per natural mode, per cell
   int referenceCell = 0;
   int frames = 0;
   double fps = 30.0;
