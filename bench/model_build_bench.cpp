@@ -3,7 +3,7 @@
 // the parse (BM_BuildVsParse: the ratio in wall-clock and in CPU time, with the build on one thread and on
 // all). The mean-template alignment (each style's takes onto a template averaged from them, the shipped reach
 // manifest's) against today's alignment onto the reference take: goal at most 3x (BM_MeanTemplateVsTake). Also:
-// one re-truncation (setRanks) and one synthesis after a slider move.
+// one re-truncation (setRanks) and one synthesis after a slider move, plain and as `synth` writes it.
 // Run: build/bench/model_build_bench
 #include <benchmark/benchmark.h>
 
@@ -15,6 +15,7 @@
 #include "core/dataset/data_root.h"
 #include "core/dataset/mocap_index.h"
 #include "core/io/clip_io.h"
+#include "core/morph/clip_synthesis.h"
 #include "core/morph/morph_model.h"
 
 namespace {
@@ -185,6 +186,51 @@ void BM_SliderMove(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SliderMove)->Unit(benchmark::kMicrosecond);
+
+// A slider move as `synth` and the export make it (morph/clip_synthesis.h): blended timing and skeleton, the
+// contact vote and the footplant cleanup at 120 Hz, beside the plain synthesis in the same iteration:
+// usable_over_plain, and usable_ms against the 1.7 ms (a tenth of a 60 Hz frame) a live slider drag allows.
+void BM_UsableSliderMove(benchmark::State& state) {
+  const mm::Manifest* m = reachManifest();
+  if (!m) {
+    state.SkipWithError("no data: set MODEMORPH_DATA");
+    return;
+  }
+  auto model = mm::buildMorphModel(meanTemplateManifest(*m));
+  if (!model) {
+    state.SkipWithError(model.error().what().c_str());
+    return;
+  }
+  std::vector<int> ranks = model->fullRanks();
+  ranks[0] = 20;
+  ranks[1] = 30;
+  (void)model->setRanks(ranks);
+  using Clock = std::chrono::steady_clock;
+  double plain = 0.0, usable = 0.0, t = 0.0;
+  long n = 0;
+  for (auto _ : state) {
+    t += 0.01;
+    const double w = 0.5 + 0.5 * std::sin(t);
+    const std::vector<Eigen::VectorXd> weights = {Eigen::VectorXd::Constant(5, 0.2), Eigen::Vector2d(w, 1.0 - w),
+                                                  Eigen::VectorXd::Constant(4, 0.25)};
+    const auto t0 = Clock::now();
+    auto a = model->synthesize(weights);
+    const auto t1 = Clock::now();
+    auto b = mm::synthesizeClip(*model, weights);
+    const auto t2 = Clock::now();
+    if (!a || !b) {
+      state.SkipWithError("synthesis failed");
+      return;
+    }
+    benchmark::DoNotOptimize(b->motion.values.data());
+    plain += std::chrono::duration<double>(t1 - t0).count();
+    usable += std::chrono::duration<double>(t2 - t1).count();
+    ++n;
+  }
+  state.counters["usable_over_plain"] = usable / plain;
+  state.counters["usable_ms"] = 1e3 * usable / static_cast<double>(std::max(1L, n));
+}
+BENCHMARK(BM_UsableSliderMove)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -58,8 +58,10 @@ TEST(ClipSynthesis, OneCellsWeightsGiveItsOwnClipAt120Hz) {
   Manifest m = test::rotateArmsManifest();
   auto model = buildMorphModel(m);
   ASSERT_TRUE(model.ok()) << model.error().what();
+  ClipSynthesisOptions o;
+  o.plantFeet = false;  // the blend itself: what the tensor and the warp give back
   for (int cell = 0; cell < model->cellCount(); ++cell) {
-    auto clip = synthesizeClip(*model, oneHot(*model, model->cellLabels(cell)));
+    auto clip = synthesizeClip(*model, oneHot(*model, model->cellLabels(cell)), o);
     ASSERT_TRUE(clip.ok()) << clip.error().what();
     EXPECT_EQ(clip->motion.fps, 120.0);
     Skeleton own;
