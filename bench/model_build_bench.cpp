@@ -37,6 +37,13 @@ const mm::Manifest* reachManifest() {
   return m;
 }
 
+// The reach manifest, or the benchmark skipped with a message saying where the data is looked for.
+const mm::Manifest* reachOrSkip(benchmark::State& state) {
+  const mm::Manifest* m = reachManifest();
+  if (!m) state.SkipWithError("no data: set MODEMORPH_DATA");
+  return m;
+}
+
 // Every clip of the manifest read from its files (ASF and AMC), one after the other: the baseline.
 long parseClips(const mm::Manifest& m) {
   long frames = 0;
@@ -48,22 +55,16 @@ long parseClips(const mm::Manifest& m) {
 }
 
 void BM_ParseReachClips(benchmark::State& state) {
-  const mm::Manifest* m = reachManifest();
-  if (!m) {
-    state.SkipWithError("no data: set MODEMORPH_DATA");
-    return;
-  }
+  const mm::Manifest* m = reachOrSkip(state);
+  if (!m) return;
   for (auto _ : state) benchmark::DoNotOptimize(parseClips(*m));
 }
 BENCHMARK(BM_ParseReachClips)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // Arg: worker threads of the build (1: everything on one thread; 0: one per hardware thread).
 void BM_BuildReachModel(benchmark::State& state) {
-  const mm::Manifest* m = reachManifest();
-  if (!m) {
-    state.SkipWithError("no data: set MODEMORPH_DATA");
-    return;
-  }
+  const mm::Manifest* m = reachOrSkip(state);
+  if (!m) return;
   for (auto _ : state) {
     auto model = mm::buildMorphModel(*m, {}, nullptr, static_cast<int>(state.range(0)));
     if (!model) {
@@ -85,11 +86,8 @@ double processCpuSeconds() {
 // build_over_parse_cpu (CPU time of the process: all the build's threads). Arg: the build's worker threads as
 // above. With one thread both ratios are the same work; with more, the wall-clock ratio falls, the CPU one not.
 void BM_BuildVsParse(benchmark::State& state) {
-  const mm::Manifest* m = reachManifest();
-  if (!m) {
-    state.SkipWithError("no data: set MODEMORPH_DATA");
-    return;
-  }
+  const mm::Manifest* m = reachOrSkip(state);
+  if (!m) return;
   using Clock = std::chrono::steady_clock;
   double parse = 0.0, build = 0.0, parseCpu = 0.0, buildCpu = 0.0;
   for (auto _ : state) {
@@ -129,11 +127,8 @@ mm::Manifest meanTemplateManifest(const mm::Manifest& m) {
 // Builds with the paper's alignment (every clip onto the reference take) and with the mean template, timed
 // alternately in each iteration: mean_over_take (wall-clock) and mean_over_take_cpu. Arg: worker threads.
 void BM_MeanTemplateVsTake(benchmark::State& state) {
-  const mm::Manifest* m = reachManifest();
-  if (!m) {
-    state.SkipWithError("no data: set MODEMORPH_DATA");
-    return;
-  }
+  const mm::Manifest* m = reachOrSkip(state);
+  if (!m) return;
   const mm::Manifest mean = meanTemplateManifest(*m);
   using Clock = std::chrono::steady_clock;
   double take = 0.0, templ = 0.0, takeCpu = 0.0, templCpu = 0.0;
@@ -162,11 +157,8 @@ void BM_MeanTemplateVsTake(benchmark::State& state) {
 BENCHMARK(BM_MeanTemplateVsTake)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_SliderMove(benchmark::State& state) {
-  const mm::Manifest* m = reachManifest();
-  if (!m) {
-    state.SkipWithError("no data: set MODEMORPH_DATA");
-    return;
-  }
+  const mm::Manifest* m = reachOrSkip(state);
+  if (!m) return;
   auto model = mm::buildMorphModel(*m);
   if (!model) {
     state.SkipWithError(model.error().what().c_str());
@@ -191,11 +183,8 @@ BENCHMARK(BM_SliderMove)->Unit(benchmark::kMicrosecond);
 // contact vote and the footplant cleanup at 120 Hz, beside the plain synthesis in the same iteration:
 // usable_over_plain, and usable_ms against the 1.7 ms (a tenth of a 60 Hz frame) a live slider drag allows.
 void BM_UsableSliderMove(benchmark::State& state) {
-  const mm::Manifest* m = reachManifest();
-  if (!m) {
-    state.SkipWithError("no data: set MODEMORPH_DATA");
-    return;
-  }
+  const mm::Manifest* m = reachOrSkip(state);
+  if (!m) return;
   auto model = mm::buildMorphModel(meanTemplateManifest(*m));
   if (!model) {
     state.SkipWithError(model.error().what().c_str());

@@ -12,17 +12,38 @@
 
 namespace mm::test {
 
+// Appends a joint to a hand-made skeleton (call assignDofIndices when done).
+inline void addJoint(Skeleton& s, const char* name, int parent, const Eigen::Vector3d& offset,
+                     const Eigen::Vector3d& tip, std::vector<Channel> channels) {
+  Joint j;
+  j.name = name;
+  j.parent = parent;
+  j.offset = offset;
+  j.tip = tip;
+  j.channels = std::move(channels);
+  s.joints.push_back(std::move(j));
+}
+
+// A root with one translation channel and no feet, and a still clip on it: for "no foot joints" errors.
+inline Skeleton stickSkeleton() {
+  Skeleton s;
+  s.name = "stick";
+  addJoint(s, "root", -1, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), {Channel::kTx});
+  s.assignDofIndices();
+  return s;
+}
+inline Motion stillClip(int frames, int dofs, double fps = 30.0) {
+  Motion m;
+  m.fps = fps;
+  m.values = RowMatrix::Zero(frames, dofs);
+  return m;
+}
+
 inline Skeleton syntheticSkeleton() {
   Skeleton s;
   s.name = "synthetic";
   auto add = [&](const char* name, int parent, Eigen::Vector3d offset, Eigen::Vector3d tip, std::vector<Channel> ch) {
-    Joint j;
-    j.name = name;
-    j.parent = parent;
-    j.offset = offset;
-    j.tip = tip;
-    j.channels = std::move(ch);
-    s.joints.push_back(j);
+    addJoint(s, name, parent, offset, tip, std::move(ch));
   };
   using C = Channel;
   add("root", -1, {0, 0, 0}, {0, 0, 0}, {C::kTx, C::kTy, C::kTz, C::kRx, C::kRy, C::kRz});

@@ -28,13 +28,7 @@ Skeleton legChain(bool threeDofKnee) {
   Skeleton s;
   s.name = "leg";
   auto add = [&](const char* name, int parent, Eigen::Vector3d offset, Eigen::Vector3d tip, std::vector<Channel> ch) {
-    Joint j;
-    j.name = name;
-    j.parent = parent;
-    j.offset = offset;
-    j.tip = tip;
-    j.channels = std::move(ch);
-    s.joints.push_back(j);
+    test::addJoint(s, name, parent, offset, tip, std::move(ch));
   };
   using C = Channel;
   add("root", -1, {0, 0, 0}, {0.1, -0.05, 0}, {C::kTx, C::kTy, C::kTz, C::kRx, C::kRy, C::kRz});

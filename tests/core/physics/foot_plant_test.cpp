@@ -14,6 +14,7 @@
 #include "core/motion/rotations.h"
 #include "core/preprocess/preprocess.h"
 #include "support/asf_like_skeleton.h"
+#include "support/synthetic_clip.h"
 #include "support/test_data.h"
 
 namespace mm {
@@ -275,16 +276,8 @@ TEST(FootPlant, NoContactLeavesTheClipAndBadInputIsAnError) {
   o = {};
   o.maxExtension = 1.5;
   EXPECT_FALSE(plantFeet(s, m, none, {}, o).ok());
-  Skeleton noFeet;
-  noFeet.name = "stick";
-  noFeet.joints.resize(1);
-  noFeet.joints[0].name = "root";
-  noFeet.joints[0].channels = {Channel::kTx};
-  noFeet.assignDofIndices();
-  Motion stick;
-  stick.fps = 30.0;
-  stick.values = RowMatrix::Zero(3, 1);
-  auto e = plantFeet(noFeet, stick, ContactMask{});
+  const Skeleton noFeet = test::stickSkeleton();
+  auto e = plantFeet(noFeet, test::stillClip(3, 1), ContactMask{});
   ASSERT_FALSE(e.ok());
   EXPECT_NE(e.error().message.find("no foot joints"), std::string::npos) << e.error().what();
 }

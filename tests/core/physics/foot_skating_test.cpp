@@ -7,6 +7,7 @@
 #include "core/physics/joint_flips.h"
 #include "core/preprocess/preprocess.h"
 #include "support/asf_like_skeleton.h"
+#include "support/synthetic_clip.h"
 #include "support/test_data.h"
 #include "support/tolerances.h"
 
@@ -95,15 +96,8 @@ TEST(FootSkating, BadInputIsAnError) {
   FootSkatingOptions o;
   o.contactHeightMetres = -1;
   EXPECT_FALSE(measureFootSkating(s, standing(s, 5, 30.0, 0.0), o).ok());
-  Skeleton noFeet;
-  noFeet.name = "stick";
-  noFeet.joints.resize(1);
-  noFeet.joints[0].name = "root";
-  noFeet.joints[0].channels = {Channel::kTx};
-  noFeet.assignDofIndices();
-  Motion m;
-  m.fps = 30;
-  m.values = RowMatrix::Zero(3, 1);
+  const Skeleton noFeet = test::stickSkeleton();
+  const Motion m = test::stillClip(3, 1);
   auto r = measureFootSkating(noFeet, m);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("no foot joints"), std::string::npos);
