@@ -82,35 +82,57 @@ double processCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// Runs `first` then `second` in every iteration and returns their wall-clock and CPU ratios (second over first);
+// a failing step (returning false) stops the benchmark with its message.
+struct AlternateRatios {
+  double wall = 0.0, cpu = 0.0;
+};
+template <class First, class Second>
+AlternateRatios alternate(benchmark::State& state, First&& first, Second&& second) {
+  using Clock = std::chrono::steady_clock;
+  double a = 0.0, b = 0.0, aCpu = 0.0, bCpu = 0.0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    const double c0 = processCpuSeconds();
+    const bool okA = first();
+    const auto t1 = Clock::now();
+    const double c1 = processCpuSeconds();
+    const bool okB = second();
+    const auto t2 = Clock::now();
+    const double c2 = processCpuSeconds();
+    if (!okA || !okB) return {};
+    a += std::chrono::duration<double>(t1 - t0).count();
+    b += std::chrono::duration<double>(t2 - t1).count();
+    aCpu += c1 - c0;
+    bCpu += c2 - c1;
+  }
+  return {b / a, bCpu / aCpu};
+}
+
+// A model build as a benchmark step: false (and the benchmark skipped with the build's error) when it fails.
+bool buildStep(benchmark::State& state, const mm::Manifest& m, int threads) {
+  auto model = mm::buildMorphModel(m, {}, nullptr, threads);
+  if (!model) state.SkipWithError(model.error().what().c_str());
+  return model.ok();
+}
+
 // The goal's ratio, parse and build timed alternately in each iteration: build_over_parse (wall-clock) and
 // build_over_parse_cpu (CPU time of the process: all the build's threads). Arg: the build's worker threads as
 // above. With one thread both ratios are the same work; with more, the wall-clock ratio falls, the CPU one not.
 void BM_BuildVsParse(benchmark::State& state) {
   const mm::Manifest* m = reachOrSkip(state);
   if (!m) return;
-  using Clock = std::chrono::steady_clock;
-  double parse = 0.0, build = 0.0, parseCpu = 0.0, buildCpu = 0.0;
-  for (auto _ : state) {
-    const auto t0 = Clock::now();
-    const double c0 = processCpuSeconds();
-    benchmark::DoNotOptimize(parseClips(*m));
-    const auto t1 = Clock::now();
-    const double c1 = processCpuSeconds();
-    auto model = mm::buildMorphModel(*m, {}, nullptr, static_cast<int>(state.range(0)));
-    const auto t2 = Clock::now();
-    const double c2 = processCpuSeconds();
-    if (!model) {
-      state.SkipWithError(model.error().what().c_str());
-      return;
-    }
-    parse += std::chrono::duration<double>(t1 - t0).count();
-    build += std::chrono::duration<double>(t2 - t1).count();
-    parseCpu += c1 - c0;
-    buildCpu += c2 - c1;
-  }
-  state.counters["build_over_parse"] = build / parse;
-  state.counters["build_over_parse_cpu"] = buildCpu / parseCpu;
-  state.counters["threads"] = mm::workerCount(static_cast<int>(state.range(0)), m->cells.size());
+  const int threads = static_cast<int>(state.range(0));
+  const AlternateRatios r = alternate(
+      state,
+      [&] {
+        benchmark::DoNotOptimize(parseClips(*m));
+        return true;
+      },
+      [&] { return buildStep(state, *m, threads); });
+  state.counters["build_over_parse"] = r.wall;
+  state.counters["build_over_parse_cpu"] = r.cpu;
+  state.counters["threads"] = mm::workerCount(threads, m->cells.size());
 }
 BENCHMARK(BM_BuildVsParse)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -130,29 +152,11 @@ void BM_MeanTemplateVsTake(benchmark::State& state) {
   const mm::Manifest* m = reachOrSkip(state);
   if (!m) return;
   const mm::Manifest mean = meanTemplateManifest(*m);
-  using Clock = std::chrono::steady_clock;
-  double take = 0.0, templ = 0.0, takeCpu = 0.0, templCpu = 0.0;
   const int threads = static_cast<int>(state.range(0));
-  for (auto _ : state) {
-    const auto t0 = Clock::now();
-    const double c0 = processCpuSeconds();
-    auto a = mm::buildMorphModel(*m, {}, nullptr, threads);
-    const auto t1 = Clock::now();
-    const double c1 = processCpuSeconds();
-    auto b = mm::buildMorphModel(mean, {}, nullptr, threads);
-    const auto t2 = Clock::now();
-    const double c2 = processCpuSeconds();
-    if (!a || !b) {
-      state.SkipWithError((a ? b.error() : a.error()).what().c_str());
-      return;
-    }
-    take += std::chrono::duration<double>(t1 - t0).count();
-    templ += std::chrono::duration<double>(t2 - t1).count();
-    takeCpu += c1 - c0;
-    templCpu += c2 - c1;
-  }
-  state.counters["mean_over_take"] = templ / take;
-  state.counters["mean_over_take_cpu"] = templCpu / takeCpu;
+  const AlternateRatios r = alternate(
+      state, [&] { return buildStep(state, *m, threads); }, [&] { return buildStep(state, mean, threads); });
+  state.counters["mean_over_take"] = r.wall;
+  state.counters["mean_over_take_cpu"] = r.cpu;
 }
 BENCHMARK(BM_MeanTemplateVsTake)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
