@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <optional>
 
 #include "core/base/parallel.h"
 #include "core/dataset/data_root.h"
@@ -160,18 +161,25 @@ void BM_MeanTemplateVsTake(benchmark::State& state) {
 }
 BENCHMARK(BM_MeanTemplateVsTake)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-void BM_SliderMove(benchmark::State& state) {
-  const mm::Manifest* m = reachOrSkip(state);
-  if (!m) return;
-  auto model = mm::buildMorphModel(*m);
+// The model a slider drags: built, truncated to frame rank 20 and DOF rank 30; empty (benchmark skipped) on error.
+std::optional<mm::MorphModel> slidingModel(benchmark::State& state, const mm::Manifest& m) {
+  auto model = mm::buildMorphModel(m);
   if (!model) {
     state.SkipWithError(model.error().what().c_str());
-    return;
+    return std::nullopt;
   }
   std::vector<int> ranks = model->fullRanks();
   ranks[0] = 20;
   ranks[1] = 30;
   (void)model->setRanks(ranks);
+  return std::move(*model);
+}
+
+void BM_SliderMove(benchmark::State& state) {
+  const mm::Manifest* m = reachOrSkip(state);
+  if (!m) return;
+  auto model = slidingModel(state, *m);
+  if (!model) return;
   double t = 0.0;
   for (auto _ : state) {
     t += 0.01;
@@ -189,15 +197,8 @@ BENCHMARK(BM_SliderMove)->Unit(benchmark::kMicrosecond);
 void BM_UsableSliderMove(benchmark::State& state) {
   const mm::Manifest* m = reachOrSkip(state);
   if (!m) return;
-  auto model = mm::buildMorphModel(meanTemplateManifest(*m));
-  if (!model) {
-    state.SkipWithError(model.error().what().c_str());
-    return;
-  }
-  std::vector<int> ranks = model->fullRanks();
-  ranks[0] = 20;
-  ranks[1] = 30;
-  (void)model->setRanks(ranks);
+  auto model = slidingModel(state, meanTemplateManifest(*m));
+  if (!model) return;
   using Clock = std::chrono::steady_clock;
   double plain = 0.0, usable = 0.0, t = 0.0;
   long n = 0;
