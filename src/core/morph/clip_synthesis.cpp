@@ -20,7 +20,7 @@ constexpr double kNoWeight = 1e-9;
 [[gnu::noinline]] void addNote(std::vector<std::string>& notes, const char* text) { notes.emplace_back(text); }
 
 bool hasCellTraits(const MorphModelData& d, size_t cells) {
-  return d.warpTimes.size() == cells && d.contacts.size() == cells && d.boneLengths.size() == cells;
+  return d.warpTimes.size() == cells && d.contacts.size() == cells && d.bones.size() == cells;
 }
 
 // Seconds of real time at each timeline frame, increasing from 0.
@@ -103,8 +103,8 @@ void blendSkeleton(const MorphModelData& d, const std::vector<Eigen::VectorXd>& 
   for (Eigen::Index k = 0; k < a.size(); ++k) {
     const std::vector<double>* bones = nullptr;
     for (size_t c = 0; c < cells && !bones; ++c)
-      if (d.manifest.cellLabels(c)[static_cast<size_t>(actorMode)] == k && d.boneLengths[c].size() == 6 * joints)
-        bones = &d.boneLengths[c];
+      if (d.manifest.cellLabels(c)[static_cast<size_t>(actorMode)] == k && d.bones[c].size() == 6 * joints)
+        bones = &d.bones[c];
     if (!bones) {
       clip.notes.push_back("actor '" + d.manifest.modes[static_cast<size_t>(actorMode)].labels[static_cast<size_t>(k)] +
                            "' has no skeleton in the model: the reference skeleton");
@@ -121,7 +121,7 @@ void blendSkeleton(const MorphModelData& d, const std::vector<Eigen::VectorXd>& 
       *vec = ref > 0.0 && v.norm() < kMinBoneShare * ref ? vec->normalized() * kMinBoneShare * ref : v;
     }
   }
-  const double newLeg = leg(detail::boneLengthsOf(clip.skeleton));
+  const double newLeg = leg(detail::bonesOf(clip.skeleton));
   if (meanLeg > 0.0 && newLeg > 0.0 && std::abs(newLeg / meanLeg - 1.0) > 1e-12) {
     const double scale = newLeg / meanLeg;
     const Joint& root = clip.skeleton.joints[0];

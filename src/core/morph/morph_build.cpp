@@ -204,7 +204,7 @@ struct MorphBuildRun {
     d.sourceFps = manifest.sourceFps;
     d.contacts.assign(cells, {});
     d.contactY.assign(cells, {});
-    d.boneLengths.assign(cells, {});
+    d.bones.assign(cells, {});
     d.cellSeconds = seconds;
     parallelFor(cells, workers, [&](size_t i) {
       if (!observed[i]) return;
@@ -212,7 +212,7 @@ struct MorphBuildRun {
       if (!traits) return void(failed[i] = cellError(manifest, *byIndex[i], traits.error().what()));
       d.contacts[i] = std::move(traits->contacts);
       d.contactY[i] = std::move(traits->contactY);
-      d.boneLengths[i] = std::move(traits->boneLengths);
+      d.bones[i] = std::move(traits->bones);
     });
     if (auto e = firstFailure()) return *e;
     return okStatus();

@@ -7,7 +7,7 @@
 
 namespace mm::detail {
 
-std::vector<double> boneLengthsOf(const Skeleton& skeleton) {
+std::vector<double> bonesOf(const Skeleton& skeleton) {
   std::vector<double> out;
   for (const Joint& j : skeleton.joints) out.insert(out.end(), j.offset.data(), j.offset.data() + 3);
   for (const Joint& j : skeleton.joints) out.insert(out.end(), j.tip.data(), j.tip.data() + 3);
@@ -16,7 +16,7 @@ std::vector<double> boneLengthsOf(const Skeleton& skeleton) {
 
 Result<CellTraits> cellTraits(const Skeleton& skeleton, const Motion& motion, const std::vector<double>& warp) {
   CellTraits out;
-  out.boneLengths = boneLengthsOf(skeleton);
+  out.bones = bonesOf(skeleton);
   if (footPoints(skeleton).empty()) return out;
   auto own = detectFootContacts(skeleton, motion);
   if (!own) return own.error();

@@ -50,8 +50,7 @@ void writeCellTraits(std::ostringstream& meta, const MorphModelData& d) {
     if (d.warpTimes[c].empty()) continue;
     meta << "\ncell-warp=" << c << " " << formatVector(d.warpTimes[c]);
     if (c < d.cellSeconds.size()) meta << "\ncell-seconds=" << c << " " << formatVector({d.cellSeconds[c]});
-    if (c < d.boneLengths.size() && !d.boneLengths[c].empty())
-      meta << "\ncell-bones=" << c << " " << formatVector(d.boneLengths[c]);
+    if (c < d.bones.size() && !d.bones[c].empty()) meta << "\ncell-bones=" << c << " " << formatVector(d.bones[c]);
     if (c < d.contacts.size() && !d.contacts[c].empty()) {
       meta << "\ncell-contacts=" << c;
       for (const std::vector<unsigned char>& point : d.contacts[c]) {
@@ -90,7 +89,7 @@ Status readCellTraits(const std::vector<CellLine>& lines, MorphModelData& d, con
   d.warpTimes.assign(cells, {});
   d.contacts.assign(cells, {});
   d.contactY.assign(cells, {});
-  d.boneLengths.assign(cells, {});
+  d.bones.assign(cells, {});
   d.cellSeconds.assign(cells, 0.0);
   for (const CellLine& l : lines) {
     const auto bad = [&](const std::string& what) {
@@ -128,7 +127,7 @@ Status readCellTraits(const std::vector<CellLine>& lines, MorphModelData& d, con
       d.cellSeconds[l.cell] = nums[0];
     } else if (l.key == "cell-bones") {
       if (nums.size() != 6 * joints) return bad("expected an offset and a tip (6 numbers) per joint of the skeleton");
-      d.boneLengths[l.cell] = std::move(nums);
+      d.bones[l.cell] = std::move(nums);
     } else {
       d.contactY[l.cell] = std::move(nums);
     }

@@ -13,9 +13,9 @@
 namespace mm::detail {
 
 struct CellTraits {
-  ContactMask contacts;             // per foot point, per timeline frame
-  std::vector<double> contactY;     // per foot point: world y where it stood (floor + mean contact height)
-  std::vector<double> boneLengths;  // per joint the offset (x y z), then per joint the tip (metres)
+  ContactMask contacts;          // per foot point, per timeline frame
+  std::vector<double> contactY;  // per foot point: world y where it stood (floor + mean contact height)
+  std::vector<double> bones;     // per joint the offset (x y z), then per joint the tip (metres)
 };
 
 // `warp`: per timeline frame, the frame of `motion` shown there (MorphModel::cellWarpTimes). A skeleton without
@@ -23,6 +23,6 @@ struct CellTraits {
 Result<CellTraits> cellTraits(const Skeleton& skeleton, const Motion& motion, const std::vector<double>& warp);
 
 // Per joint the offset (x y z), then per joint the tip: 6 numbers a joint.
-std::vector<double> boneLengthsOf(const Skeleton& skeleton);
+std::vector<double> bonesOf(const Skeleton& skeleton);
 
 }  // namespace mm::detail

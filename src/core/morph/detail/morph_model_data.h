@@ -29,7 +29,7 @@ struct MorphModelData {
   // timeline ends up to a frame earlier). Saved in the model file from version 3.
   std::vector<ContactMask> contacts;
   std::vector<std::vector<double>> contactY;
-  std::vector<std::vector<double>> boneLengths;
+  std::vector<std::vector<double>> bones;
   std::vector<double> cellSeconds;
   double sourceFps = 120.0;              // the rate the clips were recorded at: what synthesised clips are written at
   std::vector<std::vector<int>> cellAt;  // label index per natural mode, per cell
